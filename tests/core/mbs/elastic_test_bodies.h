@@ -13,6 +13,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "core/mbs/elastic_body.h"
+#include "core/mbs/free_elastic_body_ode.h"
 #include "core/mbs/rigid_body.h"
 #include "core/solver/integrator.h"
 
@@ -176,46 +177,13 @@ inline RingBeam makeRingBeam(const RingBeamSpec& spec) {
   return out;
 }
 
-// First-order form x = [q, qdot], x' = [qdot, M^-1 Q] of one free elastic body, allocation-free.
-class ElasticBodyOde {
+// The free body's first-order form (core/mbs/free_elastic_body_ode.h) with its right-hand side for an integrator.
+class ElasticBodyOde : public railflex::mbs::FreeElasticBodyOde {
  public:
-  explicit ElasticBodyOde(const ElasticBodyModel& model, Eigen::Vector3d gravity = Eigen::Vector3d::Zero())
-      : model_(model), ws_(model), n_(model.dofs()), M_(n_, n_), Q_(n_), llt_(n_) {
-    loads_.gravity_track = gravity;
-  }
-  int states() const { return 2 * n_; }
-  // Freeze the elastic coordinates: only the rigid-body equations are solved (w, wdot stay as given).
-  void freezeElastic(bool frozen) { frozen_ = frozen; }
-
-  void rhs(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot) {
-    model_.evaluate(x.head(n_), x.tail(n_), loads_, ws_, M_, Q_);
-    xdot.head(n_) = x.tail(n_);
-    if (frozen_) {
-      xdot.tail(n_).setZero();
-      const Eigen::Matrix<double, 6, 6> Mrr = M_.topLeftCorner<6, 6>();
-      xdot.segment<6>(n_) = Mrr.llt().solve(Q_.head<6>());
-      return;
-    }
-    llt_.compute(M_);
-    xdot.tail(n_) = llt_.solve(Q_);
-  }
+  using railflex::mbs::FreeElasticBodyOde::FreeElasticBodyOde;
   solver::RhsFunction function() {
     return [this](double, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xd) { rhs(x, xd); };
   }
-  const Eigen::MatrixXd& massMatrix(const Eigen::Ref<const Eigen::VectorXd>& x) {
-    model_.evaluate(x.head(n_), x.tail(n_), loads_, ws_, M_, Q_);
-    return M_;
-  }
-
- private:
-  const ElasticBodyModel& model_;
-  ElasticBodyWorkspace ws_;
-  int n_;
-  Eigen::MatrixXd M_;
-  Eigen::VectorXd Q_;
-  Eigen::LLT<Eigen::MatrixXd> llt_;
-  ElasticBodyLoads loads_;
-  bool frozen_ = false;
 };
 
 // Brute-force node sums (independent of the invariants) for checks.
