@@ -45,6 +45,8 @@ if(RAILFLEX_GUI)
     FiltersModeling IOImage IOGeometry ImagingCore InteractionStyle RenderingCore RenderingOpenGL2
     RenderingFreeType RenderingAnnotation RenderingContext2D RenderingContextOpenGL2 ChartsCore
     ViewsContext2D)
+  # Visual meshes of bodies (STL, OBJ, glTF, ...) for the 3D view.
+  find_package(assimp 5.2 REQUIRED)
 endif()
 
 if(RAILFLEX_TESTS)

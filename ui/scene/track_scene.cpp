@@ -13,6 +13,7 @@
 #include <vtkLight.h>
 #include <vtkMatrix4x4.h>
 #include <vtkPlaneSource.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
@@ -20,7 +21,9 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
+#include "core/base/error.h"
 #include "core/engine/state.h"
+#include "ui/scene/visual_mesh.h"
 #include "ui/scene/wheelset_geometry.h"
 
 namespace railflex::scene {
@@ -175,8 +178,14 @@ TrackScene::~TrackScene() = default;
 void TrackScene::clear() {
   for (auto& a : track_actors_) renderer_->RemoveActor(a);
   for (auto& w : wheelsets_) renderer_->RemoveViewProp(w.assembly);
+  for (auto& c : connections_) renderer_->RemoveActor(c.actor);
   track_actors_.clear();
   wheelsets_.clear();
+  shown_.clear();
+  connections_.clear();
+  pickables_.clear();
+  highlighted_ = -1;
+  warnings_.clear();
   poses_.clear();
   wheelset_count_ = 0;
 }
@@ -217,19 +226,26 @@ void TrackScene::build(const model::Scenario& scenario, const std::vector<engine
     const double half = 0.5 * spec.contact_distance;
     WheelsetActors w;
     w.assembly = vtkSmartPointer<vtkAssembly>::New();
-    w.assembly->AddPart(makeActor(wheelSurface(spec.radius, spec.conicity, half, true), wheel_look));
-    w.assembly->AddPart(makeActor(wheelSurface(spec.radius, spec.conicity, half, false), wheel_look));
-    w.assembly->AddPart(makeActor(axleSurface(2.0 * half + 0.36), axle_look));
+    std::vector<vtkActor*> parts;
+    auto add = [&](vtkSmartPointer<vtkActor> actor) {
+      parts.push_back(actor);
+      w.assembly->AddPart(actor);
+    };
+    add(makeActor(wheelSurface(spec.radius, spec.conicity, half, true), wheel_look));
+    add(makeActor(wheelSurface(spec.radius, spec.conicity, half, false), wheel_look));
+    add(makeActor(axleSurface(2.0 * half + 0.36), axle_look));
     // Paint marks on the outer faces of the wheels make the spin visible.
     for (const double side : {-1.0, 1.0}) {
       const double y = side * (half + 0.047);
-      w.assembly->AddPart(makeActor(
-          box(-0.03, 0.03, y - 0.004, y + 0.004, 0.5 * spec.radius - 0.10, 0.5 * spec.radius + 0.10), mark_look));
+      add(makeActor(box(-0.03, 0.03, y - 0.004, y + 0.004, 0.5 * spec.radius - 0.10, 0.5 * spec.radius + 0.10),
+                    mark_look));
     }
+    addPickable(fmt::format("/vehicle/wheelsets/{}", i), parts);
     w.channel_x = poseChannel(channels, spec.name);
     w.reference = {0.0, 0.0, spec.radius, 0.0, 0.0, 0.0};
     renderer_->AddViewProp(w.assembly);
     wheelsets_.push_back(w);
+    shown_.push_back(Eigen::Matrix4d::Identity());
 
     WheelsetPose pose;
     pose.x = spec.position;
@@ -242,20 +258,38 @@ void TrackScene::build(const model::Scenario& scenario, const std::vector<engine
   }
   wheelset_count_ = wheelsets_.size();
 
-  // Other bodies (axle boxes, frames, car bodies) as boxes of their drawn size.
+  // Other bodies (axle boxes, frames, car bodies): their visual mesh, or a box of their drawn size.
   const Look body_look{0.28, 0.42, 0.62, 0.3, 20};
-  for (const auto& spec : scenario.bodies) {
+  for (size_t j = 0; j < scenario.bodies.size(); ++j) {
+    const auto& spec = scenario.bodies[j];
     WheelsetActors b;
     b.assembly = vtkSmartPointer<vtkAssembly>::New();
-    const Eigen::Vector3d h = 0.5 * spec.box;
-    b.assembly->AddPart(makeActor(box(-h.x(), h.x(), -h.y(), h.y(), -h.z(), h.z()), body_look));
+    vtkSmartPointer<vtkActor> shape;
+    if (!spec.visual.empty()) {
+      std::filesystem::path file = spec.visual;
+      if (file.is_relative() && !scenario.file.empty()) file = scenario.file.parent_path() / file;
+      try {
+        shape = makeActor(readVisualMesh(file), body_look);
+      } catch (const InputError& e) {
+        warnings_.push_back(fmt::format("body {}: {} (drawn as its box)", spec.name, e.what()));
+      }
+    }
+    if (!shape) {
+      const Eigen::Vector3d h = 0.5 * spec.box;
+      shape = makeActor(box(-h.x(), h.x(), -h.y(), h.y(), -h.z(), h.z()), body_look);
+    }
+    b.assembly->AddPart(shape);
+    addPickable(fmt::format("/vehicle/bodies/{}", j), {shape});
     b.channel_x = poseChannel(channels, spec.name);
     b.reference = {spec.position.x(), spec.position.y(), spec.position.z(), 0.0, 0.0, 0.0};
     renderer_->AddViewProp(b.assembly);
     wheelsets_.push_back(b);
+    shown_.push_back(Eigen::Matrix4d::Identity());
     poses_.push_back(b.reference);
     applyPose(wheelsets_.size() - 1);
   }
+  buildConnections(scenario);
+  updateConnections();
   title_->SetInput(scenario.name.empty() ? "RailFlex" : scenario.name.c_str());
   time_ = 0;
   camera_anchor_x_ = poses_.empty() ? 0.0 : poses_.front().x;
@@ -273,6 +307,7 @@ void TrackScene::build(const engine::Model& model) {
     wheelsets_[i].reference = poses_[i];
     applyPose(i);
   }
+  updateConnections();
 }
 
 int TrackScene::poseChannel(const std::vector<engine::Channel>& channels, const std::string& name) const {
@@ -303,18 +338,21 @@ void TrackScene::setPose(double t, std::span<const double> values) {
     camera->SetFocalPoint(f[0] + dx, f[1], f[2]);
     camera_anchor_x_ = poses_.front().x;
   }
+  updateConnections();
   updateCaption();
 }
 
 void TrackScene::setWheelsetPose(size_t wheelset, const WheelsetPose& pose) {
   poses_.at(wheelset) = pose;
   applyPose(wheelset);
+  updateConnections();
   updateCaption();
 }
 
 void TrackScene::setDisplacementScale(double scale) {
   displacement_scale_ = scale > 0 ? scale : 1.0;
   for (size_t i = 0; i < wheelsets_.size(); ++i) applyPose(i);
+  updateConnections();
   updateCaption();
 }
 
@@ -330,6 +368,126 @@ void TrackScene::applyPose(size_t i) {
   vtkNew<vtkMatrix4x4> m;
   matrixFromPose(shown, m);
   wheelsets_[i].assembly->SetUserMatrix(m);
+  for (int row = 0; row < 4; ++row)
+    for (int col = 0; col < 4; ++col) shown_[i](row, col) = m->GetElement(row, col);
+}
+
+void TrackScene::addPickable(std::string pointer, std::vector<vtkActor*> actors) {
+  Pickable p{std::move(pointer), std::move(actors), {}};
+  for (auto* a : p.actors) {
+    std::array<double, 3> color{};
+    a->GetProperty()->GetColor(color.data());
+    p.colors.push_back(color);
+  }
+  pickables_.push_back(std::move(p));
+}
+
+void TrackScene::buildConnections(const model::Scenario& scenario) {
+  auto objectIndex = [&](const std::string& name) {
+    for (size_t i = 0; i < scenario.wheelsets.size(); ++i)
+      if (scenario.wheelsets[i].name == name) return static_cast<int>(i);
+    for (size_t j = 0; j < scenario.bodies.size(); ++j)
+      if (scenario.bodies[j].name == name) return static_cast<int>(scenario.wheelsets.size() + j);
+    return -1;  // the ground (or a name the validation reports)
+  };
+  auto point = [](const nlohmann::json& e, const char* key) {
+    const auto& v = e.contains(key) ? e[key] : nlohmann::json();
+    if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
+      return Eigen::Vector3d::Zero().eval();
+    return Eigen::Vector3d(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
+  };
+  auto text = [](const nlohmann::json& e, const char* key, const char* fallback) {
+    return e.contains(key) && e[key].is_string() ? e[key].get<std::string>() : std::string(fallback);
+  };
+  auto number = [](const nlohmann::json& e, const char* key) {
+    return e.contains(key) && e[key].is_number() ? e[key].get<double>() : 0.0;
+  };
+  auto add = [&](Connection c, const Look& look, const std::string& pointer) {
+    if (isLineGlyph(c.shape)) {
+      c.line = makeLineGlyph(c.shape);
+      c.actor = makeActor(c.line, look);
+      c.actor->GetProperty()->SetLineWidth(c.shape == GlyphShape::Damper ? 7.0f : 3.5f);
+      c.actor->GetProperty()->SetRenderLinesAsTubes(true);
+    } else {
+      c.actor = makeActor(makeMarkerGlyph(c.shape), look);
+    }
+    renderer_->AddActor(c.actor);
+    addPickable(pointer, {c.actor.Get()});
+    connections_.push_back(std::move(c));
+  };
+
+  const Look spring{0.86, 0.70, 0.16, 0.5, 30};
+  const Look damper{0.16, 0.17, 0.19, 0.4, 20};
+  const Look rubber{0.08, 0.08, 0.08, 0.1, 5};
+  const Look friction{0.62, 0.36, 0.16, 0.2, 10};
+  const Look joint{0.93, 0.93, 0.96, 0.6, 40};
+  for (size_t k = 0; k < scenario.force_elements.size(); ++k) {
+    const auto& e = scenario.force_elements[k];
+    if (!e.is_object()) continue;
+    Connection c;
+    c.shape = forceElementShape(text(e, "type", ""), number(e, "stiffness"), number(e, "damping"));
+    c.object_a = objectIndex(text(e, "body_a", "ground"));
+    c.object_b = objectIndex(text(e, "body_b", "ground"));
+    c.point_a = point(e, "point_a");
+    c.point_b = point(e, "point_b");
+    const Look& look = c.shape == GlyphShape::Coil || c.shape == GlyphShape::CoilAndDamper ? spring
+                       : c.shape == GlyphShape::Damper                                     ? damper
+                       : c.shape == GlyphShape::Cube                                       ? rubber
+                                                                                           : friction;
+    add(std::move(c), look, fmt::format("/vehicle/force_elements/{}", k));
+  }
+  for (size_t k = 0; k < scenario.joints.size(); ++k) {
+    const auto& j = scenario.joints[k];
+    Connection c;
+    c.shape = GlyphShape::Ball;
+    c.object_a = j.parent == "ground" ? -1 : objectIndex(j.parent);
+    c.object_b = c.object_a;
+    c.point_a = c.point_b = j.position_parent;
+    add(std::move(c), joint, fmt::format("/vehicle/joints/{}", k));
+  }
+}
+
+Eigen::Vector3d TrackScene::shownPoint(int object, const Eigen::Vector3d& point) const {
+  if (object < 0 || static_cast<size_t>(object) >= shown_.size()) return point;  // ground: the track frame
+  return (shown_[static_cast<size_t>(object)] * point.homogeneous()).head<3>();
+}
+
+void TrackScene::updateConnections() {
+  for (auto& c : connections_) {
+    const Eigen::Vector3d a = shownPoint(c.object_a, c.point_a);
+    if (c.line) {
+      poseLineGlyph(c.shape, a, shownPoint(c.object_b, c.point_b), c.line);
+    } else {
+      c.actor->SetPosition(a.x(), a.y(), a.z());
+    }
+  }
+}
+
+void TrackScene::highlight(const std::string& pointer) {
+  int pick = -1;
+  for (size_t i = 0; i < pickables_.size(); ++i) {
+    const std::string& p = pickables_[i].pointer;
+    if (pointer == p || pointer.rfind(p + "/", 0) == 0) pick = static_cast<int>(i);
+  }
+  if (pick == highlighted_) return;
+  if (highlighted_ >= 0) {
+    const auto& old = pickables_[static_cast<size_t>(highlighted_)];
+    for (size_t i = 0; i < old.actors.size(); ++i) {
+      const auto& c = old.colors[i];
+      old.actors[i]->GetProperty()->SetColor(c[0], c[1], c[2]);
+      old.actors[i]->GetProperty()->SetAmbient(0.12);
+    }
+  }
+  highlighted_ = pick;
+  if (pick >= 0)
+    for (auto* a : pickables_[static_cast<size_t>(pick)].actors) {
+      a->GetProperty()->SetColor(1.0, 0.42, 0.08);
+      a->GetProperty()->SetAmbient(0.45);
+    }
+}
+
+std::string TrackScene::highlighted() const {
+  return highlighted_ >= 0 ? pickables_[static_cast<size_t>(highlighted_)].pointer : std::string();
 }
 
 void TrackScene::updateCaption() {

@@ -2,9 +2,12 @@
 // The 3D scene of a scenario: track (rails, sleepers, ballast, ground) and every wheelset, posed
 // from the output channels of a run. Pure VTK (no Qt): the Qt view, the offscreen snapshot and the
 // render tests all draw this same scene.
+#include <array>
 #include <span>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
@@ -12,9 +15,11 @@
 #include "core/engine/channel.h"
 #include "core/engine/model.h"
 #include "core/model/scenario.h"
+#include "ui/scene/vehicle_glyphs.h"
 
 class vtkActor;
 class vtkAssembly;
+class vtkPolyData;
 class vtkRenderer;
 class vtkTextActor;
 
@@ -61,6 +66,16 @@ class TrackScene {
   void setFollow(bool follow) { follow_ = follow; }
   void setCameraPreset(CameraPreset preset);
 
+  // Highlights the scenario object at `pointer` (a wheelset, body, joint or force element, or a field
+  // inside one, e.g. "/vehicle/bodies/1/mass"); any other pointer clears the highlight.
+  void highlight(const std::string& pointer);
+  // The pointer of the highlighted object, or "".
+  std::string highlighted() const;
+  // Joints and force elements drawn.
+  size_t connectionCount() const { return connections_.size(); }
+  // Problems met while building (e.g. a visual mesh that could not be read: the body is drawn as its box).
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
   vtkRenderer* renderer() const { return renderer_; }
 
  private:
@@ -70,6 +85,24 @@ class TrackScene {
     WheelsetPose reference;  // displacements are magnified from here
     int channel_x = -1;      // first of x, y, z, yaw, roll, pitch; -1 if the channels lack them
   };
+  // A joint or force element, drawn between points fixed in two objects (index -1: the ground).
+  struct Connection {
+    GlyphShape shape = GlyphShape::Ball;
+    int object_a = -1, object_b = -1;
+    Eigen::Vector3d point_a = Eigen::Vector3d::Zero(), point_b = Eigen::Vector3d::Zero();
+    vtkSmartPointer<vtkPolyData> line;  // line glyphs only
+    vtkSmartPointer<vtkActor> actor;
+  };
+  // What highlight() can pick: the actors of one scenario object and their own colours.
+  struct Pickable {
+    std::string pointer;
+    std::vector<vtkActor*> actors;
+    std::vector<std::array<double, 3>> colors;
+  };
+  void buildConnections(const model::Scenario& scenario);
+  void addPickable(std::string pointer, std::vector<vtkActor*> actors);
+  void updateConnections();
+  Eigen::Vector3d shownPoint(int object, const Eigen::Vector3d& point) const;
   int poseChannel(const std::vector<engine::Channel>& channels, const std::string& name) const;
   void applyPose(size_t i);
   void updateCaption();
@@ -80,6 +113,11 @@ class TrackScene {
   vtkNew<vtkTextActor> caption_;
   std::vector<vtkSmartPointer<vtkActor>> track_actors_;
   std::vector<WheelsetActors> wheelsets_;
+  std::vector<Eigen::Matrix4d> shown_;  // drawn pose (with magnified displacements) of each object
+  std::vector<Connection> connections_;
+  std::vector<Pickable> pickables_;
+  int highlighted_ = -1;
+  std::vector<std::string> warnings_;
   std::vector<WheelsetPose> poses_;
   std::vector<int> pose_channels_;
   size_t wheelset_count_ = 0;

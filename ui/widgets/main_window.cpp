@@ -34,6 +34,7 @@
 #include "ui/widgets/property_editor.h"
 #include "ui/widgets/scenario_document.h"
 #include "ui/widgets/scenario_tree.h"
+#include "ui/widgets/vehicle_editor_actions.h"
 #include "ui/widgets/vtk_opengl_widget.h"
 
 namespace railflex::widgets {
@@ -144,8 +145,11 @@ void MainWindow::createLayout() {
   statusBar()->addPermanentWidget(output_label_);
   statusBar()->addPermanentWidget(progress_);
 
-  connect(tree_, &ScenarioTree::objectSelected, this,
-          [this](const QString& pointer) { properties_->showObject(pointer.toStdString()); });
+  connect(tree_, &ScenarioTree::objectSelected, this, [this](const QString& pointer) {
+    properties_->showObject(pointer.toStdString());
+    scene_.highlight(pointer.toStdString());
+    scene_view_->render();
+  });
   connect(properties_, &PropertyEditor::statusMessage, this,
           [this](const QString& text) { statusBar()->showMessage(text, 6000); });
 }
@@ -183,6 +187,9 @@ void MainWindow::createActions() {
   redo->setIcon(style()->standardIcon(QStyle::SP_ArrowForward));
   edit->addAction(undo);
   edit->addAction(redo);
+
+  vehicle_actions_ = new VehicleEditorActions(document_, tree_, this);
+  menuBar()->addMenu(vehicle_actions_->menu());
 
   auto* sim = menuBar()->addMenu(tr("&Simulation"));
   run_action_ = sim->addAction(style()->standardIcon(QStyle::SP_MediaPlay), tr("&Run"), this, &MainWindow::startRun);
@@ -420,6 +427,8 @@ void MainWindow::rebuildScene() {
     scene_.build(*scenario, channels);
   std::vector<std::string> names;
   for (const auto& w : scenario->wheelsets) names.push_back(w.name);
+  scene_.highlight(tree_->selectedPointer());
+  for (const auto& warning : scene_.warnings()) statusBar()->showMessage(QString::fromStdString(warning), 10000);
   plot_.configure(scene::standardPanels(channels, names), scenario->simulation.end_time);
   samples_.clear();
   playback_->setEnabled(false);

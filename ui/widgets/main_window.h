@@ -26,6 +26,7 @@ namespace railflex::widgets {
 class PropertyEditor;
 class ScenarioDocument;
 class ScenarioTree;
+class VehicleEditorActions;
 class VtkOpenGLWidget;
 
 class MainWindow : public QMainWindow {
@@ -48,6 +49,9 @@ class MainWindow : public QMainWindow {
   const std::optional<engine::RunOutcome>& lastOutcome() const { return last_outcome_; }
   size_t recordedSamples() const { return samples_.size(); }
   ScenarioDocument* document() const { return document_; }
+  ScenarioTree* scenarioTree() const { return tree_; }
+  VehicleEditorActions* vehicleActions() const { return vehicle_actions_; }
+  const scene::TrackScene& scene() const { return scene_; }
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -76,6 +80,7 @@ class MainWindow : public QMainWindow {
 
   ScenarioDocument* document_;
   ScenarioTree* tree_ = nullptr;
+  VehicleEditorActions* vehicle_actions_ = nullptr;
   PropertyEditor* properties_ = nullptr;
   VtkOpenGLWidget* scene_view_ = nullptr;
   VtkOpenGLWidget* plot_view_ = nullptr;

@@ -6,6 +6,7 @@
 
 #include "core/model/scenario_schema.h"
 #include "core/model/schema.h"
+#include "ui/widgets/object_specs.h"
 #include "ui/widgets/scenario_document.h"
 
 namespace railflex::widgets {
@@ -79,16 +80,12 @@ void PropertyEditor::emitHelp(int row) {
 
 void PropertyEditor::showObject(const std::string& pointer) {
   pointer_ = pointer;
-  const auto& root = model::scenarioSchema();
-  spec_ = &root;
-  if (!pointer.empty()) {
-    const model::Field* f = model::findField(root, pointer);
-    spec_ = f ? f->object.get() : nullptr;
-  }
+  spec_ = objectSpecAt(document_->json(), pointer);
   fields_.clear();
   if (spec_) {
     for (const auto& f : spec_->fields) {
-      if (f.type == ValueType::Object || f.type == ValueType::ObjectArray) continue;
+      if (f.type == ValueType::Object || f.type == ValueType::ObjectArray || f.type == ValueType::ExternalArray)
+        continue;
       if (pointer.empty() && (f.key == "format" || f.key == "version")) continue;
       fields_.push_back(&f);
     }

@@ -5,6 +5,7 @@
 
 #include <QUndoCommand>
 
+#include "core/engine/vehicle_builder.h"
 #include "core/model/json_file.h"
 
 namespace railflex::widgets {
@@ -106,7 +107,8 @@ void ScenarioDocument::apply(const std::string& pointer, const nlohmann::json& v
 }
 
 std::vector<Issue> ScenarioDocument::issues() const {
-  return model::validateScenario(document_, file_.string());
+  // Everything a run would reject, force elements and their references included.
+  return engine::checkScenarioDocument(document_, file_.string());
 }
 
 std::optional<model::Scenario> ScenarioDocument::scenario() const {

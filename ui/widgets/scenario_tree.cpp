@@ -5,6 +5,7 @@
 
 #include "core/model/scenario_schema.h"
 #include "core/model/schema.h"
+#include "ui/widgets/object_specs.h"
 #include "ui/widgets/property_editor.h"
 #include "ui/widgets/scenario_document.h"
 
@@ -13,6 +14,7 @@ namespace railflex::widgets {
 namespace {
 
 constexpr int kPointerRole = Qt::UserRole + 1;
+constexpr int kArrayRole = Qt::UserRole + 2;  // for array elements: the pointer of their array
 
 std::string pointerOf(const QTreeWidgetItem* item) {
   return item->data(0, kPointerRole).toString().toStdString();
@@ -31,19 +33,25 @@ void addChildren(QTreeWidgetItem* parent, const model::ObjectSpec& spec, const s
       item->setData(0, kPointerRole, QString::fromStdString(child));
       item->setToolTip(0, QString::fromStdString(f.description));
       addChildren(item, *f.object, child, document);
-    } else if (f.type == model::ValueType::ObjectArray) {
+    } else if (f.type == model::ValueType::ObjectArray || f.type == model::ValueType::ExternalArray) {
       const nlohmann::json::json_pointer p(child);
       if (!document.contains(p) || !document.at(p).is_array()) continue;
       const auto& array = document.at(p);
       for (size_t i = 0; i < array.size(); ++i) {
+        const model::ObjectSpec* element_spec =
+            f.type == model::ValueType::ObjectArray ? f.object.get() : externalElementSpec(child, array[i]);
         const std::string element = child + "/" + std::to_string(i);
-        QString title = QString::fromStdString(f.object->name) + " " + QString::number(i + 1);
+        const QString kind = QString::fromStdString(element_spec        ? element_spec->name
+                                                    : f.choices.empty() ? std::string("item")
+                                                                        : f.choices.front());
+        QString title = kind + " " + QString::number(i + 1);
         if (array[i].is_object() && array[i].contains("name") && array[i]["name"].is_string())
           title = QString::fromStdString(array[i]["name"].get<std::string>());
         auto* item = new QTreeWidgetItem(parent, {title});
         item->setData(0, kPointerRole, QString::fromStdString(element));
-        item->setToolTip(0, QString::fromStdString(f.object->description));
-        addChildren(item, *f.object, element, document);
+        item->setData(0, kArrayRole, QString::fromStdString(child));
+        item->setToolTip(0, element_spec ? QString::fromStdString(element_spec->description) : kind);
+        if (element_spec) addChildren(item, *element_spec, element, document);
       }
     }
   }

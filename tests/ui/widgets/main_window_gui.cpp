@@ -19,6 +19,7 @@
 #include <QToolBar>
 #include <QUndoStack>
 
+#include "ui/gui_test_support.h"
 #include "ui/scene/snapshot.h"
 #include "ui/widgets/main_window.h"
 #include "ui/widgets/property_editor.h"
@@ -31,65 +32,17 @@ namespace {
 const QString kExample = QString(RAILFLEX_SOURCE_DIR) + "/examples/wheelset-klingel.json";
 
 QApplication& application() {
-  static int argc = 1;
-  static char name[] = "main_window_gui";
-  static char* argv[] = {name, nullptr};
-  // Never destroyed: ~QApplication at exit runs after Qt's own statics are gone.
-  static QApplication* app = nullptr;
-  if (!app) {
-    qputenv("QT_QPA_PLATFORM", "xcb");
-    widgets::VtkOpenGLWidget::setDefaultSurfaceFormat();
-    QApplication::setOrganizationName("RailFlexTest");
-    QApplication::setApplicationName("main_window_gui");
-    app = new QApplication(argc, argv);
-  }
-  return *app;
+  return testing::guiApplication();
 }
 
-// Picture of the window with the GL views painted in from their framebuffers.
 QImage screenshot(widgets::MainWindow& window) {
-  QImage shot = window.grab().toImage().convertToFormat(QImage::Format_RGB32);
-  QPainter painter(&shot);
-  for (widgets::VtkOpenGLWidget* view : {window.sceneView(), window.plotView()}) {
-    const QPoint at = view->mapTo(&window, QPoint(0, 0));
-    painter.drawImage(QRect(at, view->size()), view->grabFramebuffer());
-  }
-  return shot;
+  return testing::windowPicture(window, {window.sceneView(), window.plotView()});
 }
 
-QImage regionOf(const QImage& shot, widgets::MainWindow& window, QWidget* view) {
-  return shot.copy(QRect(view->mapTo(&window, QPoint(0, 0)), view->size()));
-}
-
-// Number of distinct colours (quantized to 4 bits per channel) in an image.
-int colourCount(const QImage& image) {
-  QSet<int> colours;
-  for (int y = 0; y < image.height(); y += 2)
-    for (int x = 0; x < image.width(); x += 2) {
-      const QRgb c = image.pixel(x, y);
-      colours.insert(((qRed(c) >> 4) << 8) | ((qGreen(c) >> 4) << 4) | (qBlue(c) >> 4));
-    }
-  return static_cast<int>(colours.size());
-}
-
-// Pixels close to a plot line colour.
-int pixelsNear(const QImage& image, QColor colour) {
-  int n = 0;
-  for (int y = 0; y < image.height(); ++y)
-    for (int x = 0; x < image.width(); ++x) {
-      const QColor c = image.pixelColor(x, y);
-      n +=
-          std::abs(c.red() - colour.red()) + std::abs(c.green() - colour.green()) + std::abs(c.blue() - colour.blue()) <
-          60;
-    }
-  return n;
-}
-
-std::filesystem::path screenshotFolder() {
-  const auto dir = std::filesystem::path(RAILFLEX_BINARY_DIR) / "screenshots";
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+using testing::colourCount;
+using testing::pixelsNear;
+using testing::regionOf;
+using testing::screenshotFolder;
 
 TEST(MainWindowGui, RunThroughTheUiShowsSceneAndPlots) {
   ASSERT_TRUE(scene::haveDisplay()) << "GUI tests need an X display: run under xvfb-run";
