@@ -358,18 +358,85 @@ Profile readProfileFile(const std::string& path, ProfileSide side_for_tables) {
   return readTableProfile(path, side_for_tables);
 }
 
-void writeTableProfile(const Profile& p, const std::string& path) {
+namespace {
+
+// Writes `fill(out)` to path + ".tmp", then renames it to `path`.
+template <class Fill>
+void writeAtomically(const std::string& path, Fill fill) {
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp);
     if (!out) throw SystemError("cannot write " + tmp);
-    out << "# " << p.name() << ": y z [mm], RailFlex profile frame (y outward, z up)\n";
-    for (const auto& q : p.points()) out << fmt::format("{:.9g} {:.9g}\n", q.y * 1e3, q.z * 1e3);
+    fill(out);
+    out.flush();
     if (!out) throw SystemError("write failed: " + tmp);
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw SystemError("cannot rename " + tmp + " to " + path + ": " + ec.message());
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw SystemError("cannot rename " + tmp + " to " + path);
+  }
+}
+
+}  // namespace
+
+void writeTableProfile(const Profile& p, const std::string& path, double units_per_metre) {
+  if (!(units_per_metre > 0)) throw SystemError("writeTableProfile: units per metre must be positive");
+  const char* unit = units_per_metre == 1000.0 ? "mm" : units_per_metre == 1.0 ? "m" : "file units";
+  writeAtomically(path, [&](std::ofstream& out) {
+    out << "# " << p.name() << ": y z [" << unit << "], RailFlex profile frame (y outward, z up)\n";
+    for (const auto& q : p.points())
+      out << fmt::format("{:.12g} {:.12g}\n", q.y * units_per_metre, q.z * units_per_metre);
+  });
+}
+
+void writeSimpackProfile(const Profile& p, const std::string& path) {
+  const bool wheel = p.side() == ProfileSide::Wheel;
+  const double sign = p.file_map.sign < 0 ? -1.0 : 1.0;
+  // Reader: y = mirror (y_file + shift.y) / 1000 and y_file = sign y + offset, so shift.y = -offset [mm].
+  const double shift_y = -p.file_map.offset * 1e3;
+  writeAtomically(path, [&](std::ofstream& out) {
+    out << "! " << p.name() << ", written by RailFlex\n";
+    out << "header.begin\n  version = 1\n  type = " << (wheel ? 1 : 0) << "      ! " << (wheel ? "wheel" : "rail")
+        << "\nheader.end\n";
+    out << "spline.begin\n  approx.smooth = 0.0\n  comment = 'RailFlex'\n";
+    out << "  units.len.f = 1000.0   ! mm\n  units.ang.f = 1.0\n";
+    out << fmt::format("  shift.y = {:.12g}\n  shift.z = 0.0\n", shift_y == 0.0 ? 0.0 : shift_y);
+    out << "  mirror.y = " << (sign < 0 ? 1 : 0) << "\n  mirror.z = 0\n  inversion = 0\n";
+    out << "  point.begin        ! y z [mm], z downward\n";
+    for (const auto& q : p.points())
+      out << fmt::format("    {:.12g} {:.12g}\n", p.file_map.toFile(q.y) * 1e3, q.z == 0.0 ? 0.0 : -q.z * 1e3);
+    out << "  point.end\nspline.end\n";
+  });
+}
+
+void writeMiniProfProfile(const Profile& p, const std::string& path) {
+  // Reader: y = -(X + XOffset) / 1000; with the file coordinate y_file = offset - y this is X = 1000 y_file,
+  // XOffset = -1000 offset. A profile whose file coordinate is not MiniProf-oriented gets XOffset = 0.
+  const bool keep_map = p.file_map.sign < 0;
+  const double x_offset = keep_map ? -p.file_map.offset * 1e3 : 0.0;
+  writeAtomically(path, [&](std::ofstream& out) {
+    out << "Filename=" << std::filesystem::path(path).filename().string() << "\n";
+    out << "ProgramName=RailFlex\n";
+    out << "XYPoints=" << p.points().size() << "\n";
+    out << fmt::format("XOffset={:.6f}\nYOffset=0.0000\nChars=Win\nColumnDef=X,Y\n\n",
+                       x_offset == 0.0 ? 0.0 : x_offset);
+    for (const auto& q : p.points()) {  // from the gauge side (largest X) outward, as MiniProf writes
+      const double x = -q.y * 1e3 - x_offset, y = -q.z * 1e3;
+      out << fmt::format("{:.12g} {:.12g}\n", x == 0.0 ? 0.0 : x, y == 0.0 ? 0.0 : y);
+    }
+  });
+}
+
+void writeProfileFile(const Profile& p, const std::string& path, double table_units_per_metre) {
+  const std::string ext = lower(std::filesystem::path(path).extension().string());
+  if (ext == ".prw" || ext == ".prr")
+    writeSimpackProfile(p, path);
+  else if (ext == ".ban")
+    writeMiniProfProfile(p, path);
+  else
+    writeTableProfile(p, path, table_units_per_metre);
 }
 
 }  // namespace railflex::profile

@@ -26,7 +26,22 @@ Profile readTableProfile(const std::string& path, ProfileSide side, const TableO
 // By extension: .prw -> wheel (Simpack), .prr -> rail (Simpack), .ban -> MiniProf, anything else -> table.
 Profile readProfileFile(const std::string& path, ProfileSide side_for_tables);
 
-// Writes the profile as a two-column text table in mm (internal convention), atomically (temp + rename).
-void writeTableProfile(const Profile& p, const std::string& path);
+// Writers. Each writes atomically (temporary file, then rename) and throws SystemError when it cannot.
+// Reading the written file gives back the same points (to the 1e-9 mm printed precision) and, for Simpack
+// and MiniProf, the same file_map (so y_wheel / y_rail output keeps the coordinates of the original file).
+
+// Two-column text table y z in the internal convention (y outward, z up), in mm unless told otherwise.
+void writeTableProfile(const Profile& p, const std::string& path, double units_per_metre = 1000.0);
+
+// Simpack .prw / .prr: header type from the profile side (1 wheel, 0 rail), points in mm with z downward,
+// shift.y / mirror.y chosen so that the file's lateral coordinate is the profile's file_map one.
+void writeSimpackProfile(const Profile& p, const std::string& path);
+
+// MiniProf .ban: X toward the gauge side, Y downward, mm; XOffset carries file_map.offset when the
+// profile's file coordinate is MiniProf-oriented (file_map.sign = -1).
+void writeMiniProfProfile(const Profile& p, const std::string& path);
+
+// By extension, as readProfileFile: .prw / .prr -> Simpack, .ban -> MiniProf, anything else -> table.
+void writeProfileFile(const Profile& p, const std::string& path, double table_units_per_metre = 1000.0);
 
 }  // namespace railflex::profile
