@@ -31,6 +31,7 @@
 
 #include "core/base/version.h"
 #include "core/engine/model.h"
+#include "ui/widgets/profile_window.h"
 #include "ui/widgets/property_editor.h"
 #include "ui/widgets/scenario_document.h"
 #include "ui/widgets/scenario_tree.h"
@@ -215,6 +216,10 @@ void MainWindow::createActions() {
   follow->setCheckable(true);
   follow->setChecked(true);
   connect(follow, &QAction::toggled, this, [this](bool on) { scene_.setFollow(on); });
+
+  auto* tools_menu = menuBar()->addMenu(tr("&Tools"));
+  tools_menu->addAction(tr("&Profile View..."), this, &MainWindow::openProfileView)
+      ->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_P));
 
   auto* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About RailFlex"), this, [this] {
@@ -533,6 +538,12 @@ void MainWindow::onPlayback(int index) {
   playback_label_->setText(tr("t = %1 s").arg(s.t, 0, 'f', 3));
   scene_view_->render();
   plot_view_->render();
+}
+
+void MainWindow::openProfileView() {
+  auto* window = new ProfileWindow(this);  // a separate, non-modal window
+  window->setAttribute(Qt::WA_DeleteOnClose);
+  window->show();
 }
 
 }  // namespace railflex::widgets
