@@ -313,7 +313,7 @@ void ProfileScene::update(const contact::WheelsetContact& pair, double nominal_r
                                                       {1.0, 0.993, 0.906, 0.144}}};
   for (const auto& c : viridis) pressure_colours_->AddRGBPoint(c[0] * pressure_range_ * 1e-6, c[1], c[2], c[3]);
   for (auto* pane : panes_) buildPane(*pane, pair, nominal_radius, result);
-  if (!cameras_placed_) {
+  if (!cameras_placed_) {  // first picture, or the rail heads moved
     resetCameras();
     cameras_placed_ = true;
   }
@@ -344,8 +344,11 @@ void ProfileScene::buildPane(Pane& pane, const contact::WheelsetContact& pair, d
   ren->AddActor(fillBetween(rail_line, rail_base, kDepthRail, kRailFill));
   ren->AddActor(polyline(rail_line, kDepthLines, kRailLine, 1.6));
   // Centre on the rail head, moved 6 mm toward the gauge side so that the flange is in view.
-  pane.focal_y = sigma * (pair.railLateralOffset() + y_top - 0.006);
-  pane.focal_z = 0.002;
+  const double focal_y = sigma * (pair.railLateralOffset() + y_top - 0.006), focal_z = 0.002;
+  // A new track or rail moves the rail head: fit again (an edit that leaves it in place keeps the user's zoom).
+  if (std::abs(focal_y - pane.focal_y) > 1e-3 || std::abs(focal_z - pane.focal_z) > 1e-3) cameras_placed_ = false;
+  pane.focal_y = focal_y;
+  pane.focal_z = focal_z;
 
   // Wheel: profile points on circles of radius r0 - z about the axle, turned by the roll of the pose.
   const auto& wheel = pair.wheelProfile();

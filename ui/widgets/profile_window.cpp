@@ -305,12 +305,12 @@ QWidget* ProfileWindow::createEditPanel() {
   grid->addRow(mirror);
   shift_y_ = spin(ops, -100, 100, 0, 3, 0.1, tr(" mm"), tr("Lateral shift of the profile (y outward)"));
   shift_z_ = spin(ops, -100, 100, 0, 3, 0.1, tr(" mm"), tr("Vertical shift of the profile (z up)"));
-  auto* shift_row = new QHBoxLayout();
-  shift_row->addWidget(shift_y_);
-  shift_row->addWidget(shift_z_);
   auto* shift = new QPushButton(tr("Shift"), ops);
+  auto* shift_row = new QHBoxLayout();
+  shift_row->addWidget(shift_z_, 1);
   shift_row->addWidget(shift);
-  grid->addRow(tr("y, z"), shift_row);
+  grid->addRow(tr("Shift y"), shift_y_);
+  grid->addRow(tr("Shift z"), shift_row);
   smoothing_ = spin(ops, 0, 1e6, 0.1, 3, 0.1, tr(" mm\u00b3"),
                     tr("Reinsch smoothing parameter lambda (0 interpolates): larger values smooth more"));
   auto* smooth_row = new QHBoxLayout();
@@ -319,18 +319,15 @@ QWidget* ProfileWindow::createEditPanel() {
   smooth_row->addWidget(smooth);
   grid->addRow(tr("Smoothing"), smooth_row);
   layout->addWidget(ops);
-  connect(mirror, &QPushButton::clicked, this, [this] {
-    const ProfileSide side = editedSide();
-    editProfile(side, profile::mirrored(profileOf(side)), tr("Mirror"));
-  });
+  connect(mirror, &QPushButton::clicked, this,
+          [this] { applyOperation(tr("Mirror"), [](const Profile& p) { return profile::mirrored(p); }); });
   connect(shift, &QPushButton::clicked, this, [this] {
-    const ProfileSide side = editedSide();
-    editProfile(side, profile::shifted(profileOf(side), shift_y_->value() * 1e-3, shift_z_->value() * 1e-3),
-                tr("Shift"));
+    const double dy = shift_y_->value() * 1e-3, dz = shift_z_->value() * 1e-3;
+    applyOperation(tr("Shift"), [dy, dz](const Profile& p) { return profile::shifted(p, dy, dz); });
   });
   connect(smooth, &QPushButton::clicked, this, [this] {
-    const ProfileSide side = editedSide();
-    editProfile(side, profile::smoothed(profileOf(side), smoothing_->value() * 1e-9), tr("Smooth"));
+    const double lambda = smoothing_->value() * 1e-9;
+    applyOperation(tr("Smooth"), [lambda](const Profile& p) { return profile::smoothed(p, lambda); });
   });
 
   point_table_ = new QTableWidget(0, 2, panel);
@@ -486,6 +483,19 @@ void ProfileWindow::generateS1002() {
 void ProfileWindow::generate60E1() {
   editProfile(ProfileSide::Rail, profile::rail60E1(profile::RailInclination::None), tr("Generate 60E1"));
   if (inclination_->currentIndex() == 0) inclination_->setCurrentIndex(1);  // 60E1 is laid at 1:40 by default
+}
+
+bool ProfileWindow::applyOperation(const QString& what, const std::function<Profile(const Profile&)>& operation) {
+  const ProfileSide side = editedSide();
+  try {
+    editProfile(side, operation(profileOf(side)), what);
+    return true;
+  } catch (const std::exception& e) {  // e.g. smoothing that would make y turn back at a vertical face
+    const QString text = tr("%1 refused: %2").arg(what, QString::fromUtf8(e.what()));
+    last_error_ = text;
+    statusBar()->showMessage(text, 8000);
+    return false;
+  }
 }
 
 void ProfileWindow::editProfile(ProfileSide side, Profile changed, const QString& what) {

@@ -4,6 +4,7 @@
 // patches and their pressure fields; the contact-geometry functions and the equivalent conicity
 // (EN 15302); editing of the profiles (units, mirror, shift, smoothing, point table) with undo, and
 // saving in every supported format. Non-modal; see docs/gui.md.
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -42,6 +43,9 @@ class ProfileWindow : public QMainWindow {
   void generateS1002();
   void generate60E1();
 
+  // Applies `operation` to the profile chosen in the Edit tab as an undoable edit; a failing operation
+  // (std::exception) is refused with a status message. Returns whether it was applied.
+  bool applyOperation(const QString& what, const std::function<profile::Profile(const profile::Profile&)>& operation);
   // Applies a new profile as an undoable edit named `what`.
   void editProfile(profile::ProfileSide side, profile::Profile changed, const QString& what);
 

@@ -15,12 +15,15 @@
 #include <QPainter>
 #include <QSet>
 #include <QSlider>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QTest>
 #include <QTimer>
 #include <QUndoStack>
 
+#include "core/profile/profile_edit.h"
 #include "core/profile/profile_io.h"
+#include "core/profile/standard_profiles.h"
 #include "ui/scene/snapshot.h"
 #include "ui/widgets/main_window.h"
 #include "ui/widgets/profile_window.h"
@@ -211,6 +214,24 @@ TEST(ProfileWindowGui, EditsAreUndoableAndSaveInEveryFormat) {
   EXPECT_FALSE(window.lastError().isEmpty());
   window.undoStack()->undo();
   EXPECT_TRUE(window.hasContact());
+
+  // The Edit tab's operations: a vertical shift, smoothing, and an operation that fails (refused, no crash).
+  const double h0 = window.profileOf(ProfileSide::Wheel).height(0.0);
+  EXPECT_TRUE(window.applyOperation("Shift", [](const profile::Profile& p) { return profile::shifted(p, 0, 1e-3); }));
+  EXPECT_NEAR(window.profileOf(ProfileSide::Wheel).height(0.0), h0 + 1e-3, 1e-9);
+  EXPECT_TRUE(window.hasContact());
+  window.undoStack()->undo();
+  EXPECT_TRUE(window.applyOperation("Smooth", [](const profile::Profile& p) { return profile::smoothed(p, 1e-10); }))
+      << window.lastError().toStdString();
+  EXPECT_LT(profile::largestPointMove(window.profileOf(ProfileSide::Wheel), profile::s1002Wheel()), 2e-5);
+  EXPECT_FALSE(window.applyOperation("Scale", [](const profile::Profile& p) { return profile::scaled(p, 0.0); }));
+  EXPECT_TRUE(window.lastError().contains("refused")) << window.lastError().toStdString();
+  window.findChild<QTabWidget*>()->setCurrentIndex(1);
+  EXPECT_TRUE(QTest::qWaitFor([&] { return !window.geometryPending(); }, 10000));
+  QTest::qWait(200);
+  ASSERT_TRUE(
+      screenshot(window).save(QString::fromStdString((screenshotFolder() / "profile_window_edit.png").string())));
+  window.undoStack()->undo();
 
   // Save in every format and read it back.
   for (const char* ext : {".prw", ".ban", ".txt", ".csv"}) {
