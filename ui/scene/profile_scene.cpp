@@ -111,11 +111,12 @@ vtkSmartPointer<vtkActor> polyline(const std::vector<Yz>& line, double depth, co
   return actor;
 }
 
-vtkSmartPointer<vtkActor> disc(double y, double z, double radius, const Rgb& colour) {
+vtkSmartPointer<vtkActor> disc(double y, double z, double radius, const Rgb& colour,
+                               double depth = kDepthPatch - 0.0005) {
   vtkNew<vtkRegularPolygonSource> source;
   source->SetNumberOfSides(24);
   source->SetRadius(radius);
-  source->SetCenter(kDepthPatch - 0.0005, y, z);
+  source->SetCenter(depth, y, z);
   source->SetNormal(1, 0, 0);
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputConnection(source->GetOutputPort());
@@ -367,6 +368,12 @@ void ProfileScene::buildPane(Pane& pane, const contact::WheelsetContact& pair, d
   }
   ren->AddActor(fillBetween(wheel_top, wheel_line, kDepthWheel, kWheelFill));
   ren->AddActor(polyline(wheel_line, kDepthLines, kWheelLine, 1.6));
+  const auto& marked = highlight_wheel_ ? wheel_line : rail_line;
+  if (pane.side > 0 && highlight_index_ >= 0 && highlight_index_ < static_cast<int>(marked.size())) {
+    const Yz& q = marked[static_cast<size_t>(highlight_index_)];
+    ren->AddActor(disc(q.y, q.z, 0.0011, {0.10, 0.10, 0.10}, kDepthPatch - 0.001));
+    ren->AddActor(disc(q.y, q.z, 0.0008, {1.0, 0.60, 0.05}, kDepthPatch - 0.0015));
+  }
 
   // Patches: band along the contact plane over the patch width, coloured by the strip peak pressure;
   // contact point, normal (into the wheel) and label.

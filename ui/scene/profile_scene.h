@@ -45,6 +45,12 @@ class ProfileScene {
   void update(const contact::WheelsetContact& pair, double nominal_radius, const contact::WheelsetResult& result);
   // Message shown instead of patches (e.g. why the pair could not be evaluated); empty hides it.
   void setMessage(const std::string& text);
+  // Marks point `index` of the wheel or the rail profile in the left pane (the point table's current row;
+  // applied at the next update); index < 0 hides the mark.
+  void setHighlight(bool wheel, int index) {
+    highlight_wheel_ = wheel;
+    highlight_index_ = index;
+  }
   // Centres both panes on their rail heads again (after the user panned / zoomed).
   void resetCameras();
   // Fits the patch plan to the window's width / height (call when the view is resized).
@@ -79,6 +85,8 @@ class ProfileScene {
   double plan_width_ = 10, plan_extent_ = 1;  // [mm] patches laid side by side; largest |x|
   int drawn_patches_ = 0;
   bool cameras_placed_ = false;
+  bool highlight_wheel_ = true;
+  int highlight_index_ = -1;
 };
 
 }  // namespace railflex::scene

@@ -295,7 +295,10 @@ QWidget* ProfileWindow::createEditPanel() {
   form->addRow(tr("Profile"), edit_target_);
   form->addRow(tr("Units"), units_);
   layout->addLayout(form);
-  connect(edit_target_, &QComboBox::currentIndexChanged, this, [this] { fillPointTable(); });
+  connect(edit_target_, &QComboBox::currentIndexChanged, this, [this] {
+    point_table_->setCurrentCell(-1, -1);
+    fillPointTable();
+  });
   connect(units_, &QComboBox::currentIndexChanged, this, [this] { fillPointTable(); });
 
   auto* ops = new QGroupBox(tr("Operations"), panel);
@@ -336,6 +339,12 @@ QWidget* ProfileWindow::createEditPanel() {
   point_table_->setToolTip(tr("Profile points (y outward, z up); edit a value to move a point"));
   layout->addWidget(point_table_, 1);
   connect(point_table_, &QTableWidget::cellChanged, this, &ProfileWindow::onPointEdited);
+  connect(point_table_, &QTableWidget::currentCellChanged, this, [this](int row) {
+    scene_.setHighlight(editedSide() == ProfileSide::Wheel, row);
+    if (!pair_) return;
+    scene_.update(*pair_, nominal_radius_, result_);
+    scene_view_->render();
+  });
 
   auto* save = new QPushButton(style()->standardIcon(QStyle::SP_DialogSaveButton), tr("Save As..."), panel);
   save->setToolTip(tr("Save the profile: .prw / .prr (Simpack), .ban (MiniProf), .txt / .csv (table)"));

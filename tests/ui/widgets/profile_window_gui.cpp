@@ -227,6 +227,7 @@ TEST(ProfileWindowGui, EditsAreUndoableAndSaveInEveryFormat) {
   EXPECT_FALSE(window.applyOperation("Scale", [](const profile::Profile& p) { return profile::scaled(p, 0.0); }));
   EXPECT_TRUE(window.lastError().contains("refused")) << window.lastError().toStdString();
   window.findChild<QTabWidget*>()->setCurrentIndex(1);
+  window.pointTable()->setCurrentCell(40, 0);  // marked in the left pane
   EXPECT_TRUE(QTest::qWaitFor([&] { return !window.geometryPending(); }, 10000));
   QTest::qWait(200);
   ASSERT_TRUE(
