@@ -242,6 +242,12 @@ ProfileScene::ProfileScene() {
   message_->GetTextProperty()->SetJustificationToCentered();
   message_->GetTextProperty()->SetColor(0.55, 0.12, 0.10);
   message_->SetVisibility(false);
+  scale_bar_->GetProperty()->SetColor(kText[0], kText[1], kText[2]);
+  scale_bar_->GetProperty()->SetLineWidth(3.0f);
+  scale_bar_->GetProperty()->LightingOff();
+  styleText(scale_text_->GetTextProperty(), 11);
+  scale_text_->GetTextProperty()->SetJustificationToCentered();
+  scale_text_->GetPositionCoordinate()->SetCoordinateSystemToWorld();
 
   // Viridis (perceptually uniform; readable in grey): 0 .. pressure range, in MPa.
   const std::array<std::array<double, 4>, 6> viridis{{{0.0, 0.267, 0.005, 0.329},
@@ -482,6 +488,10 @@ void ProfileScene::buildPatchPlan(const contact::WheelsetResult& r) {
   fitPlanCamera();
   plan_->AddActor(plan_title_);
   plan_->AddActor(plan_edge_);
+  if (drawn_patches_ > 0) {
+    plan_->AddActor(scale_bar_);
+    plan_->AddActor(scale_text_);
+  }
   plan_->AddActor(colour_bar_);
   if (drawn_patches_ == 0 && !message_->GetVisibility()) plan_->AddActor(worldText("no contact", 0, 0, 0.1, 14, true));
   plan_->AddActor(message_);
@@ -509,6 +519,25 @@ void ProfileScene::fitPlanCamera() {
     text->GetPositionCoordinate()->SetValue(x, -plan_extent_ - 0.06 * scale, 0.1);
   }
   const double cy = scale * (2 * kCentreLine - 1);  // world y = 0 sits at kCentreLine of the height
+  // Scale bar in the lower right of the patch area: a round length near 8 % of the view's width.
+  double bar = 1;
+  for (double b : {0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0})
+    if (b <= 0.08 * world_width) bar = b;
+  const double bar_right = left + world_width * (kUsable - 0.02), bar_y = -cy - 0.80 * scale;
+  vtkNew<vtkPoints> bar_points;
+  bar_points->InsertNextPoint(bar_right - bar, bar_y, 0.2);
+  bar_points->InsertNextPoint(bar_right, bar_y, 0.2);
+  vtkNew<vtkCellArray> bar_line;
+  const vtkIdType ids[2] = {0, 1};
+  bar_line->InsertNextCell(2, ids);
+  vtkNew<vtkPolyData> bar_poly;
+  bar_poly->SetPoints(bar_points);
+  bar_poly->SetLines(bar_line);
+  vtkNew<vtkPolyDataMapper> bar_mapper;
+  bar_mapper->SetInputData(bar_poly);
+  scale_bar_->SetMapper(bar_mapper);
+  scale_text_->SetInput(fmt::format("{:g} mm", bar).c_str());
+  scale_text_->GetPositionCoordinate()->SetValue(bar_right - 0.5 * bar, bar_y + 0.04 * scale, 0.2);
   vtkCamera* cam = plan_->GetActiveCamera();
   cam->SetFocalPoint(0, -cy, 0);
   cam->SetPosition(0, -cy, 100);

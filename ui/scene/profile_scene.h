@@ -78,6 +78,8 @@ class ProfileScene {
   vtkNew<vtkTextActor> plan_title_;
   vtkNew<vtkTextActor> message_;
   vtkSmartPointer<vtkActor2D> plan_edge_;
+  vtkNew<vtkActor> scale_bar_;  // a round length in the patch plan [mm]
+  vtkNew<vtkTextActor> scale_text_;
   std::vector<vtkSmartPointer<vtkActor>> plan_actors_;
   std::vector<vtkSmartPointer<vtkActor2D>> plan_labels_;
   double pressure_range_ = 1e9;

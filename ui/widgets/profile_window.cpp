@@ -757,11 +757,13 @@ void ProfileWindow::updatePatchTable() {
         QString::number(p.normal.p_max * 1e-6, 'f', 0),
         QString::number(p.normal.area * 1e6, 'f', 1),
         QString("%1 \u00d7 %2").arg(p.normal.a * 1e3, 0, 'f', 2).arg(p.normal.b * 1e3, 0, 'f', 2)};
-    const QString tip = tr("approach %1 \u00b5m, creepage: longitudinal %2, lateral %3, spin %4 1/m")
+    const QString tip = tr("approach %1 \u00b5m, lead of the contact point (yaw) %5 mm, creepage: longitudinal %2, "
+                           "lateral %3, spin %4 1/m")
                             .arg(p.approach * 1e6, 0, 'f', 1)
                             .arg(p.creepage.longitudinal, 0, 'e', 2)
                             .arg(p.creepage.lateral, 0, 'e', 2)
-                            .arg(p.creepage.spin, 0, 'f', 4);
+                            .arg(p.creepage.spin, 0, 'f', 4)
+                            .arg(p.yaw_shift * 1e3, 0, 'f', 2);
     for (int c = 0; c < cells.size(); ++c) {
       auto* item = new QTableWidgetItem(cells[c]);
       item->setTextAlignment(c == 0 ? Qt::AlignLeft | Qt::AlignVCenter : Qt::AlignRight | Qt::AlignVCenter);
