@@ -10,6 +10,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QImage>
 #include <QMessageBox>
 #include <QPainter>
@@ -139,6 +140,12 @@ TEST(ProfileWindowGui, GeneratedPairShowsFlangeContactAtSevenMillimetres) {
   ASSERT_TRUE(shot.save(QString::fromStdString(file.string())));
   EXPECT_GT(colourCount(regionOf(shot, window, window.sceneView())), 40) << "the cross-section view is empty";
   EXPECT_GT(colourCount(regionOf(shot, window, window.plotView())), 6) << "the plots are empty";
+
+  // Yaw: the flange contact point leads its wheel circle's lowest point (contact locus of the yawed wheel).
+  window.yawBox()->setValue(5.0);
+  EXPECT_TRUE(QTest::qWaitFor([&] { return std::abs(window.result().pose.yaw - 0.005) < 1e-12; }, 2000));
+  ASSERT_GE(window.result().left.count, 1);
+  EXPECT_GT(std::abs(window.result().left.patches[0].yaw_shift), 1e-4);
 }
 
 TEST(ProfileWindowGui, BadFilesGiveAnErrorDialogWithTheLine) {
