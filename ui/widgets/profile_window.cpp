@@ -1,5 +1,6 @@
 #include "ui/widgets/profile_window.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -20,6 +21,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScreen>
 #include <QSlider>
 #include <QSplitter>
 #include <QStatusBar>
@@ -148,8 +150,9 @@ ProfileWindow::ProfileWindow(QWidget* parent) : QMainWindow(parent, Qt::Window),
   view_layout->addLayout(bar);
 
   patch_table_ = new QTableWidget(0, 7, this);
-  patch_table_->setHorizontalHeaderLabels({tr("Patch"), tr("fn [kN]"), tr("Angle [\u00b0]"), tr("r [mm]"),
-                                           tr("pmax [MPa]"), tr("Area [mm\u00b2]"), tr("a \u00d7 b [mm]")});
+  // Two-line headers keep the table narrow enough to sit beside the plots.
+  patch_table_->setHorizontalHeaderLabels({tr("Patch"), tr("fn\n[kN]"), tr("Angle\n[\u00b0]"), tr("r\n[mm]"),
+                                           tr("pmax\n[MPa]"), tr("Area\n[mm\u00b2]"), tr("a \u00d7 b\n[mm]")});
   patch_table_->horizontalHeaderItem(2)->setToolTip(tr("Contact angle, positive toward the flange"));
   patch_table_->horizontalHeaderItem(3)->setToolTip(tr("Rolling radius"));
   patch_table_->horizontalHeaderItem(6)->setToolTip(tr("Semi-axes of the equivalent ellipse (rolling, lateral)"));
@@ -176,13 +179,13 @@ ProfileWindow::ProfileWindow(QWidget* parent) : QMainWindow(parent, Qt::Window),
   auto* tabs = new QTabWidget(this);
   tabs->addTab(createSetupPanel(), tr("Set-up"));
   tabs->addTab(createEditPanel(), tr("Edit profile"));
-  tabs->setMinimumWidth(320);
+  tabs->setMinimumWidth(300);
   auto* main = new QSplitter(Qt::Horizontal, this);
   main->addWidget(tabs);
   main->addWidget(centre);
   main->setStretchFactor(0, 0);
   main->setStretchFactor(1, 1);
-  main->setSizes({340, 1100});
+  main->setSizes({310, 1130});
   setCentralWidget(main);
 
   contact_label_ = new QLabel(this);
@@ -200,7 +203,10 @@ ProfileWindow::ProfileWindow(QWidget* parent) : QMainWindow(parent, Qt::Window),
   updateProfileLabels();
   fillPointTable();
   rebuildPair();
-  resize(1440, 920);
+  // 1440 x 920, or less on a smaller screen.
+  const QRect screen = QApplication::primaryScreen() ? QApplication::primaryScreen()->availableGeometry() : QRect();
+  resize(screen.isValid() ? std::min(1440, screen.width() - 40) : 1440,
+         screen.isValid() ? std::min(920, screen.height() - 60) : 920);
 }
 
 ProfileWindow::~ProfileWindow() {
