@@ -22,6 +22,7 @@ inline QApplication& guiApplication() {
   static char* argv[] = {name, nullptr};
   // Never destroyed: ~QApplication at exit runs after Qt's own statics are gone.
   static QApplication* app = nullptr;
+  if (!app && QApplication::instance()) app = qobject_cast<QApplication*>(QApplication::instance());
   if (!app) {
     qputenv("QT_QPA_PLATFORM", "xcb");
     widgets::VtkOpenGLWidget::setDefaultSurfaceFormat();

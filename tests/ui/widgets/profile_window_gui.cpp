@@ -27,6 +27,7 @@
 #include "core/profile/standard_profiles.h"
 #include "ui/scene/snapshot.h"
 #include "ui/widgets/main_window.h"
+#include "ui/gui_test_support.h"
 #include "ui/widgets/profile_window.h"
 #include "ui/widgets/vtk_opengl_widget.h"
 
@@ -35,45 +36,15 @@ namespace {
 
 using profile::ProfileSide;
 
-void ensureApplication() {
-  static int argc = 1;
-  static char name[] = "profile_window_gui";
-  static char* argv[] = {name, nullptr};
-  if (QApplication::instance()) return;  // another test of this executable made it
-  qputenv("QT_QPA_PLATFORM", "xcb");
-  widgets::VtkOpenGLWidget::setDefaultSurfaceFormat();
-  QApplication::setOrganizationName("RailFlexTest");
-  QApplication::setApplicationName("profile_window_gui");
-  new QApplication(argc, argv);  // never destroyed (see main_window_gui.cpp)
-}
-
-std::filesystem::path screenshotFolder() {
-  const auto dir = std::filesystem::path(RAILFLEX_BINARY_DIR) / "screenshots";
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+void ensureApplication() { testing::guiApplication(); }
 
 QImage screenshot(widgets::ProfileWindow& window) {
-  QImage shot = window.grab().toImage().convertToFormat(QImage::Format_RGB32);
-  QPainter painter(&shot);
-  for (widgets::VtkOpenGLWidget* view : {window.sceneView(), window.plotView()})
-    painter.drawImage(QRect(view->mapTo(&window, QPoint(0, 0)), view->size()), view->grabFramebuffer());
-  return shot;
+  return testing::windowPicture(window, {window.sceneView(), window.plotView()});
 }
 
-int colourCount(const QImage& image) {
-  QSet<int> colours;
-  for (int y = 0; y < image.height(); y += 2)
-    for (int x = 0; x < image.width(); x += 2) {
-      const QRgb c = image.pixel(x, y);
-      colours.insert(((qRed(c) >> 4) << 8) | ((qGreen(c) >> 4) << 4) | (qBlue(c) >> 4));
-    }
-  return static_cast<int>(colours.size());
-}
-
-QImage regionOf(const QImage& shot, widgets::ProfileWindow& window, QWidget* view) {
-  return shot.copy(QRect(view->mapTo(&window, QPoint(0, 0)), view->size()));
-}
+using testing::colourCount;
+using testing::regionOf;
+using testing::screenshotFolder;
 
 int flangePatches(const contact::WheelsetResult& r) {
   int n = 0;
