@@ -25,9 +25,9 @@
 #include "core/profile/profile_edit.h"
 #include "core/profile/profile_io.h"
 #include "core/profile/standard_profiles.h"
+#include "ui/gui_test_support.h"
 #include "ui/scene/snapshot.h"
 #include "ui/widgets/main_window.h"
-#include "ui/gui_test_support.h"
 #include "ui/widgets/profile_window.h"
 #include "ui/widgets/vtk_opengl_widget.h"
 
@@ -36,7 +36,9 @@ namespace {
 
 using profile::ProfileSide;
 
-void ensureApplication() { testing::guiApplication(); }
+void ensureApplication() {
+  testing::guiApplication();
+}
 
 QImage screenshot(widgets::ProfileWindow& window) {
   return testing::windowPicture(window, {window.sceneView(), window.plotView()});
