@@ -34,6 +34,7 @@
 #include "ui/widgets/property_editor.h"
 #include "ui/widgets/scenario_document.h"
 #include "ui/widgets/scenario_tree.h"
+#include "ui/widgets/track_layout_editor.h"
 #include "ui/widgets/vtk_opengl_widget.h"
 
 namespace railflex::widgets {
@@ -216,6 +217,10 @@ void MainWindow::createActions() {
   follow->setChecked(true);
   connect(follow, &QAction::toggled, this, [this](bool on) { scene_.setFollow(on); });
 
+  auto* tools_menu = menuBar()->addMenu(tr("&Tools"));
+  auto* track_layout = tools_menu->addAction(tr("&Track Layout..."), this, &MainWindow::openTrackLayout);
+  track_layout->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_T));
+
   auto* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About RailFlex"), this, [this] {
     QMessageBox::about(this, tr("About RailFlex"),
@@ -253,6 +258,15 @@ void MainWindow::createActions() {
     scene_view_->render();
   });
   updateActions();
+}
+
+void MainWindow::openTrackLayout() {
+  // The scenario's track object once it follows track::trackSchema(), else the default route.
+  auto* editor = new TrackLayoutEditor(this);
+  editor->setAttribute(Qt::WA_DeleteOnClose);
+  const auto dir = document_->file().parent_path();
+  editor->setTrack(TrackLayoutEditor::trackOrDefault(document_->value("/track"), dir), dir);
+  editor->show();
 }
 
 void MainWindow::setCamera(scene::CameraPreset preset) {

@@ -73,6 +73,7 @@ class MainWindow : public QMainWindow {
   void onFinished(const engine::RunOutcome& outcome);
   void onPlayback(int index);
   void setCamera(scene::CameraPreset preset);
+  void openTrackLayout();
 
   ScenarioDocument* document_;
   ScenarioTree* tree_ = nullptr;

@@ -1,0 +1,298 @@
+// GUI tests of the track layout editor under Xvfb (xcb platform): the methods paper's route built row by
+// row through the element table as a user would, its end position and heading checked against the closed
+// form, undo, the validation messages for bad values, the irregularities and the elastic-track deflection
+// computed off the GUI thread, the Tools menu entry of the main window; screenshots in build/screenshots/.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include <QAction>
+#include <QApplication>
+#include <QComboBox>
+#include <QImage>
+#include <QLabel>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QPainter>
+#include <QSet>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QTest>
+#include <QToolBar>
+#include <QUndoStack>
+
+#include "ui/scene/snapshot.h"
+#include "ui/widgets/main_window.h"
+#include "ui/widgets/track_document.h"
+#include "ui/widgets/track_irregularity_panel.h"
+#include "ui/widgets/track_layout_editor.h"
+#include "ui/widgets/track_route_table.h"
+#include "ui/widgets/track_structure_panel.h"
+#include "ui/widgets/vtk_opengl_widget.h"
+
+namespace railflex {
+namespace {
+
+using widgets::TrackLayoutEditor;
+using widgets::TrackRouteTable;
+
+QApplication& application() {
+  static int argc = 1;
+  static char name[] = "track_layout_editor_gui";
+  static char* argv[] = {name, nullptr};
+  static QApplication* app = nullptr;  // never destroyed (see main_window_gui.cpp)
+  if (!app) {
+    if (auto* existing = qobject_cast<QApplication*>(QCoreApplication::instance())) {
+      app = existing;
+    } else {
+      qputenv("QT_QPA_PLATFORM", "xcb");
+      widgets::VtkOpenGLWidget::setDefaultSurfaceFormat();
+      QApplication::setOrganizationName("RailFlexTest");
+      QApplication::setApplicationName("track_layout_editor_gui");
+      app = new QApplication(argc, argv);
+    }
+  }
+  return *app;
+}
+
+// Picture of the window with every visible GL view painted in from its framebuffer.
+QImage screenshot(QWidget& window) {
+  QImage shot = window.grab().toImage().convertToFormat(QImage::Format_RGB32);
+  QPainter painter(&shot);
+  for (auto* view : window.findChildren<widgets::VtkOpenGLWidget*>())
+    if (view->isVisible())
+      painter.drawImage(QRect(view->mapTo(&window, QPoint(0, 0)), view->size()), view->grabFramebuffer());
+  return shot;
+}
+
+QString screenshotFile(const char* name) {
+  const auto dir = std::filesystem::path(RAILFLEX_BINARY_DIR) / "screenshots";
+  std::filesystem::create_directories(dir);
+  return QString::fromStdString((dir / name).string());
+}
+
+int pixelsNear(const QImage& image, QColor colour) {
+  int n = 0;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) {
+      const QColor c = image.pixelColor(x, y);
+      n +=
+          std::abs(c.red() - colour.red()) + std::abs(c.green() - colour.green()) + std::abs(c.blue() - colour.blue()) <
+          60;
+    }
+  return n;
+}
+
+QAction* actionNamed(QWidget& window, const QString& text) {
+  for (auto* action : window.findChildren<QAction*>())
+    if (action->text() == text) return action;
+  return nullptr;
+}
+
+// Closed form of the paper route's end (as tests/core/track/alignment_validation.cpp): the entry clothoid
+// by the Fresnel integrals (power series, Abramowitz & Stegun 7.3.11/13), the arc by the circle, the exit
+// clothoid as the mirrored entry one, the straight.
+struct Pose {
+  double x, y, heading;
+};
+Pose paperRouteEnd() {
+  const double R = 300, L = 50, Lc = 200, A = std::sqrt(R * L);
+  const long double k = A * std::sqrt(std::numbers::pi_v<long double>), t = L / k;
+  const long double a = std::numbers::pi_v<long double> / 2 * t * t;
+  long double term = t, C = 0, S = 0;
+  for (int n = 0; n < 60; ++n) {
+    C += term / (4 * n + 1);
+    const long double t_s = term * a / (2 * n + 1);
+    S += t_s / (4 * n + 3);
+    term = -t_s * a / (2 * n + 2);
+  }
+  const double cx = static_cast<double>(k * C), cy = static_cast<double>(k * S);
+  const double th1 = L / (2 * R);
+  double x = 10 + cx, y = cy, h = th1;
+  // Arc.
+  x += R * (std::sin(h + Lc / R) - std::sin(h));
+  y += R * (std::cos(h) - std::cos(h + Lc / R));
+  h += Lc / R;
+  // Exit clothoid: seen backwards from its end (heading he, curvature 0) it is the entry clothoid turning
+  // the other way, so its chord is (cx, -cy) in the frame of its end heading.
+  const double he = h + th1;
+  x += cx * std::cos(he) + cy * std::sin(he);
+  y += cx * std::sin(he) - cy * std::cos(he);
+  h = he;
+  x += 1000 * std::cos(h);
+  y += 1000 * std::sin(h);
+  return {x, y, h};
+}
+
+void setCell(TrackRouteTable* table, int row, int column, const QString& text) {
+  ASSERT_NE(table->item(row, column), nullptr) << "row " << row << " column " << column;
+  table->item(row, column)->setText(text);  // as typed into the cell: itemChanged commits it
+  QTest::qWait(20);                         // the queued refresh
+}
+
+TEST(TrackLayoutEditorGui, BuildsThePaperRouteUndoesAndReportsBadValues) {
+  ASSERT_TRUE(scene::haveDisplay()) << "GUI tests need an X display: run under xvfb-run";
+  application();
+  TrackLayoutEditor editor;
+  editor.setTrack({{"route", {{"elements", {{{"type", "straight"}, {"length", 100.0}}}}}}});
+  editor.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&editor));
+  QTest::qWait(50);
+  auto* table = editor.routeTable();
+  ASSERT_EQ(table->rowCount(), 1);
+
+  // Build the paper route through the table and the toolbar.
+  int edits = 0;
+  QObject::connect(&editor, &TrackLayoutEditor::trackEdited, [&](const nlohmann::json&) { ++edits; });
+  setCell(table, 0, TrackRouteTable::kLength, "10");
+  for (const char* type : {"transition", "curve", "transition", "straight"}) {
+    QAction* add = actionNamed(editor, QString("Add %1").arg(type));
+    ASSERT_NE(add, nullptr) << type;
+    add->trigger();
+    QTest::qWait(20);
+  }
+  ASSERT_EQ(table->rowCount(), 5);
+  setCell(table, 2, TrackRouteTable::kLength, "200");
+  setCell(table, 2, TrackRouteTable::kRadius, "300");
+  setCell(table, 2, TrackRouteTable::kCant, "0.1");
+  setCell(table, 4, TrackRouteTable::kLength, "1000");
+  EXPECT_GE(edits, 9);
+  const nlohmann::json expected = {
+      {{"type", "straight"}, {"length", 10.0}},
+      {{"type", "transition"}, {"length", 50.0}},
+      {{"type", "curve"}, {"length", 200.0}, {"radius", 300.0}, {"direction", "left"}, {"cant", 0.1}},
+      {{"type", "transition"}, {"length", 50.0}},
+      {{"type", "straight"}, {"length", 1000.0}}};
+  EXPECT_EQ(editor.document()->elements(), expected);
+  EXPECT_TRUE(editor.document()->issues().empty());
+  EXPECT_EQ(table->item(4, TrackRouteTable::kStart)->text(), "310.00");
+
+  // End position and heading shown against the closed form (heading 250/300 rad exactly).
+  const Pose closed = paperRouteEnd();
+  EXPECT_NEAR(closed.heading, 250.0 / 300.0, 1e-15);
+  ASSERT_TRUE(editor.endPoint().has_value());
+  EXPECT_NEAR(editor.endPoint()->x, closed.x, 1e-6);
+  EXPECT_NEAR(editor.endPoint()->y, closed.y, 1e-6);
+  EXPECT_NEAR(editor.endPoint()->heading, closed.heading, 1e-12);
+  const QString summary = editor.summaryLabel()->text();
+  EXPECT_TRUE(summary.contains(QString("x = %1 m").arg(closed.x, 0, 'f', 4))) << summary.toStdString();
+  EXPECT_TRUE(summary.contains(QString("y = %1 m").arg(closed.y, 0, 'f', 4))) << summary.toStdString();
+  EXPECT_TRUE(summary.contains(QString("heading = %1 rad").arg(closed.heading, 0, 'f', 6))) << summary.toStdString();
+  EXPECT_TRUE(summary.contains("1310.000 m")) << summary.toStdString();
+
+  // An edit and its undo (Ctrl+Z in the editor window).
+  setCell(table, 2, TrackRouteTable::kRadius, "250");
+  EXPECT_NEAR(editor.endPoint()->heading, (25.0 + 200.0 + 25.0) / 250, 1e-12);  // transitions turn L / (2R)
+  QApplication::setActiveWindow(&editor);                                       // no window manager under Xvfb
+  table->setFocus();
+  QTest::keyClick(table, Qt::Key_Z, Qt::ControlModifier);
+  QTest::qWait(20);
+  EXPECT_EQ(editor.document()->value("/route/elements/2/radius"), 300.0);
+  EXPECT_EQ(table->item(2, TrackRouteTable::kRadius)->text(), "300");
+  EXPECT_NEAR(editor.endPoint()->heading, closed.heading, 1e-12);
+
+  // A bad value is kept, highlighted and named by row and field; the end is not shown then.
+  setCell(table, 2, TrackRouteTable::kLength, "-5");
+  ASSERT_FALSE(editor.document()->issues().empty());
+  EXPECT_EQ(editor.document()->issues().front().location, "/route/elements/2/length");
+  EXPECT_EQ(table->item(2, TrackRouteTable::kLength)->background().color(), QColor(255, 205, 205));
+  const QString problem = editor.problemList()->item(0)->text();
+  EXPECT_TRUE(problem.startsWith("Row 3 (curve), Length: ")) << problem.toStdString();
+  EXPECT_FALSE(editor.endPoint().has_value());
+  EXPECT_TRUE(editor.summaryLabel()->text().contains("problems"));
+  const QImage bad = screenshot(editor);
+  bad.save(screenshotFile("track_layout_editor_bad_value.png"));
+  editor.document()->undoStack()->undo();
+  QTest::qWait(20);
+  EXPECT_TRUE(editor.document()->issues().empty());
+
+  // Text that is not a number is refused with a status message; the value stays.
+  setCell(table, 2, TrackRouteTable::kLength, "abc");
+  EXPECT_EQ(editor.document()->value("/route/elements/2/length"), 200.0);
+  EXPECT_TRUE(editor.statusBar()->currentMessage().contains("Row 3 (curve), Length: \"abc\" is not a number"))
+      << editor.statusBar()->currentMessage().toStdString();
+
+  // A straight turned into a curve needs a radius: the message names the row and the field.
+  auto* type = qobject_cast<QComboBox*>(table->cellWidget(0, TrackRouteTable::kType));
+  ASSERT_NE(type, nullptr);
+  type->setCurrentText("curve");
+  QTest::qWait(20);
+  ASSERT_FALSE(editor.document()->issues().empty());
+  EXPECT_TRUE(editor.problemList()->item(0)->text().startsWith("Row 1 (curve), Radius: a curve needs"))
+      << editor.problemList()->item(0)->text().toStdString();
+  editor.document()->undoStack()->undo();
+  QTest::qWait(20);
+  EXPECT_EQ(editor.document()->elements(), expected);
+
+  // The curve selected: highlighted in the plan view.
+  table->setCurrentCell(2, TrackRouteTable::kRadius);
+  QTest::qWait(200);
+  const QImage shot = screenshot(editor);
+  const QString file = screenshotFile("track_layout_editor.png");
+  shot.save(file);
+  const QImage plan = shot.copy(QRect(editor.planView()->mapTo(&editor, QPoint(0, 0)), editor.planView()->size()));
+  EXPECT_GT(pixelsNear(plan, QColor(255, 127, 14)), 300)
+      << "no highlighted curve in the plan view; see " << file.toStdString();
+  EXPECT_GT(pixelsNear(plan, QColor(31, 119, 180)), 300)
+      << "no centre line in the plan view; see " << file.toStdString();
+}
+
+TEST(TrackLayoutEditorGui, IrregularitiesAndDeflectionAreComputedOffTheGuiThread) {
+  ASSERT_TRUE(scene::haveDisplay()) << "GUI tests need an X display: run under xvfb-run";
+  application();
+  TrackLayoutEditor editor;  // opens on the default track: the paper route, ORE B176 high, elastic track
+  editor.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&editor));
+  EXPECT_TRUE(QTest::qWaitFor([&] { return !editor.isBusy(); }, 30000)) << "the workers did not finish";
+  const auto& data = editor.irregularityPanel()->data();
+  ASSERT_FALSE(data.s.empty());
+  EXPECT_EQ(data.spectrum, "ore_b176_high");
+  EXPECT_NEAR(data.channel[0].rms_signal / data.channel[0].rms_target, 1.0, 0.15);
+  const double deflection = editor.structurePanel()->structureScene().maxDeflection();
+  EXPECT_GT(deflection, 0.6e-3);
+  EXPECT_LT(deflection, 2.5e-3);
+
+  editor.tabs()->setCurrentIndex(1);
+  QTest::qWait(200);
+  screenshot(editor).save(screenshotFile("track_layout_editor_irregularities.png"));
+  editor.tabs()->setCurrentIndex(2);
+  QTest::qWait(200);
+  const QImage model = screenshot(editor);
+  model.save(screenshotFile("track_layout_editor_track_model.png"));
+  auto* view = editor.structurePanel()->sceneView();
+  const QImage scene3d = model.copy(QRect(view->mapTo(&editor, QPoint(0, 0)), view->size()));
+  EXPECT_GT(pixelsNear(scene3d, QColor(26, 71, 204)), 100) << "no deflection colouring in the 3D view";
+
+  // An edit while the worker may run: the stale result is dropped, the last one shown.
+  editor.document()->edit("/irregularities/seed", 7, "seed");
+  editor.document()->edit("/irregularities/spectrum", "fra_class_4", "spectrum");
+  QTest::qWait(20);  // the queued refresh starts the debounce timer
+  EXPECT_TRUE(QTest::qWaitFor([&] { return !editor.isBusy(); }, 30000));
+  EXPECT_EQ(editor.irregularityPanel()->data().spectrum, "fra_class_4");
+}
+
+TEST(TrackLayoutEditorGui, ToolsMenuOpensTheEditor) {
+  ASSERT_TRUE(scene::haveDisplay()) << "GUI tests need an X display: run under xvfb-run";
+  application();
+  widgets::MainWindow window;
+  window.newScenario();
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  QAction* action = actionNamed(window, "&Track Layout...");
+  ASSERT_NE(action, nullptr);
+  EXPECT_EQ(action->shortcut(), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_T));
+  action->trigger();
+  QTest::qWait(50);
+  auto* editor = window.findChild<TrackLayoutEditor*>();
+  ASSERT_NE(editor, nullptr);
+  EXPECT_TRUE(editor->isVisible());
+  // The scenario's track is not yet a trackSchema() object: the editor opens on the default route.
+  EXPECT_EQ(editor->track(), TrackLayoutEditor::defaultTrack());
+  EXPECT_TRUE(QTest::qWaitFor([&] { return !editor->isBusy(); }, 30000));
+  editor->close();
+}
+
+}  // namespace
+}  // namespace railflex

@@ -1,0 +1,205 @@
+#include "ui/widgets/track_property_panel.h"
+
+#include <QComboBox>
+#include <QHeaderView>
+#include <QRegularExpression>
+
+#include "core/model/schema.h"
+#include "ui/widgets/track_document.h"
+
+namespace railflex::widgets {
+
+using model::ValueType;
+
+namespace {
+
+enum Column { kName = 0, kValue = 1, kUnit = 2 };
+constexpr int kPointerRole = Qt::UserRole + 1;
+
+QString valueText(const nlohmann::json& v) {
+  if (v.is_null()) return {};
+  if (v.is_string()) return QString::fromStdString(v.get<std::string>());
+  if (v.is_number_float()) return QString::number(v.get<double>(), 'g', 10);
+  if (v.is_array()) {
+    QStringList parts;
+    for (const auto& e : v) parts << valueText(e);
+    return parts.join(", ");
+  }
+  return QString::fromStdString(v.dump());
+}
+
+QString titleOf(const std::string& key) {
+  QString t = QString::fromStdString(key).replace('_', ' ');
+  if (!t.isEmpty()) t[0] = t[0].toUpper();
+  return t;
+}
+
+bool problemAt(const Issue& issue, const std::string& pointer) {
+  return issue.location == pointer || issue.location.rfind(pointer + "/", 0) == 0;
+}
+
+}  // namespace
+
+TrackPropertyPanel::TrackPropertyPanel(TrackDocument* document, std::string pointer, const model::ObjectSpec& spec,
+                                       QWidget* parent)
+    : QTreeWidget(parent), document_(document), pointer_(std::move(pointer)), spec_(spec) {
+  setColumnCount(3);
+  setHeaderLabels({tr("Property"), tr("Value"), tr("Unit")});
+  header()->setSectionResizeMode(kName, QHeaderView::ResizeToContents);
+  header()->setSectionResizeMode(kValue, QHeaderView::Stretch);
+  header()->setSectionResizeMode(kUnit, QHeaderView::ResizeToContents);
+  header()->setStretchLastSection(false);
+  setAlternatingRowColors(true);
+  setUniformRowHeights(true);
+  setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed |
+                  QAbstractItemView::AnyKeyPressed | QAbstractItemView::SelectedClicked);
+  connect(this, &QTreeWidget::itemChanged, this, &TrackPropertyPanel::onItemChanged);
+  connect(this, &QTreeWidget::currentItemChanged, this,
+          [this](QTreeWidgetItem* item, QTreeWidgetItem*) { emitHelp(item); });
+}
+
+void TrackPropertyPanel::refresh() {
+  updating_ = true;
+  const QString current = currentItem() ? currentItem()->data(0, kPointerRole).toString() : QString();
+  clear();
+  addObject(invisibleRootItem(), pointer_, spec_);
+  expandAll();
+  if (auto* item = itemOf(current.toStdString())) setCurrentItem(item);
+  updating_ = false;
+}
+
+void TrackPropertyPanel::addObject(QTreeWidgetItem* parent, const std::string& pointer, const model::ObjectSpec& spec) {
+  const auto& issues = document_->issues();
+  for (const auto& f : spec.fields) {
+    if (f.type == ValueType::ObjectArray || f.type == ValueType::ExternalArray) continue;
+    if (filter_ && !filter_(pointer, f.key)) continue;
+    const std::string at = pointer + "/" + f.key;
+    auto* item = new QTreeWidgetItem(parent);
+    item->setText(kName, titleOf(f.key));
+    item->setData(0, kPointerRole, QString::fromStdString(at));
+    QString tip = QString::fromStdString(f.description);
+    QStringList problems;
+    for (const auto& issue : issues)
+      if (problemAt(issue, at)) problems << QString::fromStdString(issue.message);
+    if (f.type == ValueType::Object) {
+      QFont bold = item->font(kName);
+      bold.setBold(true);
+      item->setFont(kName, bold);
+      item->setFirstColumnSpanned(true);
+      item->setToolTip(kName, tip);
+      item->setFlags(Qt::ItemIsEnabled);
+      if (f.object) addObject(item, at, *f.object);
+      continue;
+    }
+    tip += "\n" + tr("Expected: ") + QString::fromStdString(model::describeType(f));
+    if (!f.default_value.is_null()) tip += "\n" + tr("Default: ") + valueText(f.default_value);
+    if (!problems.isEmpty()) tip += "\n\n" + tr("Problem: ") + problems.join("\n");
+    const nlohmann::json v = document_->value(at);
+    QString shown = valueText(v.is_null() ? f.default_value : v);
+    if (v.is_null() && f.default_value.is_null() && hint_) shown = hint_(at);
+    item->setText(kValue, shown);
+    item->setText(kUnit, QString::fromStdString(f.unit));
+    if (v.is_null()) {
+      QFont italic = item->font(kValue);
+      italic.setItalic(true);
+      item->setFont(kValue, italic);
+      item->setForeground(kValue, QColor(120, 120, 120));
+    }
+    item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsEditable);
+    for (int c = 0; c < 3; ++c) {
+      item->setToolTip(c, tip);
+      if (!problems.isEmpty()) item->setBackground(c, QColor(255, 205, 205));
+    }
+    if (f.type == ValueType::Enum || f.type == ValueType::Boolean) {
+      item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+      auto* combo = new QComboBox(this);
+      QStringList choices;
+      if (f.type == ValueType::Boolean)
+        choices << "true"
+                << "false";
+      for (const auto& c : f.choices) choices << QString::fromStdString(c);
+      combo->addItems(choices);
+      combo->setCurrentText(item->text(kValue));
+      combo->setToolTip(tip);
+      connect(combo, &QComboBox::currentTextChanged, this, [this, at](const QString& text) { commit(at, text); });
+      setItemWidget(item, kValue, combo);
+    }
+  }
+}
+
+QTreeWidgetItem* TrackPropertyPanel::itemOf(const std::string& pointer) const {
+  const QString p = QString::fromStdString(pointer);
+  for (QTreeWidgetItemIterator it(const_cast<TrackPropertyPanel*>(this)); *it; ++it)
+    if ((*it)->data(0, kPointerRole).toString() == p) return *it;
+  return nullptr;
+}
+
+void TrackPropertyPanel::onItemChanged(QTreeWidgetItem* item, int column) {
+  if (updating_ || column != kValue) return;
+  commit(item->data(0, kPointerRole).toString().toStdString(), item->text(kValue));
+}
+
+void TrackPropertyPanel::commit(const std::string& pointer, const QString& raw) {
+  // Find the field of this pointer in the schema, below the panel's object.
+  if (pointer.rfind(pointer_ + "/", 0) != 0) return;
+  const model::ObjectSpec* spec = &spec_;
+  const model::Field* field = nullptr;
+  for (const QString& key : QString::fromStdString(pointer.substr(pointer_.size())).split('/', Qt::SkipEmptyParts)) {
+    if (!spec) return;
+    field = spec->find(key.toStdString());
+    if (!field) return;
+    spec = field->object.get();
+  }
+  if (!field) return;
+  const model::Field& f = *field;
+  const QString text = raw.trimmed();
+  nlohmann::json v;
+  bool ok = true;
+  if (text.isEmpty()) {
+    v = nullptr;  // absent: the default applies
+  } else {
+    switch (f.type) {
+      case ValueType::Number:
+        v = text.toDouble(&ok);
+        break;
+      case ValueType::Integer:
+        v = text.toLongLong(&ok);
+        break;
+      case ValueType::Boolean:
+        v = text == "true";
+        break;
+      case ValueType::Vector: {
+        nlohmann::json array = nlohmann::json::array();
+        for (const QString& part : text.split(QRegularExpression("[,;\\s]+"), Qt::SkipEmptyParts)) {
+          bool part_ok = false;
+          array.push_back(part.toDouble(&part_ok));
+          ok = ok && part_ok;
+        }
+        v = array;
+        break;
+      }
+      default:
+        v = text.toStdString();
+        break;
+    }
+  }
+  const QString name = describeTrackPointer(document_->json(), pointer);
+  if (!ok) {
+    emit statusMessage(tr("%1: \"%2\" is not %3").arg(name, text, QString::fromStdString(model::describeType(f))));
+    refresh();
+    return;
+  }
+  document_->edit(pointer, v, tr("%1 = %2").arg(name, text.isEmpty() ? tr("default") : text));
+}
+
+void TrackPropertyPanel::emitHelp(QTreeWidgetItem* item) {
+  if (!item) return;
+  const std::string pointer = item->data(0, kPointerRole).toString().toStdString();
+  QString html = "<b>" + item->text(kName).toHtmlEscaped() + "</b>";
+  if (!item->text(kUnit).isEmpty()) html += " [" + item->text(kUnit).toHtmlEscaped() + "]";
+  html += "<br>" + item->toolTip(kName).toHtmlEscaped().replace("\n", "<br>");
+  html += "<br><span style='color:#666'>" + QString::fromStdString(pointer).toHtmlEscaped() + "</span>";
+  emit fieldHelp(html);
+}
+
+}  // namespace railflex::widgets

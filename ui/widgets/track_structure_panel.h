@@ -1,0 +1,65 @@
+#pragma once
+// The track model page of the layout editor: the model type and its parameters in a property tree, and
+// the elastic track section in 3D (rails, pads, sleepers, ballast) on the route. A preview shows the
+// static deflection line under two wheel loads (solved on a worker thread); during a run the integrator
+// feeds the engine's rail and sleeper displacements to structureScene().setDeflection() instead.
+#include <atomic>
+#include <memory>
+#include <string>
+
+#include <QThreadPool>
+#include <QTimer>
+#include <QWidget>
+
+#include "ui/scene/track_structure_view.h"
+
+class QCheckBox;
+class QDoubleSpinBox;
+class QLabel;
+
+namespace railflex::widgets {
+
+class TrackDocument;
+class TrackPropertyPanel;
+class VtkOpenGLWidget;
+
+class TrackStructurePanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit TrackStructurePanel(TrackDocument* document, QWidget* parent = nullptr);
+  ~TrackStructurePanel() override;
+
+  void refresh();
+  bool isBusy() const { return busy_ || timer_.isActive(); }
+  scene::TrackStructureScene& structureScene() { return scene_; }
+  TrackPropertyPanel* properties() const { return properties_; }
+  VtkOpenGLWidget* sceneView() const { return view_; }
+  QCheckBox* deflectionToggle() const { return show_deflection_; }
+
+ signals:
+  void statusMessage(const QString& text);
+  void updated();
+
+ private:
+  struct Result;
+  void start();
+  void onResult(int generation, const std::shared_ptr<Result>& result);
+
+  TrackDocument* document_;
+  TrackPropertyPanel* properties_;
+  QLabel* help_;
+  QDoubleSpinBox* origin_;
+  QDoubleSpinBox* load_;
+  QDoubleSpinBox* scale_;
+  QCheckBox* show_deflection_;
+  QLabel* status_;
+  VtkOpenGLWidget* view_;
+  scene::TrackStructureScene scene_;
+  QTimer timer_;
+  QThreadPool pool_;
+  std::atomic<int> generation_{0};
+  std::string built_key_;
+  bool busy_ = false;
+};
+
+}  // namespace railflex::widgets
