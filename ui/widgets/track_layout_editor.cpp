@@ -301,6 +301,19 @@ void TrackLayoutEditor::onChanged() {
 }
 
 void TrackLayoutEditor::updateSummary() {
+  // A route given as a table of curvature and cant has no elements to edit here.
+  const nlohmann::json table_file = document_->value("/route/table_file");
+  table_->setEnabled(!table_file.is_string());
+  if (table_file.is_string() && end_) {
+    summary_->setText(tr("<b>Route from the table</b> %1 (clear Route settings > Table file to edit elements). "
+                         "<b>Length</b> %2 m, <b>end</b> x = %3 m, y = %4 m, heading = %5 rad")
+                          .arg(QString::fromStdString(table_file.get<std::string>()).toHtmlEscaped())
+                          .arg(end_->s, 0, 'f', 3)
+                          .arg(end_->x, 0, 'f', 4)
+                          .arg(end_->y, 0, 'f', 4)
+                          .arg(end_->heading, 0, 'f', 6));
+    return;
+  }
   if (!end_) {
     summary_->setText(
         tr("<span style='color:#b00000'>The route has problems (see below); the plots show the last "

@@ -1,5 +1,7 @@
 #include "ui/widgets/track_route_table.h"
 
+#include <cmath>
+
 #include <QComboBox>
 #include <QHeaderView>
 
@@ -90,7 +92,7 @@ void TrackRouteTable::refresh() {
       const std::string key = columnKey(c);
       const nlohmann::json v = key.empty() ? nlohmann::json() : e.value(key, nlohmann::json());
       if (c == kStart) {
-        item->setText(QString::number(s, 'f', 2));
+        item->setText(std::isfinite(s) ? QString::number(s, 'f', 2) : QString::fromUtf8("\u2013"));
         item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
         item->setForeground(QColor(90, 90, 90));
       } else if (!appliesTo(c, type) && v.is_null()) {
@@ -145,7 +147,9 @@ void TrackRouteTable::refresh() {
               [this, row, c](const QString& text) { commitCell(row, c, text); });
       setCellWidget(row, c, combo);
     }
-    if (e.contains("length") && e["length"].is_number()) s += e["length"].get<double>();
+    // After an invalid length the start of the following elements is unknown.
+    const nlohmann::json length = e.value("length", nlohmann::json());
+    s = length.is_number() && length.get<double>() > 0 ? s + length.get<double>() : NAN;
   }
   const int select = pending_row_ >= 0 ? pending_row_ : current;
   pending_row_ = -1;

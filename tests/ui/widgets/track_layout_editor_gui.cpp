@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
 
 #include <QAction>
@@ -271,6 +272,29 @@ TEST(TrackLayoutEditorGui, IrregularitiesAndDeflectionAreComputedOffTheGuiThread
   QTest::qWait(20);  // the queued refresh starts the debounce timer
   EXPECT_TRUE(QTest::qWaitFor([&] { return !editor.isBusy(); }, 30000));
   EXPECT_EQ(editor.irregularityPanel()->data().spectrum, "fra_class_4");
+}
+
+TEST(TrackLayoutEditorGui, RouteFromATableFileIsShownNotEditedAsElements) {
+  ASSERT_TRUE(scene::haveDisplay()) << "GUI tests need an X display: run under xvfb-run";
+  application();
+  const auto dir = std::filesystem::path(RAILFLEX_BINARY_DIR) / "track_layout_editor_gui";
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream csv(dir / "arc.csv");
+    csv << "s,curvature,cant\n0,0.002,0\n100,0.002,0\n";  // a left circle of R = 500 m, 100 m long
+  }
+  TrackLayoutEditor editor;
+  editor.setTrack({{"route", {{"table_file", "arc.csv"}}}}, dir);
+  editor.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&editor));
+  QTest::qWait(50);
+  ASSERT_TRUE(editor.endPoint().has_value());
+  EXPECT_NEAR(editor.endPoint()->heading, 0.2, 1e-12);
+  EXPECT_NEAR(editor.endPoint()->x, 500 * std::sin(0.2), 1e-9);
+  EXPECT_NEAR(editor.endPoint()->y, 500 * (1 - std::cos(0.2)), 1e-9);
+  EXPECT_FALSE(editor.routeTable()->isEnabled());
+  EXPECT_TRUE(editor.summaryLabel()->text().contains("Route from the table"));
+  EXPECT_TRUE(QTest::qWaitFor([&] { return !editor.isBusy(); }, 30000));
 }
 
 TEST(TrackLayoutEditorGui, ToolsMenuOpensTheEditor) {
