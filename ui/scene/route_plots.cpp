@@ -163,7 +163,7 @@ RouteDiagramPlot::RouteDiagramPlot() {
   view_->GetScene()->AddItem(matrix_);
   matrix_->SetSize(vtkVector2i(1, 2));
   matrix_->SetBorders(78, 48, 24, 30);
-  matrix_->SetGutter(vtkVector2f(30.0f, 56.0f));
+  matrix_->SetGutter(vtkVector2f(30.0f, 72.0f));
   const char* titles[2] = {"Curvature", "Cant (positive lifts the right rail)"};
   const char* labels[2] = {"curvature [1/km]", "cant [mm]"};
   for (int i = 0; i < 2; ++i) {
