@@ -118,8 +118,9 @@ void addBox(Mesh& m, const Eigen::Vector3d& o, const Eigen::Vector3d& t, const E
   }
 }
 
+// The value of node / sleeper i, when the vector has the full section's length.
 double valueAt(const std::vector<double>& v, size_t i, size_t expected) {
-  return v.size() == expected ? v[i] : 0.0;
+  return v.size() == expected && i < v.size() ? v[i] : 0.0;
 }
 
 }  // namespace
@@ -232,8 +233,13 @@ void TrackStructureScene::build(const track::ElasticTrackSpec& spec, const track
   rail_distance_ = rail_distance;
   const int per_bay = std::max(1, static_cast<int>(std::lround(spec.sleeper_spacing / spec.element_length)));
   element_length_ = spec.sleeper_spacing / per_bay;
-  nodes_ = (std::max(spec.sleepers, 2) - 1) * per_bay + 1;
-  length_ = (std::max(spec.sleepers, 2) - 1) * spec.sleeper_spacing;
+  // A long section is drawn in part: the geometry grows with the section, the view shows metres of it.
+  const int sleepers = std::max(2, spec.sleepers);
+  const int drawn = std::min(sleepers, kMaxDrawnSleepers);
+  full_nodes_ = static_cast<size_t>((sleepers - 1) * per_bay + 1);
+  full_sleepers_ = static_cast<size_t>(sleepers);
+  nodes_ = (drawn - 1) * per_bay + 1;
+  length_ = (drawn - 1) * spec.sleeper_spacing;
   auto frame = [&](double x) {
     const track::TrackPoint p = alignment.evaluate(s_origin + x);
     const Eigen::Vector3d n(-std::sin(p.heading), std::cos(p.heading), 0.0), up(0, 0, 1);
@@ -244,14 +250,15 @@ void TrackStructureScene::build(const track::ElasticTrackSpec& spec, const track
   node_frames_.clear();
   for (int i = 0; i < nodes_; ++i) node_frames_.push_back(frame(i * element_length_));
   sleeper_frames_.clear();
-  for (int j = 0; j < spec.sleepers; ++j) sleeper_frames_.push_back(frame(j * spec.sleeper_spacing));
-  title_->SetInput(fmt::format("Elastic track: {} sleepers at {:.2f} m, {} rails, {:.1f} m from s = {:.1f} m",
-                               spec.sleepers, spec.sleeper_spacing, spec.rail.name, length_, s_origin)
+  for (int j = 0; j < drawn; ++j) sleeper_frames_.push_back(frame(j * spec.sleeper_spacing));
+  title_->SetInput(fmt::format("Elastic track: {} sleepers at {:.2f} m, {} rails, {:.1f} m from s = {:.1f} m{}",
+                               spec.sleepers, spec.sleeper_spacing, spec.rail.name, length_, s_origin,
+                               drawn < sleepers ? fmt::format(" (first {} sleepers drawn)", drawn) : "")
                        .c_str());
   deflection_ = {};
   scale_ = 1.0;
   rebuildGeometry();
-  resetCamera(0.5 * length_);
+  if (!camera_set_) resetCamera(0.5 * length_);
 }
 
 TrackStructureScene::Frame TrackStructureScene::frameAt(double x) const {
@@ -277,8 +284,16 @@ void TrackStructureScene::rebuildGeometry() {
   const auto n_sleepers = sleeper_frames_.size();
   const bool shown = !deflection_.empty();
   max_deflection_ = 0;
-  for (const auto& v : {deflection_.rail[0], deflection_.rail[1], deflection_.sleeper})
-    for (double w : v) max_deflection_ = std::max(max_deflection_, std::abs(w));
+  for (const auto* v : {&deflection_.rail[0], &deflection_.rail[1], &deflection_.sleeper})
+    for (double w : *v) max_deflection_ = std::max(max_deflection_, std::abs(w));
+  peak_x_ = 0.5 * length_;
+  double peak = 0;
+  for (const auto& rail : deflection_.rail)
+    for (size_t i = 0; i < std::min(rail.size(), n_nodes); ++i)
+      if (rail.size() == full_nodes_ && std::abs(rail[i]) > peak) {
+        peak = std::abs(rail[i]);
+        peak_x_ = static_cast<double>(i) * element_length_;
+      }
   const double k = scale_;
 
   // Rails: the section swept through the node frames, lowered by the drawn displacement.
@@ -289,7 +304,7 @@ void TrackStructureScene::rebuildGeometry() {
     Mesh m;
     for (size_t i = 0; i < n_nodes; ++i) {
       const Frame& f = node_frames_[i];
-      const double wi = valueAt(w, i, n_nodes);
+      const double wi = valueAt(w, i, full_nodes_);
       for (const auto& p : kRailProfile)
         m.add(f.origin + (y_rail + 1e-3 * p[0]) * f.lateral + (1e-3 * p[1] + k * wi) * f.up, 1e3 * wi);
     }
@@ -317,12 +332,12 @@ void TrackStructureScene::rebuildGeometry() {
     const size_t node =
         std::min(node_count - 1, j * static_cast<size_t>(std::lround(spec_.sleeper_spacing / element_length_)));
     const Eigen::Vector3d t = f.lateral.cross(f.up);
-    const double ws = valueAt(deflection_.sleeper, j, n_sleepers);
+    const double ws = valueAt(deflection_.sleeper, j, full_sleepers_);
     addBox(sleepers, f.origin + k * ws * f.up, t, f.lateral, f.up, -kSleeperHalfWidth, kSleeperHalfWidth,
            -kSleeperHalfLength, kSleeperHalfLength, kSleeperTop - kSleeperHeight, kSleeperTop, 1e3 * ws);
     for (int rail = 0; rail < 2; ++rail) {
       const double y = rail == track::kLeftRail ? 0.5 * rail_distance_ : -0.5 * rail_distance_;
-      const double wr = valueAt(deflection_.rail[static_cast<size_t>(rail)], node, n_nodes);
+      const double wr = valueAt(deflection_.rail[static_cast<size_t>(rail)], node, full_nodes_);
       // The pad spans from the sleeper top to the rail foot, both displaced.
       const double bottom = kSleeperTop + k * ws, top = -kRailHeight + k * wr;
       addBox(pads, f.origin, t, f.lateral, f.up, -0.09, 0.09, y - 0.095, y + 0.095, bottom - 0.002,
@@ -390,6 +405,21 @@ void TrackStructureScene::resetCamera(double x_focus) {
   camera->SetViewUp(0, 0, 1);
   camera->SetFocalPoint(focal.x(), focal.y(), focal.z());
   camera->SetPosition(eye.x(), eye.y(), eye.z());
+  camera->SetClippingRange(0.05, 500.0);
+  camera_set_ = true;
+}
+
+void TrackStructureScene::followPosition(double x) {
+  if (node_frames_.empty()) return;
+  const Frame f = frameAt(std::clamp(x, 0.0, length_));
+  const Eigen::Vector3d target = f.origin + Eigen::Vector3d(0, 0, -0.15);
+  auto* camera = renderer_->GetActiveCamera();
+  double p[3], c[3];
+  camera->GetPosition(p);
+  camera->GetFocalPoint(c);
+  const Eigen::Vector3d shift = target - Eigen::Vector3d(c[0], c[1], c[2]);
+  camera->SetFocalPoint(target.x(), target.y(), target.z());
+  camera->SetPosition(p[0] + shift.x(), p[1] + shift.y(), p[2] + shift.z());
   camera->SetClippingRange(0.05, 500.0);
 }
 

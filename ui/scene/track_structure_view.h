@@ -51,6 +51,7 @@ class TrackStructureScene {
   TrackStructureScene(const TrackStructureScene&) = delete;
   TrackStructureScene& operator=(const TrackStructureScene&) = delete;
 
+  // The first build aims the camera at the middle of the section; later ones keep it.
   // Builds the section of `spec` (rails from x = 0 to (sleepers - 1) * spacing) on the route, its x = 0 at
   // route position s_origin; `rail_distance` is the lateral distance of the rail centres.
   void build(const track::ElasticTrackSpec& spec, const track::Alignment& alignment, double s_origin,
@@ -62,12 +63,16 @@ class TrackStructureScene {
   void setCaption(const std::string& text);
   // Perspective view from the left rear, above the track, looking at section position x.
   void resetCamera(double x_focus);
+  // Moves the camera (keeping its offset and direction) so that it looks at section position x.
+  void followPosition(double x);
 
   double sectionLength() const { return length_; }
-  int railNodes() const { return nodes_; }
+  int railNodes() const { return nodes_; }  // drawn (the first 400 sleepers of a longer section)
   double drawnScale() const { return scale_; }
   // Largest |displacement| of the deflection shown [m] (0 without one).
   double maxDeflection() const { return max_deflection_; }
+  // Section position x of the largest rail displacement drawn (the middle without a deflection) [m].
+  double peakPosition() const { return peak_x_; }
   vtkRenderer* renderer() const { return renderer_; }
 
  private:
@@ -88,11 +93,15 @@ class TrackStructureScene {
   track::ElasticTrackSpec spec_;
   double rail_distance_ = 1.5;
   double length_ = 0;
-  int nodes_ = 0;
+  static constexpr int kMaxDrawnSleepers = 400;
+  int nodes_ = 0;  // drawn rail nodes
+  size_t full_nodes_ = 0, full_sleepers_ = 0;
   double element_length_ = 0.15;
   TrackStructureDeflection deflection_;
   double scale_ = 1.0;
   double max_deflection_ = 0;
+  double peak_x_ = 0;
+  bool camera_set_ = false;
 };
 
 }  // namespace railflex::scene

@@ -215,6 +215,33 @@ void TrackStructurePanel::start() {
   });
 }
 
+void TrackStructurePanel::showRunDeflection(const scene::TrackStructureDeflection& deflection, double section_origin,
+                                            double time) {
+  const auto& description = document_->description();
+  if (!description) return;
+  ++generation_;  // a preview still being solved is dropped
+  busy_ = false;
+  timer_.stop();
+  {
+    const QSignalBlocker block_origin(origin_), block_toggle(show_deflection_);
+    show_deflection_->setChecked(false);
+    if (std::abs(origin_->value() - section_origin) > 1e-9 || built_key_ != "run") {
+      origin_->setValue(section_origin);
+      scene_.build(description->model.elastic, track::buildAlignment(description->route), section_origin,
+                   description->route.rail_distance);
+    }
+  }
+  built_key_ = "run";  // the next edit or preview change rebuilds the preview
+  scene_.setDeflection(deflection, scale_->value());
+  scene_.followPosition(scene_.peakPosition());  // the camera goes with the loaded part
+  status_->setText(tr("Run at t = %1 s: largest displacement %2 mm.")
+                       .arg(time, 0, 'f', 3)
+                       .arg(1e3 * scene_.maxDeflection(), 0, 'f', 3));
+  scene_.setCaption(fmt::format("Run: t = {:.3f} s, largest displacement {:.2f} mm, drawn x{:.0f}", time,
+                                1e3 * scene_.maxDeflection(), scale_->value()));
+  view_->render();
+}
+
 void TrackStructurePanel::onResult(int generation, const std::shared_ptr<Result>& result) {
   if (generation != generation_.load()) return;
   busy_ = false;

@@ -30,6 +30,10 @@ class TrackStructurePanel : public QWidget {
   ~TrackStructurePanel() override;
 
   void refresh();
+  // During a run: the elastic track's displacements (scene::deflectionOf of the engine's track state) with
+  // the section starting at route position section_origin (the moving section's origin). Replaces the
+  // static preview until the preview settings change.
+  void showRunDeflection(const scene::TrackStructureDeflection& deflection, double section_origin, double time);
   bool isBusy() const { return busy_ || timer_.isActive(); }
   scene::TrackStructureScene& structureScene() { return scene_; }
   TrackPropertyPanel* properties() const { return properties_; }

@@ -11,6 +11,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QImage>
 #include <QLabel>
@@ -24,7 +25,9 @@
 #include <QToolBar>
 #include <QUndoStack>
 
+#include "core/track/elastic_track.h"
 #include "ui/scene/snapshot.h"
+#include "ui/scene/track_structure_view.h"
 #include "ui/widgets/main_window.h"
 #include "ui/widgets/track_document.h"
 #include "ui/widgets/track_irregularity_panel.h"
@@ -265,6 +268,17 @@ TEST(TrackLayoutEditorGui, IrregularitiesAndDeflectionAreComputedOffTheGuiThread
   auto* view = editor.structurePanel()->sceneView();
   const QImage scene3d = model.copy(QRect(view->mapTo(&editor, QPoint(0, 0)), view->size()));
   EXPECT_GT(pixelsNear(scene3d, QColor(26, 71, 204)), 100) << "no deflection colouring in the 3D view";
+
+  // A run feeds the track state: one wheel of 80 kN per rail at x = 10 m, the section starting at s = 100 m.
+  const track::ElasticTrack elastic(track::ElasticTrackSpec{}, 1.5);
+  const auto run = scene::deflectionOf(elastic, scene::staticDeflection(elastic, {{10.0, 80e3}}));
+  double largest = 0;
+  for (double w : run.rail[0]) largest = std::max(largest, std::abs(w));
+  editor.structurePanel()->showRunDeflection(run, 100.0, 1.25);
+  EXPECT_NEAR(editor.structurePanel()->structureScene().maxDeflection(), largest, 1e-12);
+  EXPECT_FALSE(editor.structurePanel()->deflectionToggle()->isChecked());
+  QTest::qWait(100);
+  screenshot(editor).save(screenshotFile("track_layout_editor_run_deflection.png"));
 
   // An edit while the worker may run: the stale result is dropped, the last one shown.
   editor.document()->edit("/irregularities/seed", 7, "seed");
