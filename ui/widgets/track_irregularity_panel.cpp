@@ -32,6 +32,20 @@ TrackIrregularityPanel::TrackIrregularityPanel(TrackDocument* document, QWidget*
   pool_.setMaxThreadCount(1);  // one synthesis at a time (FFTW planning is not thread-safe)
   const model::Field* field = track::trackSchema().find("irregularities");
   properties_ = new TrackPropertyPanel(document, "/irregularities", *field->object, this);
+  // Only the fields the chosen source uses (a field that holds a value is always shown, so that a
+  // problem in it stays visible).
+  properties_->setFieldFilter([this](const std::string& object, const std::string& key) {
+    if (object != "/irregularities" || key == "source") return true;
+    if (!document_->value(object + "/" + key).is_null()) return true;
+    const auto source = document_->value("/irregularities/source");
+    const std::string s = source.is_string() ? source.get<std::string>() : std::string("none");
+    if (s == "measured") return key == "file" || key == "scale";
+    if (s == "psd") {
+      const auto spectrum = document_->value("/irregularities/spectrum");
+      return key != "file" && (key != "table_file" || (spectrum.is_string() && spectrum == "table"));
+    }
+    return false;
+  });
   channel_ = new QComboBox(this);
   channel_->addItems({tr("vertical"), tr("alignment"), tr("cross level"), tr("gauge")});
   channel_->setToolTip(tr("Channel whose PSD is plotted against the target"));
