@@ -157,6 +157,16 @@ void RoutePlanPlot::fitEqualAspect(int width, int height) {
   chart_->Update();
 }
 
+double RoutePlanPlot::metresPerPixelX() const {
+  auto* axis = chart_->GetAxis(vtkAxis::BOTTOM);
+  return (axis->GetMaximum() - axis->GetMinimum()) / (width_ - kPlanLeft - kPlanRight);
+}
+
+double RoutePlanPlot::metresPerPixelY() const {
+  auto* axis = chart_->GetAxis(vtkAxis::LEFT);
+  return (axis->GetMaximum() - axis->GetMinimum()) / (height_ - kPlanBottom - kPlanTop);
+}
+
 // ---------------------------------------------------------------------------------------------------------
 RouteDiagramPlot::RouteDiagramPlot() {
   view_->GetRenderer()->SetBackground(1.0, 1.0, 1.0);

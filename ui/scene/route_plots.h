@@ -44,6 +44,9 @@ class RoutePlanPlot {
   void setHighlight(double s0, double s1);
   // Lays the axes out for a view of width x height pixels so that one metre has the same length on both.
   void fitEqualAspect(int width, int height);
+  // Metres per pixel along x and y of the current layout (equal after fitEqualAspect).
+  double metresPerPixelX() const;
+  double metresPerPixelY() const;
 
   vtkContextView* view() const { return view_; }
   vtkRenderer* renderer() const;

@@ -71,6 +71,9 @@ TEST(TrackStructureRender, PlanViewOfThePaperRouteMatchesBaseline) {
   plan.setRoute(samples);
   plan.setHighlight(60.0, 260.0);  // the curve
   plan.fitEqualAspect(640, 420);
+  // Equal scales: the same metres per pixel on both axes, and the whole route in view.
+  EXPECT_NEAR(plan.metresPerPixelX() / plan.metresPerPixelY(), 1.0, 1e-12);
+  EXPECT_GT(plan.metresPerPixelY() * (420 - 92), samples.end.y);
   auto image = scene::renderImage(plan.renderer(), 640, 420);
   const std::string problem = test::checkAgainstBaseline(image, "route_plan_paper");
   EXPECT_TRUE(problem.empty()) << problem;
