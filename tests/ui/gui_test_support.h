@@ -44,6 +44,16 @@ inline QImage windowPicture(QWidget& window, std::initializer_list<widgets::VtkO
   return shot;
 }
 
+// The same with every visible GL view of the window painted in.
+inline QImage windowPicture(QWidget& window) {
+  QImage shot = window.grab().toImage().convertToFormat(QImage::Format_RGB32);
+  QPainter painter(&shot);
+  for (auto* view : window.findChildren<widgets::VtkOpenGLWidget*>())
+    if (view->isVisible())
+      painter.drawImage(QRect(view->mapTo(&window, QPoint(0, 0)), view->size()), view->grabFramebuffer());
+  return shot;
+}
+
 inline QImage regionOf(const QImage& shot, QWidget& window, QWidget* part) {
   return shot.copy(QRect(part->mapTo(&window, QPoint(0, 0)), part->size()));
 }

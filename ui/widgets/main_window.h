@@ -78,6 +78,7 @@ class MainWindow : public QMainWindow {
   void onPlayback(int index);
   void setCamera(scene::CameraPreset preset);
   void openProfileView();  // Tools > Profile View...
+  void openTrackLayout();
 
   ScenarioDocument* document_;
   ScenarioTree* tree_ = nullptr;
