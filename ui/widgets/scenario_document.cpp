@@ -3,37 +3,12 @@
 #include <fstream>
 #include <sstream>
 
-#include <QUndoCommand>
-
 #include "core/engine/vehicle_builder.h"
 #include "core/model/json_file.h"
 
 namespace railflex::widgets {
 
-namespace {
-
-// One edit of the document: the value at `pointer` before and after.
-class SetValueCommand : public QUndoCommand {
- public:
-  SetValueCommand(ScenarioDocument* document, std::string pointer, nlohmann::json before, nlohmann::json after,
-                  const QString& label)
-      : QUndoCommand(label),
-        document_(document),
-        pointer_(std::move(pointer)),
-        before_(std::move(before)),
-        after_(std::move(after)) {}
-  void undo() override { document_->apply(pointer_, before_); }
-  void redo() override { document_->apply(pointer_, after_); }
-
- private:
-  ScenarioDocument* document_;
-  std::string pointer_;
-  nlohmann::json before_, after_;
-};
-
-}  // namespace
-
-ScenarioDocument::ScenarioDocument(QObject* parent) : QObject(parent) {}
+ScenarioDocument::ScenarioDocument(QObject* parent) : JsonDocument(parent) {}
 
 nlohmann::json ScenarioDocument::defaultDocument() {
   const nlohmann::json minimal = {
@@ -46,10 +21,8 @@ nlohmann::json ScenarioDocument::defaultDocument() {
 }
 
 void ScenarioDocument::reset(nlohmann::json document, std::filesystem::path file) {
-  document_ = std::move(document);
+  replace(std::move(document));
   file_ = std::move(file);
-  undo_.clear();
-  undo_.setClean();
   emit documentReset();
 }
 
@@ -82,27 +55,7 @@ void ScenarioDocument::saveAs(const std::filesystem::path& file) {
   undo_.setClean();
 }
 
-nlohmann::json ScenarioDocument::value(const std::string& pointer) const {
-  const nlohmann::json::json_pointer p(pointer);
-  return document_.contains(p) ? document_.at(p) : nlohmann::json();
-}
-
-void ScenarioDocument::edit(const std::string& pointer, const nlohmann::json& new_value, const QString& label) {
-  const nlohmann::json old_value = value(pointer);
-  if (old_value == new_value) return;
-  undo_.push(new SetValueCommand(this, pointer, old_value, new_value, label));
-}
-
-void ScenarioDocument::apply(const std::string& pointer, const nlohmann::json& v) {
-  const nlohmann::json::json_pointer p(pointer);
-  if (v.is_null()) {
-    if (document_.contains(p)) {
-      auto& parent = document_.at(p.parent_pointer());
-      if (parent.is_object()) parent.erase(p.back());
-    }
-  } else {
-    document_[p] = v;
-  }
+void ScenarioDocument::applied(const std::string& pointer) {
   emit valueChanged(QString::fromStdString(pointer));
 }
 

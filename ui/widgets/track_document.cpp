@@ -1,56 +1,21 @@
 #include "ui/widgets/track_document.h"
 
 #include <QRegularExpression>
-#include <QUndoCommand>
 
 #include "core/track/track_schema.h"
+#include "ui/widgets/property_editor.h"
 
 namespace railflex::widgets {
 
-namespace {
-
-class SetTrackValueCommand : public QUndoCommand {
- public:
-  SetTrackValueCommand(TrackDocument* document, std::string pointer, nlohmann::json before, nlohmann::json after,
-                       const QString& label)
-      : QUndoCommand(label),
-        document_(document),
-        pointer_(std::move(pointer)),
-        before_(std::move(before)),
-        after_(std::move(after)) {}
-  void undo() override { document_->apply(pointer_, before_); }
-  void redo() override { document_->apply(pointer_, after_); }
-
- private:
-  TrackDocument* document_;
-  std::string pointer_;
-  nlohmann::json before_, after_;
-};
-
-QString title(const std::string& key) {
-  QString t = QString::fromStdString(key).replace('_', ' ');
-  if (!t.isEmpty()) t[0] = t[0].toUpper();
-  return t;
-}
-
-}  // namespace
-
-TrackDocument::TrackDocument(QObject* parent) : QObject(parent) {
+TrackDocument::TrackDocument(QObject* parent) : JsonDocument(parent) {
   validate();
 }
 
 void TrackDocument::reset(nlohmann::json track, std::filesystem::path base_dir) {
-  track_ = track.is_object() ? std::move(track) : nlohmann::json::object();
+  replace(track.is_object() ? std::move(track) : nlohmann::json::object());
   base_dir_ = std::move(base_dir);
-  undo_.clear();
-  undo_.setClean();
   validate();
   emit changed();
-}
-
-nlohmann::json TrackDocument::value(const std::string& pointer) const {
-  const nlohmann::json::json_pointer p(pointer);
-  return track_.contains(p) ? track_.at(p) : nlohmann::json();
 }
 
 nlohmann::json TrackDocument::elements() const {
@@ -58,22 +23,7 @@ nlohmann::json TrackDocument::elements() const {
   return e.is_array() ? e : nlohmann::json::array();
 }
 
-void TrackDocument::edit(const std::string& pointer, const nlohmann::json& new_value, const QString& label) {
-  const nlohmann::json before = value(pointer);
-  if (before == new_value) return;
-  undo_.push(new SetTrackValueCommand(this, pointer, before, new_value, label));
-}
-
-void TrackDocument::apply(const std::string& pointer, const nlohmann::json& v) {
-  const nlohmann::json::json_pointer p(pointer);
-  if (v.is_null()) {
-    if (track_.contains(p)) {
-      nlohmann::json& parent = track_.at(p.parent_pointer());
-      if (parent.is_object()) parent.erase(p.back());
-    }
-  } else {
-    track_[p] = v;
-  }
+void TrackDocument::applied(const std::string&) {
   validate();
   emit changed();
   emit edited();
@@ -83,7 +33,7 @@ void TrackDocument::validate() {
   issues_.clear();
   description_.reset();
   try {
-    description_ = track::readTrack(track_, base_dir_, "track");
+    description_ = track::readTrack(document_, base_dir_, "track");
   } catch (const InputError& e) {
     issues_ = e.issues();
   } catch (const std::exception& e) {
@@ -101,12 +51,12 @@ QString describeTrackPointer(const nlohmann::json& track, const std::string& poi
     if (track.contains(p) && track.at(p).is_string()) type = QString::fromStdString(track.at(p).get<std::string>());
     QString text = QObject::tr("Row %1").arg(row + 1);
     if (!type.isEmpty()) text += " (" + type + ")";
-    if (!m.captured(2).isEmpty()) text += ", " + title(m.captured(2).toStdString());
+    if (!m.captured(2).isEmpty()) text += ", " + fieldTitle(m.captured(2).toStdString());
     return text;
   }
   QStringList parts;
   for (const QString& part : QString::fromStdString(pointer).split('/', Qt::SkipEmptyParts))
-    parts << title(part.toStdString());
+    parts << fieldTitle(part.toStdString());
   return parts.isEmpty() ? QObject::tr("Track") : parts.join(" > ");
 }
 

@@ -1,39 +1,27 @@
 #pragma once
 // The track object being edited in the layout editor: a JSON object following track::trackSchema()
-// (route, irregularities, model), its undo stack and its validation by track::readTrack. Every edit is
-// a JSON-pointer (old value, new value) pair, as in ScenarioDocument, so undo restores exactly what was
-// there (including "absent, default applies").
+// (route, irregularities, model) with undo (json_document.h), validated by track::readTrack after every
+// change.
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <QObject>
-#include <QUndoStack>
-
 #include <nlohmann/json.hpp>
 
 #include "core/base/error.h"
 #include "core/track/track_description.h"
+#include "ui/widgets/json_document.h"
 
 namespace railflex::widgets {
 
-class TrackDocument : public QObject {
+class TrackDocument : public JsonDocument {
   Q_OBJECT
  public:
   explicit TrackDocument(QObject* parent = nullptr);
 
   // Replaces the track (clears the undo history). CSV files it names resolve against base_dir.
   void reset(nlohmann::json track, std::filesystem::path base_dir = {});
-  const nlohmann::json& json() const { return track_; }
-  QUndoStack* undoStack() { return &undo_; }
-
-  // Value at a JSON pointer below the track object ("/route/elements/2/radius"), or null when absent.
-  nlohmann::json value(const std::string& pointer) const;
-  // An undoable edit; a null value removes the field (its default applies).
-  void edit(const std::string& pointer, const nlohmann::json& new_value, const QString& label);
-  // Applies a value without recording it (used by the undo commands).
-  void apply(const std::string& pointer, const nlohmann::json& value);
 
   // The problems of the current track (JSON pointers below the track object); empty when valid.
   const std::vector<Issue>& issues() const { return issues_; }
@@ -49,11 +37,10 @@ class TrackDocument : public QObject {
   void edited();
 
  private:
+  void applied(const std::string& pointer) override;
   void validate();
 
-  nlohmann::json track_ = nlohmann::json::object();
   std::filesystem::path base_dir_;
-  QUndoStack undo_;
   std::vector<Issue> issues_;
   std::optional<track::TrackDescription> description_;
 };
