@@ -30,6 +30,13 @@ Eigen::MatrixXd rigidBodyModes(const Mesh& mesh) {
 
 CraigBamptonResult craigBampton(const Mesh& mesh, const IsotropicMaterial& material, const AssemblyOptions& assembly,
                                 const CraigBamptonOptions& options) {
+  return craigBampton(mesh, assemble(mesh, material, assembly), material, assembly.formulation, options);
+}
+
+CraigBamptonResult craigBampton(const Mesh& mesh, const SystemMatrices& sys, const IsotropicMaterial& material,
+                                HexFormulation formulation, const CraigBamptonOptions& options) {
+  if (sys.K.rows() != mesh.dofCount() || sys.M.rows() != mesh.dofCount())
+    throw InputError("", "matrices", "stiffness and mass must both be given over the mesh's 3 N DOFs");
   if (options.interface_sets.empty()) throw InputError("", "--interface", "expected at least one interface node set");
   const int N = mesh.nodeCount();
   std::vector<int> set_of(N, -1);
@@ -78,7 +85,6 @@ CraigBamptonResult craigBampton(const Mesh& mesh, const IsotropicMaterial& mater
   SparseMatrix T(mesh.dofCount(), nq);
   T.setFromTriplets(t.begin(), t.end());
 
-  const auto sys = assemble(mesh, material, assembly);
   const SparseMatrix Kr = SparseMatrix(T.transpose()) * sys.K * T;
   const SparseMatrix Mr = SparseMatrix(T.transpose()) * sys.M * T;
   std::vector<int> keep(nq, -1);
@@ -140,8 +146,7 @@ CraigBamptonResult craigBampton(const Mesh& mesh, const IsotropicMaterial& mater
 
   if (options.compute_stress) {
     out.stress_modes.reserve(n_el);
-    for (int i = 0; i < n_el; ++i)
-      out.stress_modes.push_back(nodalStress(mesh, material, assembly.formulation, out.H.col(i)));
+    for (int i = 0; i < n_el; ++i) out.stress_modes.push_back(nodalStress(mesh, material, formulation, out.H.col(i)));
   }
   if (options.compare_full_model) {
     // The full model with the same rigid interface constraints, free, in the band of the reduced set.

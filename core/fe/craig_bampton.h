@@ -41,6 +41,11 @@ struct CraigBamptonResult {
 CraigBamptonResult craigBampton(const Mesh& mesh, const IsotropicMaterial& material, const AssemblyOptions& assembly,
                                 const CraigBamptonOptions& options);
 
+// The same with given (e.g. imported) full stiffness and mass matrices over the mesh's DOFs; `material`
+// and `formulation` serve only the stress modes.
+CraigBamptonResult craigBampton(const Mesh& mesh, const SystemMatrices& system, const IsotropicMaterial& material,
+                                HexFormulation formulation, const CraigBamptonOptions& options);
+
 // The six rigid-body motions (translations x, y, z; rotations about x, y, z through the origin), 3N x 6.
 Eigen::MatrixXd rigidBodyModes(const Mesh& mesh);
 

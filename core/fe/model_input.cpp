@@ -6,42 +6,19 @@
 #include <nlohmann/json.hpp>
 
 #include "core/base/error.h"
-#include "core/fe/import/calculix.h"
+#include "core/fe/import/import_model.h"
 #include "core/fe/wheelset_mesh.h"
 
 namespace railflex::fe {
 
 Mesh loadMesh(const std::filesystem::path& file, const std::string& format) {
-  std::string f = format;
-  if (f == "auto") {
-    auto ext = file.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (ext == ".inp")
-      f = "calculix";
-    else if (ext == ".json")
-      f = "wheelset";
-    else if (ext == ".bdf" || ext == ".nas" || ext == ".dat")
-      f = "nastran";
-    else if (ext == ".cdb")
-      f = "ansys";
-    else if (ext == ".unv")
-      f = "unv";
-    else
-      throw InputError(file.string(), "",
-                       "cannot tell the format from the extension; expected .inp, .json, .bdf, "
-                       ".cdb or .unv, or give --format");
-  }
-  if (f == "calculix" || f == "abaqus") return io::readCalculixInp(file);
-  if (f == "wheelset") return wheelsetMesh(readWheelsetFile(file));
-  if (f == "nastran" || f == "ansys" || f == "unv")
-    throw InputError(file.string(), "",
-                     fmt::format("the {} importer is not available in this version; export the "
-                                 "mesh as a CalculiX/Abaqus .inp deck",
-                                 f));
-  throw InputError(
-      file.string(), "--format",
-      fmt::format("unknown format \"{}\"; expected auto, calculix, abaqus, nastran, ansys, unv or wheelset", f));
+  const bool wheelset =
+      format == "wheelset" || (format == "auto" && (file.extension() == ".json" || file.extension() == ".JSON"));
+  if (wheelset) return wheelsetMesh(readWheelsetFile(file));
+  io::ImportRequest request;
+  request.mesh = file;
+  request.format = format;
+  return io::importModel(request).mesh;
 }
 
 std::string reductionHash(const ReductionInputs& in) {
@@ -57,14 +34,21 @@ std::string reductionHash(const ReductionInputs& in) {
   j["fmax"] = in.cb.fmax;
   j["damping"] = in.cb.damping_ratio;
   j["format_version"] = 1;
+  if (in.matrices.K.rows() > 0) j["imported_matrices"] = true;
   return hashText(j.dump());
 }
 
 ModalBody reduce(const ReductionInputs& in) {
-  const auto cb = craigBampton(in.mesh, in.material, in.assembly, in.cb);
+  const bool imported = in.matrices.K.rows() > 0;
+  const auto cb = imported ? craigBampton(in.mesh, in.matrices, in.material, in.assembly.formulation, in.cb)
+                           : craigBampton(in.mesh, in.material, in.assembly, in.cb);
   ModalBody b;
   b.mesh = in.mesh;
   b.lumped_mass = lumpedNodalMasses(in.mesh, in.material.rho);
+  if (imported) {  // row sums of the imported mass matrix (x rows), the lumped mass it implies
+    const Eigen::VectorXd rows = in.matrices.M * Eigen::VectorXd::Ones(in.mesh.dofCount());
+    for (int k = 0; k < in.mesh.nodeCount(); ++k) b.lumped_mass[k] = rows[3 * k];
+  }
   b.H = cb.H;
   b.frequencies_hz = cb.frequencies_hz;
   b.damping_ratio = cb.damping_ratio;

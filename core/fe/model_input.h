@@ -11,8 +11,8 @@
 
 namespace railflex::fe {
 
-// format: auto | calculix | abaqus | nastran | ansys | unv | wheelset. Throws InputError for an unknown
-// format and for formats whose importer is not available.
+// format: auto | calculix | abaqus | nastran | ansys | unv | wheelset (core/fe/import). Throws InputError
+// for an unknown format.
 Mesh loadMesh(const std::filesystem::path& file, const std::string& format = "auto");
 
 struct ReductionInputs {
@@ -20,6 +20,7 @@ struct ReductionInputs {
   IsotropicMaterial material;
   AssemblyOptions assembly;
   CraigBamptonOptions cb;
+  SystemMatrices matrices;  // imported full K and M over the mesh's DOFs (empty: assembled from the material)
   std::string source_hash;  // hash of the source file(s)
   std::string source;       // source description for the provenance
 };
