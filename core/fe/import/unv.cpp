@@ -66,6 +66,11 @@ void readElements(LineReader& in, UnvFile& u, std::vector<RawElement>& out) {
                  in.lineNumber()};
     const long count = integerField(r1[5], in, "the number of nodes");
     if (count <= 0 || count > 64) in.fail(fmt::format("element {}: implausible node count {}", e.label, count));
+    const bool solid = e.descriptor == 115 || e.descriptor == 112 || e.descriptor == 111;
+    const bool supported = (e.descriptor == 115 && count == 8) || (e.descriptor == 112 && count == 6) ||
+                           (e.descriptor == 111 && count == 4);
+    if (solid && !supported)
+      in.fail(fmt::format("element {}: FE descriptor {} with {} nodes", e.label, e.descriptor, count));
     if (isBeam(e.descriptor) && !nextDataLine(in, line, "the beam record")) in.fail("dataset ends in a beam element");
     while (static_cast<long>(e.nodes.size()) < count) {
       if (!nextDataLine(in, line, "node labels")) in.fail(fmt::format("element {}: node labels missing", e.label));
@@ -73,10 +78,6 @@ void readElements(LineReader& in, UnvFile& u, std::vector<RawElement>& out) {
     }
     if (static_cast<long>(e.nodes.size()) != count)
       in.fail(fmt::format("element {}: expected {} node labels, got {}", e.label, count, e.nodes.size()));
-    const bool supported = (e.descriptor == 115 && count == 8) || (e.descriptor == 112 && count == 6) ||
-                           (e.descriptor == 111 && count == 4);
-    if (!supported && (e.descriptor == 115 || e.descriptor == 112 || e.descriptor == 111))
-      in.fail(fmt::format("element {}: FE descriptor {} with {} nodes", e.label, e.descriptor, count));
     if (supported)
       out.push_back(std::move(e));
     else
