@@ -231,8 +231,14 @@ UnvFile readUnv(const std::filesystem::path& file) {
   if (u.mesh.elements.empty()) throw InputError(name, "", "no supported elements (2412 types 111, 112, 115) found");
   u.reoriented = orientElements(u.mesh);
   checkMesh(u.mesh, name);
-  std::sort(modes.begin(), modes.end(),
-            [](const RawMode& a, const RawMode& b) { return a.mode_number < b.mode_number; });
+  std::stable_sort(modes.begin(), modes.end(),
+                   [](const RawMode& a, const RawMode& b) { return a.mode_number < b.mode_number; });
+  // A mode given twice (as 55 and as 2414): the first one counts.
+  const auto before = modes.size();
+  modes.erase(std::unique(modes.begin(), modes.end(),
+                          [](const RawMode& a, const RawMode& b) { return a.mode_number == b.mode_number; }),
+              modes.end());
+  u.skipped_result_sets += static_cast<int>(before - modes.size());
   u.modes = Eigen::MatrixXd::Zero(u.mesh.dofCount(), static_cast<Eigen::Index>(modes.size()));
   u.frequencies_hz.resize(static_cast<Eigen::Index>(modes.size()));
   for (size_t i = 0; i < modes.size(); ++i) {
