@@ -7,6 +7,7 @@
 
 #include "app/cli/command.h"
 #include "core/base/error.h"
+#include "core/fe/import/import_model.h"
 #include "core/fe/model_input.h"
 #include "core/fe/wheelset_geometry.h"
 
@@ -24,6 +25,7 @@ struct ReduceOptions {
   bool material_given = false;
   std::string element = "hex8i";
   std::string mass = "lumped";
+  std::string stiffness_matrix, mass_matrix, dof_map;
   std::string out;
   bool force = false;
   bool compare_full = false;
@@ -34,20 +36,44 @@ int runReduce(const ReduceOptions& o) {
   if (o.modes > 0 && o.fmax > 0) throw InputError("", "--modes/--fmax", "give either --modes or --fmax, not both");
   const auto t0 = std::chrono::steady_clock::now();
   fe::ReductionInputs in;
-  in.mesh = fe::loadMesh(o.input, o.format);
   in.material = {o.E, o.nu, o.rho};
-  const bool is_wheelset =
-      o.format == "wheelset" || (o.format == "auto" && std::filesystem::path(o.input).extension() == ".json");
-  if (is_wheelset && !o.material_given) in.material = fe::readWheelsetFile(o.input).material;
   in.assembly.formulation = o.element == "hex8" ? fe::HexFormulation::Standard : fe::HexFormulation::Incompatible;
   in.assembly.mass = o.mass == "consistent" ? fe::MassType::Consistent : fe::MassType::Lumped;
+  const bool is_wheelset =
+      o.format == "wheelset" || (o.format == "auto" && std::filesystem::path(o.input).extension() == ".json");
+  std::string hashes = fe::hashFile(o.input);
+  if (is_wheelset) {
+    if (!o.stiffness_matrix.empty() || !o.mass_matrix.empty())
+      throw InputError(o.input, "--stiffness-matrix/--mass-matrix", "matrices need an FE mesh file");
+    in.mesh = fe::loadMesh(o.input, o.format);
+    if (!o.material_given) in.material = fe::readWheelsetFile(o.input).material;
+  } else {
+    fe::io::ImportRequest req;
+    req.mesh = o.input;
+    req.format = o.format;
+    req.stiffness = o.stiffness_matrix;
+    req.mass = o.mass_matrix;
+    req.dof_map = o.dof_map;
+    auto model = fe::io::importModel(req);
+    for (const auto& w : model.warnings) std::cerr << "warning: " << w << '\n';
+    if (!o.material_given && model.material) in.material = *model.material;
+    if (model.fixedCount() > 0)
+      throw InputError(o.stiffness_matrix, "",
+                       fmt::format("the imported matrices hold {} DOFs fixed; Craig-Bampton needs the free body's "
+                                   "matrices (export them without boundary conditions)",
+                                   model.fixedCount()));
+    if (model.hasStiffness() || model.hasMass())
+      in.matrices = fe::io::analysisMatrices(model, in.material, in.assembly);
+    for (size_t i = 1; i < model.files.size(); ++i) hashes += fe::hashFile(model.files[i]);
+    in.mesh = std::move(model.mesh);
+  }
   in.cb.interface_sets = o.interface_sets;
   in.cb.fixed_interface_modes = o.modes > 0 ? o.modes : 20;
   in.cb.fmax = o.fmax;
   in.cb.damping_ratio = o.damping;
   in.cb.compare_full_model = o.compare_full;
   in.source = o.input;
-  in.source_hash = fe::hashFile(o.input);
+  in.source_hash = fe::hashText(hashes);
   fe::ModalBody body;
   const bool reused = fe::reduceOrReuse(in, o.out, body, o.force);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -82,9 +108,12 @@ int runReduce(const ReduceOptions& o) {
 }
 
 const RegisterCommand registration{
-    "reduce", "Craig-Bampton reduction of a mesh (.inp) or wheelset (.json) into a .rfmodal file", [](CLI::App& app) {
+    "reduce",
+    "Craig-Bampton reduction of a mesh (.inp, .bdf, .cdb, .unv; optionally with its FE tool's K and M) or wheelset "
+    "(.json) into a .rfmodal file",
+    [](CLI::App& app) {
       auto o = std::make_shared<ReduceOptions>();
-      app.add_option("INPUT", o->input, "Mesh file (.inp) or wheelset file (.json)")->required();
+      app.add_option("INPUT", o->input, "Mesh file (.inp, .bdf/.nas, .cdb, .unv) or wheelset file (.json)")->required();
       app.add_option("--format", o->format, "auto|calculix|abaqus|nastran|ansys|unv|wheelset")
           ->check(CLI::IsMember({"auto", "calculix", "abaqus", "nastran", "ansys", "unv", "wheelset"}));
       app.add_option("--interface", o->interface_sets, "interface node sets, each tied to a 6-DOF point")
@@ -106,6 +135,11 @@ const RegisterCommand registration{
       app.add_option("--element", o->element, "hex8i or hex8")->check(CLI::IsMember({"hex8i", "hex8"}));
       app.add_option("--mass", o->mass, "lumped (default, as the multibody engine uses) or consistent")
           ->check(CLI::IsMember({"consistent", "lumped"}));
+      app.add_option("--stiffness-matrix", o->stiffness_matrix,
+                     "free-body stiffness of the FE tool: CalculiX .sti, Abaqus .mtx, ANSYS Harwell-Boeing");
+      app.add_option("--mass-matrix", o->mass_matrix, "free-body mass of the FE tool: .mas, .mtx, Harwell-Boeing");
+      app.add_option("--dof-map", o->dof_map,
+                     "equation map: CalculiX .dof, ANSYS .mapping (default: beside the matrix)");
       app.add_option("--out", o->out, "Output file (.rfmodal)")->required();
       app.add_flag("--force", o->force, "reduce even when --out holds a reduction of the same inputs");
       app.add_flag("--compare-full", o->compare_full,

@@ -172,6 +172,15 @@ ImportedModel importModel(const ImportRequest& r) {
   return m;
 }
 
+SystemMatrices analysisMatrices(const ImportedModel& model, const IsotropicMaterial& material,
+                                const AssemblyOptions& assembly) {
+  if (model.hasStiffness() && model.hasMass()) return {model.K, model.M};
+  auto own = assemble(model.mesh, material, assembly);
+  if (model.hasStiffness()) own.K = model.K;
+  if (model.hasMass()) own.M = model.M;
+  return own;
+}
+
 ImportCheck checkImport(const ImportedModel& model, const SparseMatrix& K, const SparseMatrix& M) {
   ImportCheck c;
   c.nodes = model.mesh.nodeCount();

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "core/fe/element.h"
 #include "core/fe/import/imported_model.h"
 
 namespace railflex::fe::io {
@@ -24,6 +25,11 @@ struct ImportRequest {
 std::string detectMeshFormat(const std::filesystem::path& file, const std::string& format);
 
 ImportedModel importModel(const ImportRequest& request);
+
+// K and M to analyse: the imported ones, RailFlex's own (assembled from `material`, `assembly`) where
+// a matrix was not imported.
+SystemMatrices analysisMatrices(const ImportedModel& model, const IsotropicMaterial& material,
+                                const AssemblyOptions& assembly);
 
 struct ImportCheck {
   int nodes = 0, elements = 0, modes = 0, dofs = 0, fixed_dofs = 0;
