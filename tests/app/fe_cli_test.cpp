@@ -142,6 +142,28 @@ TEST(FeCli, ModalClampedShaft) {
   EXPECT_NE(bad.err.find("no node set \"nowhere\"; the mesh has: "), std::string::npos) << bad.err;
 }
 
+TEST(FeCli, ModalReproducesCalculixOnAnUnseenMesh) {
+  // A hollow tube (L = 0.8 m, radii 0.02/0.06 m, 16 x 2 cells, 20 deg): C3D8 in ccx 2.20 against
+  // `railflex modal --element hex8`; the criterion is 0.5 %.
+  if (std::system("command -v ccx > /dev/null 2>&1") != 0) GTEST_SKIP() << "ccx not installed";
+  using namespace railflex::fe;
+  const auto dir = scratchDir();
+  const auto mesh =
+      revolve(rectanglePlaneMesh(0, 0.8, 0.02, 0.06, 16, 2), RevolveOptions{20.0 * std::numbers::pi / 180});
+  InpOptions o;
+  o.formulation = HexFormulation::Standard;
+  o.material = {kE, kNu, kRho};
+  o.frequency_modes = 16;
+  writeInp(dir / "tube.inp", mesh, o);
+  ASSERT_EQ(std::system(("cd '" + dir.string() + "' && OMP_NUM_THREADS=1 ccx -i tube > tube.log 2>&1").c_str()), 0);
+  const auto ccx = io::readCalculixDatFrequencies(dir / "tube.dat");
+  const auto j = parseJson(runCli("modal " + (dir / "tube.inp").string() + " --element hex8 --modes 16 --json"));
+  const auto f = frequencies(j);
+  ASSERT_EQ(f.size(), 16u);
+  EXPECT_EQ(j["rigid_modes"].get<int>(), 6);
+  for (int i = 6; i < 16; ++i) EXPECT_NEAR(f[i] / ccx[i], 1.0, 0.005) << "mode " << i + 1;
+}
+
 // Elastic frequencies 7..16 against CalculiX's own *FREQUENCY result for the bar (7 digits).
 void expectCcxBarFrequencies(const nlohmann::json& j) {
   const auto ccx = railflex::fe::io::readCalculixDatFrequencies(fixture("calculix/bar_modes.dat"));
