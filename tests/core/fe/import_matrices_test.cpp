@@ -7,6 +7,8 @@
 // and RailFlex's own hex8 matrices of the mesh.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include "ccx_runner.h"
 #include "core/fe/import/calculix.h"
 #include "core/fe/import/import_model.h"
@@ -91,6 +93,40 @@ TEST(FeImportMatrices, AbaqusPenaltyMarksClampedDofs) {
   const auto a = solveEigenConstrained(imported, fixed, o), b = solveEigenConstrained(own, fixed, o);
   EXPECT_EQ(a.rigid_modes, 0);
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(a.frequencies_hz[i] / b.frequencies_hz[i], 1.0, 1e-9);
+}
+
+TEST(FeImportMatrices, AbaqusCoordinateFormatOverSortedNodes) {
+  // FORMAT=COORDINATE ("row, column, value") over equations 3 (k - 1) + d of the nodes in ascending
+  // number order: the Abaqus fixture's stiffness rewritten that way reads back identically.
+  const auto dir = test::freshTempDir("mtx_coordinate");
+  const auto mesh = io::readCalculixInp(fixture("abaqus/bar.inp"));
+  std::vector<bool> fixed;
+  const auto K = io::readAbaqusMtx(fixture("abaqus/bar_STIF1.mtx"), mesh, fixed);
+  std::string text = "** coordinate format\n";
+  for (int c = 0; c < K.outerSize(); ++c)
+    for (SparseMatrix::InnerIterator it(K, c); it; ++it)
+      if (it.row() >= c) text += fmt::format("{}, {}, {:.17g}\n", it.row() + 1, c + 1, it.value());
+  const auto Kc = io::readAbaqusMtx(test::writeText(dir / "c.mtx", text), mesh, fixed);
+  EXPECT_EQ((Kc - K).norm(), 0.0);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(FeImportMatrices, FormatFromExtensionOrContent) {
+  const auto dir = test::freshTempDir("sniff");
+  EXPECT_EQ(io::detectMeshFormat("a.INP", "auto"), "calculix");
+  EXPECT_EQ(io::detectMeshFormat("a.nas", "auto"), "nastran");
+  EXPECT_EQ(io::detectMeshFormat("a.cdb", "auto"), "ansys");
+  EXPECT_EQ(io::detectMeshFormat("a.unv", "auto"), "unv");
+  EXPECT_EQ(io::detectMeshFormat("a.unv", "abaqus"), "abaqus");
+  EXPECT_EQ(io::detectMeshFormat(test::writeText(dir / "m1", "$ deck\nBEGIN BULK\n"), "auto"), "nastran");
+  EXPECT_EQ(io::detectMeshFormat(test::writeText(dir / "m2", "** deck\n*Heading\n"), "auto"), "calculix");
+  EXPECT_EQ(io::detectMeshFormat(test::writeText(dir / "m3", "/PREP7\n"), "auto"), "ansys");
+  EXPECT_EQ(io::detectMeshFormat(test::writeText(dir / "m4", "    -1\n  2411\n"), "auto"), "unv");
+  EXPECT_NE(test::inputErrorOf([&] {
+              io::detectMeshFormat(test::writeText(dir / "m5", "hello\n"), "auto");
+            }).find("cannot tell the format"),
+            std::string::npos);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(FeImportMatrices, AnsysHarwellBoeingWithPermutedMappingReproducesCcxFrequencies) {

@@ -5,7 +5,10 @@
 // of the imported mesh, and the malformed-input messages with their line numbers.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include "ccx_runner.h"
+#include "core/fe/assembly.h"
 #include "core/fe/import/ansys.h"
 #include "core/fe/import/import_model.h"
 #include "core/fe/import/unv.h"
@@ -73,6 +76,30 @@ TEST(FeImportUnv, MalformedFilesGiveLineNumbers) {
                                   "    -1\n"),
             "line 8: element 1 refers to node 9, which is not defined");
   EXPECT_EQ(error("f.unv", "  2411\n"), "line 1: expected \"    -1\" opening a dataset");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(FeImportUnv, WedgesAndTetrahedraWithEitherOrientation) {
+  // Unit cube corner nodes; a wedge (112) written with the top triangle first (mirrored on import) and
+  // a tetrahedron (111) of volume 1/6, which RailFlex models as the collapsed wedge (a, b, c, d, d, d).
+  const auto dir = test::freshTempDir("unv_wedge_tet");
+  std::string text = "    -1\n  2411\n";
+  const double xyz[7][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}, {0, 0, 2}};
+  for (int k = 0; k < 7; ++k)
+    text += fmt::format("{:10d}{:10d}{:10d}{:10d}\n{:25.16E}{:25.16E}{:25.16E}\n", k + 1, 1, 1, 11, xyz[k][0],
+                        xyz[k][1], xyz[k][2]);
+  text += "    -1\n    -1\n  2412\n";
+  text += fmt::format("{:10d}{:10d}{:10d}{:10d}{:10d}{:10d}\n{:10d}{:10d}{:10d}{:10d}{:10d}{:10d}\n", 1, 112, 1, 1, 7,
+                      6, 4, 5, 6, 1, 2, 3);
+  text +=
+      fmt::format("{:10d}{:10d}{:10d}{:10d}{:10d}{:10d}\n{:10d}{:10d}{:10d}{:10d}\n", 2, 111, 1, 1, 7, 4, 4, 5, 6, 7);
+  text += "    -1\n";
+  const auto u = io::readUnv(test::writeText(dir / "w.unv", text));
+  ASSERT_EQ(u.mesh.elementCount(), 2);
+  EXPECT_EQ(u.mesh.countOf(ElementType::Wedge6), 2);
+  EXPECT_GE(u.reoriented, 1);
+  // Volumes from the lumped masses with rho = 1: prism 1/2, tetrahedron 1/6.
+  EXPECT_NEAR(lumpedNodalMasses(u.mesh, 1.0).sum(), 0.5 + 1.0 / 6, 1e-12);
   std::filesystem::remove_all(dir);
 }
 
