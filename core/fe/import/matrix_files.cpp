@@ -67,6 +67,10 @@ EquationMap readCalculixDofFile(const std::filesystem::path& file, const Mesh& m
     if (dot == std::string::npos) in.fail(fmt::format("expected \"node.direction\", got \"{}\"", t));
     const long node = integerField(t.substr(0, dot), in, "the node number");
     const long dir = integerField(t.substr(dot + 1), in, "the direction");
+    if (!index.count(node))
+      in.fail(fmt::format("node {} is not in the mesh (CalculiX adds internal nodes for C3D8I elements: export the "
+                          "matrices of C3D8 or C3D8R elements)",
+                          node));
     map.push_back(meshDof(index, node, dir, in));
   }
   if (map.empty()) throw InputError(file.string(), "", "no equations in the .dof file");
