@@ -232,6 +232,23 @@ TEST(FeCli, ReduceWritesAnRfmodalThatReadsBack) {
   EXPECT_NEAR(f[0] / full[0], 1.0, 0.01);
   // The same inputs again: reused.
   EXPECT_TRUE(parseJson(run())["reused"].get<bool>());
+  // Every mesh format reduces: the UNV bar (groups X0, X1) with RailFlex's hex8, consistent mass, gives
+  // the same body as the CalculiX matrices (equal to round-off for bricks).
+  const auto unv = parseJson(runCli("reduce " + fixture("unv/bar_55.unv") +
+                                    " --interface X0,X1 --element hex8 --mass consistent --modes 6 --out " +
+                                    (dir / "unv.rfmodal").string() + " --json"));
+  const auto fu = frequencies(unv);
+  ASSERT_EQ(fu.size(), f.size());
+  for (size_t i = 0; i < f.size(); ++i) EXPECT_NEAR(fu[i] / f[i], 1.0, 1e-8) << i;
+  // NASTRAN (interface: the SPC1 set) and ANSYS (node component) meshes.
+  EXPECT_EQ(runCli("reduce " + fixture("nastran/bar_small.bdf") + " --interface SPC1_1 --modes 4 --out " +
+                   (dir / "nas.rfmodal").string())
+                .code,
+            0);
+  EXPECT_EQ(runCli("reduce " + fixture("ansys/bar.cdb") + " --interface X0,X1 --modes 4 --out " +
+                   (dir / "cdb.rfmodal").string())
+                .code,
+            0);
   // Matrices that hold DOFs fixed cannot be reduced.
   const auto clamped = runCli("reduce " + fixture("abaqus/bar.inp") + " --interface X0,X1 --stiffness-matrix " +
                               fixture("abaqus/bar_clamped_STIF1.mtx") + " --out " + (dir / "x.rfmodal").string());

@@ -115,6 +115,28 @@ void readNodalData(LineReader& in, std::string& line, size_t values_per_node, Ra
   }
 }
 
+// 2467 permanent groups: record 1 (group number, 6 active sets, entity count), record 2 (name), then
+// entities as (type code, tag, leaf, component), two per line; type code 7 = node.
+void readGroups(LineReader& in, std::map<std::string, std::vector<long>>& groups) {
+  std::string line;
+  while (nextDataLine(in, line, "a group record or -1")) {
+    const auto r1 = splitWhitespace(line);
+    if (r1.size() != 8) in.fail("expected record 1 of a group: number, 6 active sets, number of entities");
+    const long count = integerField(r1[7], in, "the number of entities");
+    if (!nextDataLine(in, line, "the group name")) in.fail("dataset ends before the group name");
+    auto& nodes = groups[upperCase(trimmed(line))];
+    long read = 0;
+    while (read < count) {
+      if (!nextDataLine(in, line, "group entities")) in.fail("dataset ends inside a group's entities");
+      const auto f = splitWhitespace(line);
+      if (f.size() != 4 && f.size() != 8) in.fail("expected 1 or 2 entities (type, tag, leaf, component) per line");
+      for (size_t i = 0; i < f.size(); i += 4, ++read)
+        if (integerField(f[i], in, "the entity type code") == 7)
+          nodes.push_back(integerField(f[i + 1], in, "the node tag"));
+    }
+  }
+}
+
 void readDataset55(LineReader& in, UnvFile& u, std::vector<RawMode>& modes) {
   std::string line;
   for (int i = 0; i < 5; ++i) nextDataLine(in, line, "an ID line");
@@ -185,6 +207,7 @@ UnvFile readUnv(const std::filesystem::path& file) {
   std::unordered_map<long, int> index;
   std::vector<RawElement> elements;
   std::vector<RawMode> modes;
+  std::map<std::string, std::vector<long>> groups;
   LineReader in(file);
   std::string line;
   while (in.next(line)) {
@@ -200,6 +223,8 @@ UnvFile readUnv(const std::filesystem::path& file) {
       readNodes(in, u, index);
     } else if (id == 2412) {
       readElements(in, u, elements);
+    } else if (id == 2467 || id == 2477 || id == 2452 || id == 2435) {  // permanent groups (same layout)
+      readGroups(in, groups);
     } else if (id == 55) {
       readDataset55(in, u, modes);
     } else if (id == 2414) {
@@ -231,6 +256,17 @@ UnvFile readUnv(const std::filesystem::path& file) {
   if (u.mesh.elements.empty()) throw InputError(name, "", "no supported elements (2412 types 111, 112, 115) found");
   u.reoriented = orientElements(u.mesh);
   checkMesh(u.mesh, name);
+  for (const auto& [group, labels] : groups) {
+    if (labels.empty()) continue;  // element-only groups
+    auto& set = u.mesh.node_sets[group];
+    for (long label : labels) {
+      const auto it = index.find(label);
+      if (it == index.end()) throw InputError(name, "group " + group, fmt::format("node {} is not defined", label));
+      set.push_back(it->second);
+    }
+    std::sort(set.begin(), set.end());
+    set.erase(std::unique(set.begin(), set.end()), set.end());
+  }
   std::stable_sort(modes.begin(), modes.end(),
                    [](const RawMode& a, const RawMode& b) { return a.mode_number < b.mode_number; });
   // A mode given twice (as 55 and as 2414): the first one counts.

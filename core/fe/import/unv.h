@@ -2,7 +2,9 @@
 // I-DEAS universal file (.unv): dataset 2411 (nodes, double precision), 2412 (elements: linear tetra 111,
 // wedge 112, brick 115; every other type skipped with a count in `skipped`), 55 (data at nodes) and 2414
 // (analysis data at nodes), both read when they hold real normal-mode displacements (analysis type 2),
-// with the frequency of each mode. Other datasets are skipped. Streamed; errors name file and line.
+// with the frequency of each mode; 2467 (and the older 2477/2452/2435) permanent groups: their node
+// entities become node sets named after the group (upper case). Other datasets are skipped. Streamed; errors name file
+// and line.
 #include <filesystem>
 #include <map>
 #include <string>

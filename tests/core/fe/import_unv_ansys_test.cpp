@@ -41,6 +41,9 @@ TEST(FeImportUnv, Dataset55ModesMatchRailFlexAnalysis) {
   EXPECT_EQ(u.skipped.at(11), 1);  // the rod
   EXPECT_EQ(u.other_datasets, 1);  // 164 units
   EXPECT_DOUBLE_EQ(u.modal_mass.at(0), 1.0);
+  ASSERT_EQ(u.mesh.node_sets.count("X0"), 1u);  // 2467 groups
+  EXPECT_EQ(u.mesh.node_sets.at("X0").size(), 9u);
+  EXPECT_EQ(u.mesh.node_sets.at("X1").size(), 9u);
   expectBarModes(u);
 }
 

@@ -3,8 +3,8 @@
 * bar_55.unv: 164 (units, SI), 2411 (nodes), 2412 (40 linear bricks, FE descriptor 115, plus one
   2-node rod, descriptor 11, which the importer skips with a warning), and 10 datasets 55 (data at
   nodes, normal mode, analysis type 2, 3 DOFs per node, real single precision) with the frequency and
-  the modal mass (1) of each mode.
-* bar_2414.unv: 2411, 2412 and the same 10 modes as datasets 2414 (analysis data at nodes, dataset
+  the modal mass (1) of each mode; 2467 permanent groups X0 and X1 (node entities, type code 7).
+* bar_2414.unv: 2411, 2412, 2467 and the same 10 modes as datasets 2414 (analysis data at nodes, dataset
   location 1, analysis type 2, result type 8 displacement; mode number in record 10 field 6, frequency
   and eigenvalue in record 12 fields 2 and 3).
 
@@ -38,6 +38,15 @@ elements[11] = [{"element_nums": len(bricks) + 1, "fe_descriptor": 11, "phys_tab
                  "num_nodes": 2, "beam_orientation": 0, "beam_foreend_cross": 0, "beam_aftend_cross": 0,
                  "nodes_nums": [1, 2]}]
 mesh_sets.append(elements)
+groups = []
+for number, (name, i) in enumerate((("X0", 0), ("X1", bar.NX)), start=1):
+    ids_face = bar.face_set(i)
+    groups.append({"group_number": number, "group_name": name, "entity_type_code": [7] * len(ids_face),
+                   "entity_tag": ids_face, "entity_node_leaf_id": [2] * len(ids_face),
+                   "entity_component_id": [0] * len(ids_face),
+                   **{f"active_{kind}_set_no_for_group": 0
+                      for kind in ("constraint", "restraint", "load", "dof", "temperature", "contact")}})
+mesh_sets.append({"type": 2467, "groups": groups})
 
 w, V = bar.modes(16)
 modes = range(6, 16)
