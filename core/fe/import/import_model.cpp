@@ -52,12 +52,13 @@ void requireFile(const std::filesystem::path& file, const char* what) {
 }
 
 SparseMatrix readMatrix(const std::filesystem::path& file, const std::string& format, const ImportRequest& r,
-                        const Mesh& mesh, std::vector<bool>& fixed) {
+                        const Mesh& mesh, std::vector<bool>& fixed, std::vector<std::string>& files) {
   const auto ext = lowerExtension(file);
   if (ext == ".mtx") return readAbaqusMtx(file, mesh, fixed);
   if (ext == ".sti" || ext == ".mas" || (format == "calculix" && ext != ".hb" && ext != ".rsa")) {
     const auto dof = r.dof_map.empty() ? besideWithExtension(file, ".dof") : r.dof_map;
     requireFile(dof, "the CalculiX equation file (.dof) of the matrices");
+    if (std::find(files.begin(), files.end(), dof.string()) == files.end()) files.push_back(dof.string());
     const auto map = readCalculixDofFile(dof, mesh);
     fixed = dofsNotIn(map, mesh);
     return readCalculixMatrix(file, map, mesh);
@@ -65,6 +66,7 @@ SparseMatrix readMatrix(const std::filesystem::path& file, const std::string& fo
   if (format == "ansys" || ext == ".hb" || ext == ".rsa" || ext == ".rua") {
     const auto mapping = r.dof_map.empty() ? besideWithExtension(file, ".mapping") : r.dof_map;
     requireFile(mapping, "the ANSYS equation mapping file (.mapping) of the Harwell-Boeing matrix");
+    if (std::find(files.begin(), files.end(), mapping.string()) == files.end()) files.push_back(mapping.string());
     const auto map = readAnsysMapping(mapping, mesh);
     fixed = dofsNotIn(map, mesh);
     return readHarwellBoeing(file, map, mesh);
@@ -135,16 +137,18 @@ ImportedModel importModel(const ImportRequest& r) {
   std::vector<bool> fixed;
   if (!r.stiffness.empty()) {
     m.files.push_back(r.stiffness.string());
-    m.K = readMatrix(r.stiffness, format, r, m.mesh, fixed);
+    m.K = readMatrix(r.stiffness, format, r, m.mesh, fixed, m.files);
     for (size_t i = 0; i < fixed.size(); ++i) m.fixed[i] = m.fixed[i] || fixed[i];
   }
   if (!r.mass.empty()) {
     m.files.push_back(r.mass.string());
-    m.M = readMatrix(r.mass, format, r, m.mesh, fixed);
+    m.M = readMatrix(r.mass, format, r, m.mesh, fixed, m.files);
     for (size_t i = 0; i < fixed.size(); ++i) m.fixed[i] = m.fixed[i] || fixed[i];
   }
   if (m.hasStiffness() && !m.hasMass())
     m.warnings.push_back("no mass matrix given: RailFlex's own mass matrix of the mesh is used with the stiffness");
+  if (m.hasMass() && !m.hasStiffness())
+    m.warnings.push_back("no stiffness matrix given: RailFlex's own stiffness of the mesh is used with the mass");
   if (!r.shapes.empty()) {
     m.files.push_back(r.shapes.string());
     const auto ext = lowerExtension(r.shapes);
