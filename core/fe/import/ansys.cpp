@@ -15,6 +15,13 @@ struct BlockFormat {
   int int_count = 0, int_width = 0, real_count = 0, real_width = 0;
 };
 
+// A repeat count or field width of a Fortran format (1..9999).
+int smallInteger(const std::string& digits, const LineReader& in) {
+  if (digits.empty() || digits.size() > 4)
+    in.fail(fmt::format("implausible count or width \"{}\" in a Fortran format", digits));
+  return std::stoi(digits);
+}
+
 BlockFormat parseBlockFormat(const std::string& text, const LineReader& in) {
   static const std::regex ints(R"(\(\s*(\d+)\s*I\s*(\d+))", std::regex::icase);
   static const std::regex reals(R"(,\s*(\d+)\s*[EDG]\s*(\d+))", std::regex::icase);
@@ -22,11 +29,11 @@ BlockFormat parseBlockFormat(const std::string& text, const LineReader& in) {
   BlockFormat f;
   if (!std::regex_search(text, m, ints))
     in.fail(fmt::format("expected a Fortran format like (3i9,6e21.13e3) or (19i9), got \"{}\"", trimmed(text)));
-  f.int_count = std::stoi(m[1].str());
-  f.int_width = std::stoi(m[2].str());
+  f.int_count = smallInteger(m[1].str(), in);
+  f.int_width = smallInteger(m[2].str(), in);
   if (std::regex_search(text, m, reals)) {
-    f.real_count = std::stoi(m[1].str());
-    f.real_width = std::stoi(m[2].str());
+    f.real_count = smallInteger(m[1].str(), in);
+    f.real_width = smallInteger(m[2].str(), in);
   }
   if (f.int_width <= 0) in.fail("format with zero field width");
   return f;

@@ -68,9 +68,10 @@ EquationMap readCalculixDofFile(const std::filesystem::path& file, const Mesh& m
     const long node = integerField(t.substr(0, dot), in, "the node number");
     const long dir = integerField(t.substr(dot + 1), in, "the direction");
     if (!index.count(node))
-      in.fail(fmt::format("node {} is not in the mesh (CalculiX adds internal nodes for C3D8I elements: export the "
-                          "matrices of C3D8 or C3D8R elements)",
-                          node));
+      in.fail(
+          fmt::format("node {} is not in the mesh (CalculiX adds internal nodes for C3D8I elements: export the "
+                      "matrices of C3D8 or C3D8R elements)",
+                      node));
     map.push_back(meshDof(index, node, dir, in));
   }
   if (map.empty()) throw InputError(file.string(), "", "no equations in the .dof file");
@@ -195,6 +196,13 @@ struct FortranFormat {
   int width = 0;
 };
 
+// A repeat count or field width of a Fortran format (1..9999).
+int smallInteger(const std::string& digits, const LineReader& in) {
+  if (digits.empty() || digits.size() > 4)
+    in.fail(fmt::format("implausible count or width \"{}\" in a Fortran format", digits));
+  return std::stoi(digits);
+}
+
 FortranFormat parseFormat(const std::string& text, const LineReader& in) {
   static const std::regex re(R"(\(\s*(?:\d*P\s*,?\s*)?(\d*)\s*[IEDFG](\d+)(?:\.\d+)?(?:E\d+)?\s*\))",
                              std::regex::icase);
@@ -203,8 +211,8 @@ FortranFormat parseFormat(const std::string& text, const LineReader& in) {
   if (!std::regex_search(t, m, re))
     in.fail(fmt::format("expected a Fortran format like (8I10) or (4E20.12), got \"{}\"", t));
   FortranFormat f;
-  f.per_line = m[1].str().empty() ? 1 : std::stoi(m[1].str());
-  f.width = std::stoi(m[2].str());
+  f.per_line = m[1].str().empty() ? 1 : smallInteger(m[1].str(), in);
+  f.width = smallInteger(m[2].str(), in);
   if (f.per_line <= 0 || f.width <= 0) in.fail("format with zero fields or width");
   return f;
 }

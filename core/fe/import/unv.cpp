@@ -158,6 +158,8 @@ void readDataset55(LineReader& in, UnvFile& u, std::vector<RawMode>& modes) {
   const auto r7 = splitWhitespace(line);
   if (r7.size() < 4) in.fail("expected record 7: integer count, real count, load case, mode number");
   const long n_real = integerField(r7[1], in, "the number of reals");
+  if (n_real < 1 || n_real > 1000)
+    in.fail(fmt::format("expected 1 to 1000 reals in record 8 (frequency first), got {}", n_real));
   RawMode mode{integerField(r7[3], in, "the mode number"), 0, 0, {}, header_line};
   std::vector<double> reals;
   readValues(in, line, static_cast<size_t>(n_real), reals);
