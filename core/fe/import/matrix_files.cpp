@@ -83,8 +83,9 @@ SparseMatrix readCalculixMatrix(const std::filesystem::path& file, const Equatio
   std::string line;
   std::vector<Triplet> t;
   const long n = static_cast<long>(map.size());
+  std::vector<std::string_view> f;
   while (in.next(line)) {
-    const auto f = splitWhitespace(line);
+    splitWhitespace(line, f);
     if (f.empty()) continue;
     if (f.size() != 3) in.fail("expected \"row column value\"");
     const long i = integerField(f[0], in, "the row"), j = integerField(f[1], in, "the column");

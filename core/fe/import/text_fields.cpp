@@ -42,12 +42,28 @@ std::vector<std::string> splitWhitespace(std::string_view line) {
   return out;
 }
 
+void splitWhitespace(std::string_view line, std::vector<std::string_view>& tokens) {
+  tokens.clear();
+  size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+    const size_t b = i;
+    while (i < line.size() && !std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+    if (i > b) tokens.push_back(line.substr(b, i - b));
+  }
+}
+
 std::string fixedField(std::string_view line, size_t pos, size_t width) {
   if (pos >= line.size()) return {};
   return trimmed(line.substr(pos, width));
 }
 
 bool parseReal(std::string_view text, double& value) {
+  // Fast path: plain C notation without blanks (most matrix entries).
+  if (!text.empty() && text.front() != '+' && !std::isspace(static_cast<unsigned char>(text.front()))) {
+    const auto r = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (r.ec == std::errc() && r.ptr == text.data() + text.size()) return true;
+  }
   std::string s = trimmed(text);
   if (s.empty()) return false;
   for (auto& c : s)
@@ -63,6 +79,10 @@ bool parseReal(std::string_view text, double& value) {
 }
 
 bool parseInteger(std::string_view text, long& value) {
+  if (!text.empty() && std::isdigit(static_cast<unsigned char>(text.front()))) {  // fast path
+    const auto r = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (r.ec == std::errc() && r.ptr == text.data() + text.size()) return true;
+  }
   const std::string s = trimmed(text);
   const char* b = s.data() + (!s.empty() && s[0] == '+' ? 1 : 0);
   const auto r = std::from_chars(b, s.data() + s.size(), value);

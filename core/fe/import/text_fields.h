@@ -15,6 +15,8 @@ std::string upperCase(std::string_view s);
 std::vector<std::string> splitFields(std::string_view line, char separator);
 // Whitespace-separated tokens.
 std::vector<std::string> splitWhitespace(std::string_view line);
+// The same into a reused buffer of views into `line` (hot loops over matrix files).
+void splitWhitespace(std::string_view line, std::vector<std::string_view>& tokens);
 // Fixed-width field [pos, pos + width) of `line`, trimmed; empty when the line is shorter.
 std::string fixedField(std::string_view line, size_t pos, size_t width);
 
