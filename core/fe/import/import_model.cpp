@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <unordered_map>
 
 #include <fmt/format.h>
 
@@ -164,11 +165,18 @@ ImportedModel importModel(const ImportRequest& r) {
       if (pch.missing_nodes > 0)
         m.warnings.push_back(fmt::format("{} mesh nodes have no eigenvector value (left zero)", pch.missing_nodes));
     } else if (ext == ".unv" || ext == ".uff") {
-      auto u = readUnv(r.shapes);
-      m.modes = std::move(u.modes);
-      m.frequencies_hz = std::move(u.frequencies_hz);
-      if (u.mesh.nodeCount() != m.mesh.nodeCount())
-        throw InputError(r.shapes.string(), "", "the universal file's nodes differ from the mesh's");
+      const auto u = readUnv(r.shapes);
+      // Map by node number onto the mesh (the files may list the nodes in different orders).
+      std::unordered_map<long, int> index;
+      for (int k = 0; k < m.mesh.nodeCount(); ++k) index[m.mesh.node_ids.empty() ? k + 1 : m.mesh.node_ids[k]] = k;
+      m.modes = Eigen::MatrixXd::Zero(m.mesh.dofCount(), u.modes.cols());
+      for (int k = 0; k < u.mesh.nodeCount(); ++k) {
+        const auto it = index.find(u.mesh.node_ids[k]);
+        if (it == index.end())
+          throw InputError(r.shapes.string(), "", fmt::format("node {} is not in the mesh", u.mesh.node_ids[k]));
+        m.modes.middleRows(3 * it->second, 3) = u.modes.middleRows(3 * k, 3);
+      }
+      m.frequencies_hz = u.frequencies_hz;
     } else {
       throw InputError(r.shapes.string(), "", "expected mode shapes in a .frd, .pch or .unv file");
     }

@@ -33,8 +33,14 @@ void lineFields(const std::string& line, bool first, bool& large, std::vector<st
     large = !head.empty() && head.back() == '*';
     const size_t per_line = large ? 4 : 8;
     const size_t start = out.size();
-    for (size_t i = 1; i < f.size() && i <= per_line; ++i) out.push_back(f[i]);
-    out.resize(start + per_line);  // a short free-field line still spans all its fields
+    if (f.size() > per_line + 2) {
+      // A long free-field line runs on into the continuation's fields; "+" markers are dropped.
+      for (size_t i = 1; i < f.size(); ++i)
+        if (f[i].empty() || f[i][0] != '+') out.push_back(f[i]);
+    } else {
+      for (size_t i = 1; i < f.size() && i <= per_line; ++i) out.push_back(f[i]);
+      out.resize(start + per_line);  // a short free-field line still spans all its fields
+    }
   } else {
     head = upperCase(fixedField(line, 0, 8));
     large = !head.empty() && head.back() == '*';

@@ -79,6 +79,8 @@ TEST(FeImportNastran, MalformedBulkDataGivesLineNumbers) {
       "GRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\nGRID,3,,1.,1.,0.\nGRID,4,,0.,1.,0.\n"
       "GRID,5,,0.,0.,1.\nGRID,6,,1.,0.,1.\nGRID,7,,1.,1.,1.\nGRID,8,,0.,1.,1.\n";
   EXPECT_EQ(bulkError(dir, "ok.bdf", grids + "CHEXA,1,1,1,2,3,4,5,6,+\n+,7,8\nENDDATA\n"), "no error");
+  // A long free-field line (all ten fields of the brick on one line) reads the same.
+  EXPECT_EQ(bulkError(dir, "ok2.bdf", grids + "CHEXA,1,1,1,2,3,4,5,6,7,8\n"), "no error");
   EXPECT_EQ(
       bulkError(dir, "a.bdf", test::replaced(grids, "GRID,3,,1.,1.", "GRID,3,,1.,1x") + "CHEXA,1,1,1,2,3,4,5,6,7,8\n"),
       "line 4: GRID: expected a number for X2 (field 5), got \"1x\"");
