@@ -1,6 +1,7 @@
 // railflex modal MESH: eigenfrequencies of a solid mesh (free, or with a node set clamped), from
 // RailFlex's own matrices or from the stiffness/mass matrices of an FE tool, with the checks of
 // imported mode shapes (core/fe/import).
+#include <algorithm>
 #include <iostream>
 
 #include <fmt/format.h>
