@@ -202,6 +202,13 @@ TEST(FeCli, ModalChecksImportedModes) {
   EXPECT_EQ(u["imported_modes"]["count"].get<int>(), 10);
   EXPECT_LT(u["imported_modes"]["mass_normalization_error"].get<double>(), 2e-4);
   ASSERT_EQ(u["warnings"].size(), 1u);
+  // CalculiX .frd modes against CalculiX's own matrices.
+  const auto c = parseJson(runCli("modal " + fixture("calculix/bar_modes.inp") + " --stiffness-matrix " +
+                                  fixture("calculix/bar.sti") + " --mass-matrix " + fixture("calculix/bar.mas") +
+                                  " --dof-map " + fixture("calculix/bar.dof") + " --shapes " +
+                                  fixture("calculix/bar_modes.frd") + " --modes 16 --json"));
+  EXPECT_EQ(c["imported_modes"]["count"].get<int>(), 16);
+  EXPECT_LT(c["imported_modes"]["mass_normalization_error"].get<double>(), 1e-4);
   // The stiffness alone: a warning that RailFlex's own mass is used.
   const auto k = runCli("modal " + fixture("calculix/bar.inp") + " --stiffness-matrix " + fixture("calculix/bar.sti") +
                         " --element hex8 --modes 8 --json");
