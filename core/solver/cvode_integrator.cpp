@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "core/base/error.h"
+#include "core/solver/timed_linear_solver.h"
 
 namespace railflex::solver {
 
@@ -32,7 +33,8 @@ class CvodeIntegrator final : public Integrator {
     check(CVodeSetStopTime(mem_, s.end_time), "CVodeSetStopTime");
     check(CVodeSetMaxNumSteps(mem_, 1000000), "CVodeSetMaxNumSteps");
     A_ = SUNDenseMatrix(n, n, ctx_);
-    ls_ = SUNLinSol_Dense(y_, A_, ctx_);
+    inner_ls_ = SUNLinSol_Dense(y_, A_, ctx_);
+    ls_ = makeTimedLinearSolver(inner_ls_, &linear_solver_seconds_, ctx_);
     check(CVodeSetLinearSolver(mem_, ls_, A_), "CVodeSetLinearSolver");
     dky_ = N_VNew_Serial(n, ctx_);
   }
@@ -40,6 +42,7 @@ class CvodeIntegrator final : public Integrator {
   ~CvodeIntegrator() override {
     CVodeFree(&mem_);
     SUNLinSolFree(ls_);
+    SUNLinSolFree(inner_ls_);
     SUNMatDestroy(A_);
     N_VDestroy(y_);
     N_VDestroy(dky_);
@@ -80,11 +83,13 @@ class CvodeIntegrator final : public Integrator {
     CVodeGetNumRhsEvals(mem_, &rhs);
     CVodeGetNumLinRhsEvals(mem_, &rhs_jac);
     s.rhs_evaluations = rhs + rhs_jac;
+    s.jacobian_rhs_evaluations = rhs_jac;
     CVodeGetNumJacEvals(mem_, &v), s.jacobian_evaluations = v;
     CVodeGetNumLinSolvSetups(mem_, &v), s.factorizations = v;
     CVodeGetLastStep(mem_, &s.last_step);
     s.rhs_seconds = rhs_seconds_;
     s.solver_seconds = solver_seconds_ - rhs_seconds_;
+    s.linear_solver_seconds = linear_solver_seconds_;  // CVODE's own Jacobian time is not separable
     return s;
   }
 
@@ -136,8 +141,9 @@ class CvodeIntegrator final : public Integrator {
   N_Vector y_ = nullptr;
   N_Vector dky_ = nullptr;
   SUNMatrix A_ = nullptr;
-  SUNLinearSolver ls_ = nullptr;
+  SUNLinearSolver inner_ls_ = nullptr, ls_ = nullptr;
   double rhs_seconds_ = 0;
+  double linear_solver_seconds_ = 0;
   double solver_seconds_ = 0;
 };
 

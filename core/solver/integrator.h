@@ -9,11 +9,22 @@
 #include <Eigen/Core>
 
 #include "core/solver/solver_stats.h"
+#include "core/solver/sparsity.h"
 
 namespace railflex::solver {
 
 using RhsFunction =
     std::function<void(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot)>;
+
+// The problem x' = f(t, x) with n states. `jacobian_pattern`, when set, returns the structural
+// sparsity of df/dx (called once, when the integrator is created); without it df/dx is taken as dense.
+// The Park and IDA integrators form their finite-difference Jacobians on it with column grouping
+// (core/solver/fd_jacobian.h), and "ida_klu" factors the sparse Newton matrix.
+struct OdeProblem {
+  int n = 0;
+  RhsFunction rhs;
+  std::function<SparsityPattern()> jacobian_pattern;
+};
 
 struct IntegratorSettings {
   std::string method = "cvode_bdf";
@@ -35,8 +46,19 @@ class Integrator {
   virtual SolverStats stats() const = 0;
 };
 
-// Creates the integrator `settings.method` for n states starting at (t0, x0).
+// Creates the integrator `settings.method` ("cvode_bdf", "park", "ida_dense", "ida_klu") for the
+// problem starting at (t0, x0). Throws InputError for an unknown method.
+std::unique_ptr<Integrator> makeIntegrator(const OdeProblem& problem, const IntegratorSettings& settings, double t0,
+                                           const Eigen::VectorXd& x0);
+// Same, with a dense Jacobian pattern.
 std::unique_ptr<Integrator> makeIntegrator(int n, RhsFunction rhs, const IntegratorSettings& settings, double t0,
                                            const Eigen::VectorXd& x0);
+
+// Floor of the finite-difference increment's scale (FdJacobian min_scale): atol / rtol, the size below
+// which a component is noise to the error control, but at least 1e-6.
+double fdIncrementScale(const IntegratorSettings& settings);
+
+// The problem's Jacobian pattern (dense when it has none), checked against its size.
+SparsityPattern jacobianPattern(const OdeProblem& problem);
 
 }  // namespace railflex::solver

@@ -10,6 +10,7 @@
 #include <Eigen/LU>
 
 #include "core/base/error.h"
+#include "core/solver/fd_jacobian.h"
 
 namespace railflex::solver {
 
@@ -44,17 +45,23 @@ void lagrangeDerivativeWeights(const std::array<double, 4>& tau, int k, std::arr
   }
 }
 
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 class ParkIntegrator final : public Integrator {
  public:
-  ParkIntegrator(int n, RhsFunction rhs, const IntegratorSettings& s, double t0, const Eigen::VectorXd& x0,
+  ParkIntegrator(const OdeProblem& problem, const IntegratorSettings& s, double t0, const Eigen::VectorXd& x0,
                  const ParkOptions& opt)
-      : n_(n), rhs_(std::move(rhs)), settings_(s), options_(opt), t_(t0), t_prev_(t0) {
+      : n_(problem.n), rhs_(problem.rhs), settings_(s), options_(opt), t_(t0), t_prev_(t0) {
+    const int n = n_;
     if (n <= 0 || x0.size() != n) throw SystemError(fmt::format("{}: state size {} != {}", kWhere, x0.size(), n));
+    fd_ = FdJacobian(jacobianPattern(problem), fdIncrementScale(s));
     if (!(s.max_step > 0) || !(s.rtol > 0) || !(s.atol > 0)) {
       throw SystemError(fmt::format("{}: max_step, rtol and atol must be positive", kWhere));
     }
     for (auto& v : xh_) v = x0;
-    for (auto* v : {&xdot_n_, &xdot_prev_, &x_new_, &x_pred_, &hist_sum_, &residual_, &delta_, &f_, &f_jac_, &weights_,
+    for (auto* v : {&xdot_n_, &xdot_prev_, &x_new_, &x_pred_, &hist_sum_, &residual_, &delta_, &f_, &weights_,
                     &newton_weights_, &xdot_new_})
       v->setZero(n);
     J_.setZero(n, n);
@@ -215,7 +222,9 @@ class ParkIntegrator final : public Integrator {
         ++iterations;
         if (!evalRhs(tau_[0], x_new_, f_)) break;
         residual_ = alpha0 * x_new_ + hist_sum_ - f_;
+        const auto solve_start = std::chrono::steady_clock::now();
         delta_.noalias() = lu_.solve(residual_);
+        stats_.linear_solver_seconds += secondsSince(solve_start);
         // The matrix was factored for alpha0_matrix; scale the correction toward the exact Newton step.
         delta_ *= 2.0 * alpha0_matrix_ / (alpha0 + alpha0_matrix_);
         x_new_ -= delta_;
@@ -249,20 +258,18 @@ class ParkIntegrator final : public Integrator {
   }
 
   bool evaluateJacobian() {
+    const auto start = std::chrono::steady_clock::now();
+    const double rhs_before = rhs_seconds_;
+    const long evaluations_before = stats_.rhs_evaluations;
     const double t = tau_[0];
-    x_new_ = x_pred_;
-    if (!evalRhs(t, x_new_, f_)) return false;
-    const double srur = std::sqrt(std::numeric_limits<double>::epsilon());
-    for (int j = 0; j < n_; ++j) {
-      const double xj = x_new_[j];
-      const double dx = srur * std::max({std::abs(xj), 1e-6, settings_.atol});
-      x_new_[j] = xj + dx;
-      const double dx_exact = x_new_[j] - xj;
-      const bool ok = evalRhs(t, x_new_, f_jac_);
-      x_new_[j] = xj;
-      if (!ok) return false;
-      J_.col(j) = (f_jac_ - f_) / dx_exact;
-    }
+    bool ok = evalRhs(t, x_pred_, f_);
+    ok = ok && fd_.evaluate(x_pred_, f_, [&](const Eigen::VectorXd& x_p, const Eigen::VectorXd&, Eigen::VectorXd& f_p) {
+      return evalRhs(t, x_p, f_p);
+    });
+    if (ok) fd_.toDense(J_);
+    stats_.jacobian_rhs_evaluations += stats_.rhs_evaluations - evaluations_before;
+    stats_.jacobian_seconds += secondsSince(start) - (rhs_seconds_ - rhs_before);
+    if (!ok) return false;
     ++stats_.jacobian_evaluations;
     jacobian_valid_ = true;
     jacobian_fresh_ = true;
@@ -270,9 +277,13 @@ class ParkIntegrator final : public Integrator {
   }
 
   void factor(double alpha0) {
+    const auto start = std::chrono::steady_clock::now();
     M_ = -J_;
     M_.diagonal().array() += alpha0;
+    stats_.jacobian_seconds += secondsSince(start);
+    const auto lu_start = std::chrono::steady_clock::now();
     lu_.compute(M_);
+    stats_.linear_solver_seconds += secondsSince(lu_start);
     ++stats_.factorizations;
     alpha0_matrix_ = alpha0;
     matrix_valid_ = true;
@@ -283,7 +294,9 @@ class ParkIntegrator final : public Integrator {
     // Shampine's filter (alpha0 I - J)^-1 alpha0 (x_c - x_p): unchanged for smooth components, damped
     // for stiff ones, whose predictor error Park's method removes by its own high-frequency damping.
     residual_ = alpha0_matrix_ * (x_new_ - x_pred_);
+    const auto solve_start = std::chrono::steady_clock::now();
     delta_.noalias() = lu_.solve(residual_);
+    stats_.linear_solver_seconds += secondsSince(solve_start);
     const double sum = (delta_.array() * weights_.array()).square().sum();
     return error_constant_ * std::sqrt(sum / n_);
   }
@@ -341,8 +354,9 @@ class ParkIntegrator final : public Integrator {
   std::array<double, 4> tau_{}, alpha_{};
   int order_ = 1;
   double error_constant_ = 0;
-  Eigen::VectorXd x_new_, x_pred_, hist_sum_, residual_, delta_, f_, f_jac_, weights_, newton_weights_, xdot_new_;
-  // Newton matrix alpha0 I - J and its factorization.
+  Eigen::VectorXd x_new_, x_pred_, hist_sum_, residual_, delta_, f_, weights_, newton_weights_, xdot_new_;
+  // Newton matrix alpha0 I - J and its factorization; J from column-grouped finite differences.
+  FdJacobian fd_;
   Eigen::MatrixXd J_, M_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   double alpha0_matrix_ = 1;
@@ -354,9 +368,14 @@ class ParkIntegrator final : public Integrator {
 
 }  // namespace
 
+std::unique_ptr<Integrator> makeParkIntegrator(const OdeProblem& problem, const IntegratorSettings& settings, double t0,
+                                               const Eigen::VectorXd& x0, const ParkOptions& options) {
+  return std::make_unique<ParkIntegrator>(problem, settings, t0, x0, options);
+}
+
 std::unique_ptr<Integrator> makeParkIntegrator(int n, RhsFunction rhs, const IntegratorSettings& settings, double t0,
                                                const Eigen::VectorXd& x0, const ParkOptions& options) {
-  return std::make_unique<ParkIntegrator>(n, std::move(rhs), settings, t0, x0, options);
+  return makeParkIntegrator(OdeProblem{n, std::move(rhs), {}}, settings, t0, x0, options);
 }
 
 std::unique_ptr<Integrator> makeParkIntegrator(int n, RhsFunction rhs, const IntegratorSettings& settings, double t0,

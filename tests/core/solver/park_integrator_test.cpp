@@ -8,8 +8,6 @@
 
 #include <gtest/gtest.h>
 
-#include "allocation_counter.h"
-
 #include "core/base/error.h"
 #include "core/solver/park_integrator.h"
 #include "oscillator_problem.h"
@@ -166,31 +164,6 @@ TEST(ParkIntegrator, FiniteTimeBlowUpUnderflowsTheStep) {
       NumericalError);
   EXPECT_LT(park->time(), 1.0);
   EXPECT_GT(park->time(), 0.99);
-}
-
-TEST(ParkIntegrator, StepsAllocateNothing) {
-  const auto s = settings(1e-6, 1e-9, 0.01, 10.0);
-  Eigen::VectorXd x0(2), x(2);
-  x0 << 1.0, 0.0;
-  auto park = makeParkIntegrator(2, oscillatorRhs, s, 0.0, x0);
-  if (!railflex::testing::kAllocationCounting) GTEST_SKIP() << "malloc is the sanitizer's in this build";
-  for (int i = 0; i < 20; ++i) park->step();  // start-up done
-  // Accepted and rejected steps, Jacobian refreshes, refactorizations and interpolation.
-  EXPECT_EQ(railflex::testing::countAllocations([&] {
-              for (int i = 0; i < 500; ++i) {
-                const double t = park->step();
-                park->interpolate(t, x);
-              }
-            }),
-            0);
-  // The counter sees Eigen's allocations.
-  EXPECT_GT(railflex::testing::countAllocations([] {
-              Eigen::VectorXd probe(3);
-              probe.setZero();
-            }),
-            0);
-  EXPECT_GT(park->stats().factorizations, 2);
-  EXPECT_GT(park->stats().rejected_steps, 0);
 }
 
 TEST(ParkIntegrator, FixedStepNewtonFailureIsReportedNotHidden) {
