@@ -74,6 +74,10 @@ class IdaIntegrator final : public Integrator {
     if (!mem_) throw SystemError("IDA: cannot allocate the integrator");
     check(IDAInit(mem_, &IdaIntegrator::residualCallback, t0, yy_, yp_), "IDAInit");
     check(IDASetUserData(mem_, this), "IDASetUserData");
+    // Failures reach the caller as exceptions with the reason; IDA's own printing would only duplicate them.
+    check(IDASetErrHandlerFn(
+              mem_, [](int, const char*, const char*, char*, void*) {}, nullptr),
+          "IDASetErrHandlerFn");
     check(IDASetStopTime(mem_, s.end_time), "IDASetStopTime");
     check(IDASetMaxNumSteps(mem_, 1000000), "IDASetMaxNumSteps");
     check(IDASetMaxOrd(mem_, opt.max_order), "IDASetMaxOrd");
