@@ -160,9 +160,10 @@ Spec simulationSpec() {
                      number("output_rate", "Hz", "Output samples per second, independent of the integrator step.")
                          .defaults(200.0)
                          .positive(),
-                     choice("integrator", {"cvode_bdf", "park"},
+                     choice("integrator", {"cvode_bdf", "park", "ida_dense", "ida_klu"},
                             "Integrator: \"cvode_bdf\" SUNDIALS CVODE, BDF of variable order 1-5 with Newton; \"park\" "
-                            "Park's stiffly stable 2nd-order multistep method (docs/integrators.md).")
+                            "Park's stiffly stable 2nd-order multistep method; \"ida_dense\", \"ida_klu\" SUNDIALS "
+                            "IDA, BDF of order 1-5 on the residual form, dense or KLU sparse LU (docs/integrators.md).")
                          .defaults("cvode_bdf"),
                      number("rtol", "", "Relative error tolerance of the integrator.").defaults(1e-6).positive(),
                      number("atol", "", "Absolute error tolerance of the integrator (SI units of each state).")
