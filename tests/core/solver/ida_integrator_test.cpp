@@ -9,6 +9,7 @@
 #include "core/base/error.h"
 #include "core/solver/ida_integrator.h"
 #include "core/solver/park_integrator.h"
+#include "core/solver/sparsity_detection.h"
 #include "oscillator_problem.h"
 
 using namespace railflex;
@@ -116,6 +117,14 @@ TEST(IdaIntegrator, ParkUsesTheSparsePatternToo) {
   // Same Jacobian up to rounding (the grouped differences are bitwise the plain ones here).
   EXPECT_LT((runTo(*sparse, 0.5) - runTo(*dense, 0.5)).cwiseAbs().maxCoeff(), 1e-10);
   EXPECT_EQ(sparse->stats().jacobian_rhs_evaluations, sparse->stats().jacobian_evaluations * 7);
+}
+
+TEST(IdaIntegrator, DetectedSparsityOfTheChainIsItsPattern) {
+  const SparsityPattern detected = detectSparsity(2 * kChainMasses, chainRhs, 0.0, chainInitial());
+  const SparsityPattern exact = chainPattern();
+  EXPECT_EQ(detected.columnStart(), exact.columnStart());
+  EXPECT_EQ(detected.rows(), exact.rows());
+  EXPECT_EQ(colourColumns(detected).groups, 6);
 }
 
 TEST(IdaIntegrator, StatisticsAreConsistent) {
