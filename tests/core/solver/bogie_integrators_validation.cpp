@@ -18,6 +18,8 @@
 #include "core/engine/model.h"
 #include "core/engine/simulation.h"
 #include "core/engine/state.h"
+#include "core/engine/vehicle_builder.h"
+#include "core/model/json_file.h"
 #include "test_support.h"
 
 using namespace railflex;
@@ -83,4 +85,17 @@ TEST(BogieIntegratorsValidation, AllIntegratorsGiveTheSameWheelsetLateralDisplac
         s.factorizations, s.rhs_evaluations);
     EXPECT_LT(maxDifference(run, reference), std::string(name) == "park" ? 1e-8 : 1e-9) << name;
   }
+}
+
+// The scenario file may name every integrator the factory knows, and nothing else.
+TEST(BogieIntegratorsValidation, ScenarioAcceptsTheIntegratorNames) {
+  auto doc = model::readJsonFile(railflex::testing::sourceDir() / "examples" / "bogie.json");
+  for (const char* name : {"cvode_bdf", "park", "ida_dense", "ida_klu"}) {
+    doc["simulation"]["integrator"] = name;
+    EXPECT_TRUE(engine::checkScenarioDocument(doc, "bogie.json").empty()) << name;
+  }
+  doc["simulation"]["integrator"] = "ida_sparse";
+  const auto issues = engine::checkScenarioDocument(doc, "bogie.json");
+  ASSERT_EQ(issues.size(), 1u);
+  EXPECT_EQ(issues[0].location, "/simulation/integrator");
 }

@@ -146,6 +146,22 @@ TEST(IdaIntegrator, StatisticsAreConsistent) {
   EXPECT_GT(s.linear_solver_seconds, 0);
 }
 
+// x' = -k(t) x with k jumping from 1 to 1e4 s^-1 at t = 0.5 s: the reused df/dx (k = 1) makes Newton
+// diverge after the jump; the failure must refresh it (not only cut the step) and the solution decay.
+TEST(IdaIntegrator, StaleJacobianIsRefreshedOnConvergenceTrouble) {
+  for (const char* method : {"ida_dense", "ida_klu", "park"}) {
+    Eigen::VectorXd x0(1);
+    x0 << 1.0;
+    auto integrator = makeIntegrator(
+        1, [](double t, const auto& x, auto xd) { xd[0] = -(t < 0.5 ? 1.0 : 1e4) * x[0]; },
+        settings(method, 1e-6, 1e-9, 0.1, 1.0), 0.0, x0);
+    EXPECT_NEAR(runTo(*integrator, 0.45)[0], std::exp(-0.45), 5e-5) << method;  // Park: 1e-5
+    const long before = integrator->stats().jacobian_evaluations;
+    EXPECT_LT(std::abs(runTo(*integrator, 1.0)[0]), 1e-8) << method;
+    EXPECT_GT(integrator->stats().jacobian_evaluations, before) << method;
+  }
+}
+
 TEST(IdaIntegrator, UnknownMethodNamesTheChoices) {
   Eigen::VectorXd x0(1);
   x0 << 1.0;
