@@ -54,6 +54,78 @@ class IdaIntegrator final : public Integrator {
     fd_ = FdJacobian(pattern, fdIncrementScale(s));
     setUpMatrixPattern(pattern.withDiagonal());
 
+    try {
+      createIda(n, differential, s, t0, x0, xdot0, opt);
+    } catch (...) {
+      release();  // the destructor does not run for a half-built object
+      throw;
+    }
+  }
+
+  ~IdaIntegrator() override { release(); }
+
+  IdaIntegrator(const IdaIntegrator&) = delete;
+  IdaIntegrator& operator=(const IdaIntegrator&) = delete;
+
+  double step() override {
+    if (t_ >= settings_.end_time) return t_;
+    const auto start = std::chrono::steady_clock::now();
+    pending_ = nullptr;
+    double t_reached = t_;
+    const int flag = IDASolve(mem_, settings_.end_time, &t_reached, yy_, yp_, IDA_ONE_STEP);
+    solver_seconds_ += secondsSince(start);
+    if (flag < 0) {
+      if (pending_) std::rethrow_exception(pending_);
+      throw NumericalError(t_reached, kWhere, describeFailure(flag));
+    }
+    t_prev_ = t_;
+    t_ = t_reached;
+    if (options_.fixed_step && t_ < settings_.end_time) {
+      double h = 0;
+      IDAGetLastStep(mem_, &h);
+      if (std::abs(h / settings_.max_step - 1.0) > 1e-9) {
+        throw NumericalError(
+            t_, kWhere,
+            fmt::format("the fixed step {:.3g} s could not be kept (IDA took {:.3g} s)", settings_.max_step, h));
+      }
+    }
+    return t_;
+  }
+
+  void interpolate(double t, Eigen::VectorXd& x) const override {
+    x.resize(n_);
+    if (IDAGetDky(mem_, t, 0, dky_) != IDA_SUCCESS) {
+      for (int i = 0; i < n_; ++i) x[i] = NV_Ith_S(yy_, i);
+      return;
+    }
+    for (int i = 0; i < n_; ++i) x[i] = NV_Ith_S(dky_, i);
+  }
+
+  double time() const override { return t_; }
+
+  SolverStats stats() const override {
+    SolverStats s;
+    long v = 0;
+    IDAGetNumSteps(mem_, &v), s.steps = v;
+    IDAGetNumErrTestFails(mem_, &v), s.rejected_steps = v;
+    IDAGetNumNonlinSolvIters(mem_, &v), s.newton_iterations = v;
+    IDAGetNumNonlinSolvConvFails(mem_, &v), s.newton_failures = v;
+    IDAGetNumResEvals(mem_, &v);
+    s.rhs_evaluations = v + initial_evaluations_ + jacobian_rhs_evaluations_;
+    s.jacobian_rhs_evaluations = jacobian_rhs_evaluations_;
+    s.jacobian_evaluations = jacobian_evaluations_;
+    IDAGetNumLinSolvSetups(mem_, &v), s.factorizations = v;
+    IDAGetLastStep(mem_, &s.last_step);
+    s.rhs_seconds = rhs_seconds_;
+    s.solver_seconds = solver_seconds_ - rhs_seconds_;
+    s.jacobian_seconds = jacobian_seconds_;
+    s.linear_solver_seconds = linear_solver_seconds_;
+    return s;
+  }
+
+ private:
+  void createIda(int n, const std::vector<bool>& differential, const IntegratorSettings& s, double t0,
+                 const Eigen::VectorXd& x0, const Eigen::VectorXd* xdot0, const IdaOptions& opt) {
     check(SUNContext_Create(nullptr, &ctx_), "SUNContext_Create");
     yy_ = N_VNew_Serial(n, ctx_);
     yp_ = N_VNew_Serial(n, ctx_);
@@ -115,7 +187,7 @@ class IdaIntegrator final : public Integrator {
     check(IDASetJacFn(mem_, &IdaIntegrator::jacobianCallback), "IDASetJacFn");
   }
 
-  ~IdaIntegrator() override {
+  void release() {
     IDAFree(&mem_);
     SUNLinSolFree(ls_);
     SUNLinSolFree(inner_ls_);
@@ -124,65 +196,11 @@ class IdaIntegrator final : public Integrator {
     N_VDestroy(yp_);
     N_VDestroy(dky_);
     SUNContext_Free(&ctx_);
+    ls_ = inner_ls_ = nullptr;
+    A_ = nullptr;
+    yy_ = yp_ = dky_ = nullptr;
   }
 
-  double step() override {
-    if (t_ >= settings_.end_time) return t_;
-    const auto start = std::chrono::steady_clock::now();
-    pending_ = nullptr;
-    double t_reached = t_;
-    const int flag = IDASolve(mem_, settings_.end_time, &t_reached, yy_, yp_, IDA_ONE_STEP);
-    solver_seconds_ += secondsSince(start);
-    if (flag < 0) {
-      if (pending_) std::rethrow_exception(pending_);
-      throw NumericalError(t_reached, kWhere, describeFailure(flag));
-    }
-    t_prev_ = t_;
-    t_ = t_reached;
-    if (options_.fixed_step && t_ < settings_.end_time) {
-      double h = 0;
-      IDAGetLastStep(mem_, &h);
-      if (std::abs(h / settings_.max_step - 1.0) > 1e-9) {
-        throw NumericalError(
-            t_, kWhere,
-            fmt::format("the fixed step {:.3g} s could not be kept (IDA took {:.3g} s)", settings_.max_step, h));
-      }
-    }
-    return t_;
-  }
-
-  void interpolate(double t, Eigen::VectorXd& x) const override {
-    x.resize(n_);
-    if (IDAGetDky(mem_, t, 0, dky_) != IDA_SUCCESS) {
-      for (int i = 0; i < n_; ++i) x[i] = NV_Ith_S(yy_, i);
-      return;
-    }
-    for (int i = 0; i < n_; ++i) x[i] = NV_Ith_S(dky_, i);
-  }
-
-  double time() const override { return t_; }
-
-  SolverStats stats() const override {
-    SolverStats s;
-    long v = 0;
-    IDAGetNumSteps(mem_, &v), s.steps = v;
-    IDAGetNumErrTestFails(mem_, &v), s.rejected_steps = v;
-    IDAGetNumNonlinSolvIters(mem_, &v), s.newton_iterations = v;
-    IDAGetNumNonlinSolvConvFails(mem_, &v), s.newton_failures = v;
-    IDAGetNumResEvals(mem_, &v);
-    s.rhs_evaluations = v + initial_evaluations_ + jacobian_rhs_evaluations_;
-    s.jacobian_rhs_evaluations = jacobian_rhs_evaluations_;
-    s.jacobian_evaluations = jacobian_evaluations_;
-    IDAGetNumLinSolvSetups(mem_, &v), s.factorizations = v;
-    IDAGetLastStep(mem_, &s.last_step);
-    s.rhs_seconds = rhs_seconds_;
-    s.solver_seconds = solver_seconds_ - rhs_seconds_;
-    s.jacobian_seconds = jacobian_seconds_;
-    s.linear_solver_seconds = linear_solver_seconds_;
-    return s;
-  }
-
- private:
   // Matrix structure: the pattern with the diagonal; where each finite-difference entry and each
   // diagonal entry lives in the SUNDIALS matrix data (column-major dense or CSC sparse).
   void setUpMatrixPattern(const SparsityPattern& m) {

@@ -230,3 +230,17 @@ TEST(IdaIntegrator, BadOptionsAreRejected) {
       makeIdaIntegrator(OdeProblem{2, oscillatorRhs, {}}, settings("", 1e-6, 1e-9, 0.0, 1.0), 0.0, x0, IdaOptions{}),
       SystemError);
 }
+
+TEST(IdaIntegrator, DaeWithInconsistentSizesIsAnError) {
+  DaeProblem dae;
+  dae.n = 2;
+  dae.residual = [](double, const auto& x, const auto& xd, auto r) { r = xd - x; };
+  const Eigen::VectorXd x0 = Eigen::VectorXd::Ones(2), xd_bad = Eigen::VectorXd::Ones(3);
+  // Fails half-way through creating IDA: what was created is released (checked by ASan builds).
+  EXPECT_THROW(makeIdaIntegrator(dae, settings("", 1e-6, 1e-9, 0.1, 1.0), 0.0, x0, xd_bad, IdaOptions{}), SystemError);
+  dae.differential = {true};
+  EXPECT_THROW(makeIdaIntegrator(dae, settings("", 1e-6, 1e-9, 0.1, 1.0), 0.0, x0, x0, IdaOptions{}), SystemError);
+  dae.differential = {true, true};
+  auto ida = makeIdaIntegrator(dae, settings("", 1e-8, 1e-10, 0.1, 1.0), 0.0, x0, x0, IdaOptions{});
+  EXPECT_NEAR(runTo(*ida, 1.0)[0], std::exp(1.0), 1e-6);
+}
