@@ -24,9 +24,19 @@ struct StatField {
   const char* unit;
 };
 constexpr StatField kStats[] = {
-    {"steps", ""},           {"rejected_steps", ""},       {"newton_iterations", ""}, {"newton_failures", ""},
-    {"rhs_evaluations", ""}, {"jacobian_evaluations", ""}, {"factorizations", ""},    {"last_step", "s"},
-    {"rhs_seconds", "s"},    {"solver_seconds", "s"},
+    {"steps", ""},
+    {"rejected_steps", ""},
+    {"newton_iterations", ""},
+    {"newton_failures", ""},
+    {"rhs_evaluations", ""},
+    {"jacobian_evaluations", ""},
+    {"factorizations", ""},
+    {"last_step", "s"},
+    {"rhs_seconds", "s"},
+    {"solver_seconds", "s"},
+    {"jacobian_rhs_evaluations", ""},
+    {"jacobian_seconds", "s"},
+    {"linear_solver_seconds", "s"},
 };
 
 std::vector<double> statValues(const solver::SolverStats& s) {
@@ -39,7 +49,10 @@ std::vector<double> statValues(const solver::SolverStats& s) {
           double(s.factorizations),
           s.last_step,
           s.rhs_seconds,
-          s.solver_seconds};
+          s.solver_seconds,
+          double(s.jacobian_rhs_evaluations),
+          s.jacobian_seconds,
+          s.linear_solver_seconds};
 }
 }  // namespace
 
