@@ -23,17 +23,25 @@ struct ChannelDef {
   const char* description;
 };
 
+// Body channels are relative to the track: the local track frame at the body's projected s.
 constexpr ChannelDef kBodyChannels[] = {
-    {"x", "m", "distance along the track"},
-    {"y", "m", "lateral displacement, positive left"},
-    {"z", "m", "height of the centre of mass"},
-    {"yaw", "rad", "yaw angle"},
-    {"roll", "rad", "roll angle"},
+    {"x", "m", "distance along the track (projected s)"},
+    {"y", "m", "lateral displacement from the centre line in the track plane, positive left"},
+    {"z", "m", "height of the centre of mass above the track plane"},
+    {"yaw", "rad", "yaw angle relative to the track heading"},
+    {"roll", "rad", "roll angle relative to the track plane (cant)"},
     {"pitch", "rad", "rotation angle about the axle"},
-    {"vx", "m/s", "forward velocity"},
-    {"vy", "m/s", "lateral velocity"},
-    {"vz", "m/s", "vertical velocity"},
+    {"vx", "m/s", "forward velocity (along the track)"},
+    {"vy", "m/s", "lateral velocity (track axes)"},
+    {"vz", "m/s", "vertical velocity (track axes)"},
     {"spin_rate", "rad/s", "angular velocity about the axle"},
+};
+
+constexpr ChannelDef kRailChannels[] = {
+    {"y", "m", "lateral rail displacement under the contact by the track model (track axes)"},
+    {"z", "m", "vertical rail displacement under the contact by the track model (track axes)"},
+    {"fy", "N", "lateral force of the wheel on the rail (track axes)"},
+    {"fz", "N", "vertical force of the wheel on the rail (track axes, negative pushes down)"},
 };
 
 constexpr ChannelDef kContactChannels[] = {
@@ -53,6 +61,7 @@ constexpr ChannelDef kContactChannels[] = {
 };
 constexpr int kBodyChannelCount = sizeof(kBodyChannels) / sizeof(kBodyChannels[0]);
 constexpr int kContactChannelCount = sizeof(kContactChannels) / sizeof(kContactChannels[0]);
+constexpr int kRailChannelCount = sizeof(kRailChannels) / sizeof(kRailChannels[0]);
 constexpr const char* kSideNames[] = {"left", "right"};
 
 }  // namespace
@@ -81,6 +90,10 @@ std::shared_ptr<const Model> Model::finalize(const model::Scenario& scenario) {
       for (const auto& c : kContactChannels)
         m->channels_.push_back({fmt::format("/{}/contact/{}/{}", name, side, c.name), c.unit,
                                 fmt::format("{} wheel: {}", side, c.description)});
+    for (const char* side : kSideNames)
+      for (const auto& c : kRailChannels)
+        m->channels_.push_back({fmt::format("/{}/rail/{}/{}", name, side, c.name), c.unit,
+                                fmt::format("{} rail: {}", side, c.description)});
   }
   for (int b = static_cast<int>(sys.wheelsets().size()); b < sys.tree().bodyCount(); ++b)
     for (const auto& c : kBodyChannels)
@@ -100,9 +113,10 @@ void Model::evaluateChannels(double t, const Eigen::VectorXd& x, Eigen::VectorXd
   int k = 0;
   for (size_t i = 0; i < system_->wheelsets().size(); ++i) {
     const auto& body = ws.tree.bodies[system_->wheelsets()[i].body];
-    const double values[kBodyChannelCount] = {body.r_track.x(), body.r_track.y(),   body.r_track.z(), body.angles[0],
-                                              body.angles[1],   body.angles[2],     body.v_track.x(), body.v_track.y(),
-                                              body.v_track.z(), body.omega_body.y()};
+    const auto rel = system_->relativeToTrack(body, ws.frames[i].s);
+    const double values[kBodyChannelCount] = {rel.s,           rel.r_local.y(),    rel.r_local.z(), rel.yaw,
+                                              rel.roll,        body.angles[2],     rel.v_local.x(), rel.v_local.y(),
+                                              rel.v_local.z(), body.omega_body.y()};
     for (double v : values) out[k++] = v;
     for (const auto& c : ws.contacts[i]) {
       const double contact_values[kContactChannelCount] = {
@@ -111,12 +125,18 @@ void Model::evaluateChannels(double t, const Eigen::VectorXd& x, Eigen::VectorXd
           c.patch.b,          c.patch.p_max,    c.point_track.y()};
       for (double v : contact_values) out[k++] = v;
     }
+    for (const auto& r : ws.rails[i]) {
+      const double rail_values[kRailChannelCount] = {r.y, r.z, r.force_local.y(), r.force_local.z()};
+      for (double v : rail_values) out[k++] = v;
+    }
   }
   for (int b = static_cast<int>(system_->wheelsets().size()); b < system_->tree().bodyCount(); ++b) {
     const auto& body = ws.tree.bodies[b];
-    const double values[kBodyChannelCount - 1] = {body.r_track.x(), body.r_track.y(), body.r_track.z(),
-                                                  body.angles[0],   body.angles[1],   body.angles[2],
-                                                  body.v_track.x(), body.v_track.y(), body.v_track.z()};
+    const double guess = ws.frames.empty() ? body.r_track.x() : ws.frames[0].s;
+    const auto rel = system_->relativeToTrack(body, guess);
+    const double values[kBodyChannelCount - 1] = {rel.s,           rel.r_local.y(), rel.r_local.z(),
+                                                  rel.yaw,         rel.roll,        body.angles[2],
+                                                  rel.v_local.x(), rel.v_local.y(), rel.v_local.z()};
     for (double v : values) out[k++] = v;
   }
   for (size_t i = 0; i < system_->forceElements().size(); ++i) {

@@ -1,5 +1,6 @@
 #include "core/engine/vehicle_builder.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -7,6 +8,8 @@
 #include <fmt/format.h>
 
 #include "core/mbs/force_elements/force_element_schema.h"
+#include "core/track/lumped_track.h"
+#include "core/track/track_schema.h"
 
 namespace railflex::engine {
 
@@ -18,24 +21,86 @@ int motionIndex(const std::string& m) {
   return index.at(m);
 }
 
-// A rigid wheelset is a body on a free joint to the ground, resting on its contacts at the start:
-// approach for its static wheel load, roll from the cone radii at the initial lateral shift, forward
-// speed and spin for pure rolling.
+// A rigid wheelset is a body on a free joint to the ground, resting on its contacts at the start: placed on
+// the track frame at its s (heading, cant), approach for its static wheel load (plus the static rail
+// deflection of a massless or inertial track), roll from the cone radii at the initial lateral shift,
+// forward speed along the track and spin for pure rolling.
 mbs::Joint wheelsetJoint(int body, const model::WheelsetSpec& w, const model::Scenario& s,
-                         const mbs::ConicalWheelsetGeometry& geometry, const mbs::ContactSettings& contact) {
+                         const mbs::ConicalWheelsetGeometry& geometry, const mbs::ContactSettings& contact,
+                         const mbs::TrackFrame& frame, double rail_deflection) {
   const double wheel_load = 0.5 * w.mass * s.simulation.gravity;
   const double approach = wheel_load > 0 ? mbs::staticApproach(geometry, contact, wheel_load) : 0.0;
   const double cone = std::atan(w.conicity);
+  const Eigen::Vector3d local(0.0, w.initial.y, w.radius - approach / std::cos(cone) - rail_deflection);
+  const Eigen::Vector3d r = frame.origin + frame.A_inertial_local * local;
+  const Eigen::Vector3d v = frame.A_inertial_local * Eigen::Vector3d(s.simulation.speed, w.initial.vy, 0.0);
   mbs::Joint j = mbs::Joint::free(body);
   j.name = w.name;
-  j.initial_position = {w.position,
-                        w.initial.y,
-                        w.radius - approach / std::cos(cone),
-                        w.initial.yaw,
-                        std::atan(w.conicity * w.initial.y / geometry.contact_half_distance),
+  j.initial_position = {r.x(),
+                        r.y(),
+                        r.z(),
+                        frame.heading + w.initial.yaw,
+                        frame.cant_angle + std::atan(w.conicity * w.initial.y / geometry.contact_half_distance),
                         0.0};
-  j.initial_velocity = {s.simulation.speed, w.initial.vy, 0.0, w.initial.yaw_rate, 0.0, s.simulation.speed / w.radius};
+  j.initial_velocity = {v.x(), v.y(),
+                        v.z(), frame.curvature * s.simulation.speed + w.initial.yaw_rate,
+                        0.0,   s.simulation.speed / w.radius};
   return j;
+}
+
+// The track of the scenario: geometry and, for the lumped models, the track model with its DOFs at the
+// static deflection under the wheelsets' own weight.
+mbs::TrackSetup buildTrack(const model::Scenario& s, IssueList& issues, std::vector<double>& rail_deflection) {
+  mbs::TrackSetup setup;
+  rail_deflection.assign(s.wheelsets.size(), 0.0);
+  track::TrackDescription d;
+  try {
+    d = track::readScenarioTrack(s.track.object, s.file.parent_path(), s.file.string());
+    setup.geometry = std::make_shared<const track::TrackGeometry>(track::buildTrackGeometry(d));
+  } catch (const InputError& e) {
+    for (const auto& issue : e.issues()) issues.add(issue.location, issue.message);
+    return setup;
+  }
+  setup.nominal_gauge = d.route.gauge;
+  const int count = static_cast<int>(s.wheelsets.size());
+  const double rail_distance = d.route.rail_distance;
+  switch (d.model.type) {
+    case track::TrackModelType::Rigid:
+      return setup;
+    case track::TrackModelType::Elastic:
+      issues.add("/track/model/type",
+                 "track model \"elastic\" is not yet coupled to the engine; use \"rigid\", \"massless\" or "
+                 "\"inertial\" (the elastic track runs standalone: railflex receptance, docs/track.md section 9)");
+      return setup;
+    case track::TrackModelType::Massless: {
+      const auto& m = d.model.massless;
+      if (!(m.vertical_damping > 0) || !(m.lateral_damping > 0))
+        issues.add("/track/model/massless",
+                   "the engine's massless rail needs vertical_damping and lateral_damping > 0 (its displacement is a "
+                   "first-order state, c u' + k u = F)");
+      setup.dynamics = mbs::TrackDynamics::Massless;
+      setup.model = std::make_shared<const track::LumpedTrack>(track::LumpedTrack::massless(m, count, rail_distance));
+      break;
+    }
+    case track::TrackModelType::Inertial:
+      setup.dynamics = mbs::TrackDynamics::Inertial;
+      setup.model = std::make_shared<const track::LumpedTrack>(
+          track::LumpedTrack::inertial(d.model.inertial, count, rail_distance));
+      break;
+  }
+  // Static rail deflection under each wheel's load W = m g / 2: K q = N^T W (both rails of a wheelset).
+  const auto& model = *setup.model;
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(model.dofs());
+  for (int i = 0; i < count; ++i)
+    for (int rail : {track::kLeftRail, track::kRightRail})
+      track::addPointLoad(model.shapeAt(i, rail, 0.0), 0.0, -0.5 * s.wheelsets[i].mass * s.simulation.gravity, 0.0, f);
+  const Eigen::MatrixXd K(model.stiffness());
+  setup.initial_q = K.ldlt().solve(f);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.dofs());
+  for (int i = 0; i < count; ++i)
+    rail_deflection[i] = -0.5 * (track::railMotion(model.shapeAt(i, track::kLeftRail, 0.0), setup.initial_q, zero).z +
+                                 track::railMotion(model.shapeAt(i, track::kRightRail, 0.0), setup.initial_q, zero).z);
+  return setup;
 }
 
 mbs::Joint scenarioJoint(const model::JointSpec& spec, int child, int parent, double speed) {
@@ -75,12 +140,22 @@ std::shared_ptr<const mbs::System> buildSystem(const model::Scenario& s, IssueLi
   std::map<std::string, int> bodyIndex;
   std::vector<mbs::Joint> joints;
   std::vector<mbs::WheelsetContact> wheelsets;
-  for (const auto& w : s.wheelsets) {
+  std::vector<double> rail_deflection;
+  mbs::TrackSetup track = buildTrack(s, issues, rail_deflection);
+  if (!issues.empty()) return nullptr;
+  // The track frame at any s, for placing the bodies (a system without bodies knows the track).
+  mbs::TrackSetup geometry_only;
+  geometry_only.geometry = track.geometry;
+  geometry_only.nominal_gauge = track.nominal_gauge;
+  const mbs::System placement(mbs::MultibodyTree({}, {}), {}, {}, contact, s.simulation.gravity, geometry_only);
+  for (size_t i = 0; i < s.wheelsets.size(); ++i) {
+    const auto& w = s.wheelsets[i];
     const int body = static_cast<int>(bodies.size());
     bodies.push_back({w.name, w.mass, w.inertia});
     bodyIndex[w.name] = body;
-    wheelsets.push_back({body, {w.radius, w.conicity, 0.5 * w.contact_distance, s.track.rail_head_radius}});
-    joints.push_back(wheelsetJoint(body, w, s, wheelsets.back().geometry, contact));
+    wheelsets.push_back({body, {w.radius, w.conicity, 0.5 * w.contact_distance, s.track.rail_head_radius}, w.position});
+    joints.push_back(wheelsetJoint(body, w, s, wheelsets.back().geometry, contact, placement.trackFrame(w.position),
+                                   rail_deflection[i]));
   }
   for (const auto& b : s.bodies) {
     bodyIndex[b.name] = static_cast<int>(bodies.size());
@@ -96,10 +171,15 @@ std::shared_ptr<const mbs::System> buildSystem(const model::Scenario& s, IssueLi
   for (size_t i = 0; i < s.bodies.size(); ++i) {
     const int body = static_cast<int>(s.wheelsets.size() + i);
     if (hasJoint[body]) continue;
+    // Placed on the track frame at s = x: (y, z) in the canted track plane, heading and cant angle.
+    const auto frame = placement.trackFrame(s.bodies[i].position.x());
+    const Eigen::Vector3d r =
+        frame.origin + frame.A_inertial_local * Eigen::Vector3d(0, s.bodies[i].position.y(), s.bodies[i].position.z());
+    const Eigen::Vector3d v = frame.A_inertial_local * Eigen::Vector3d(s.simulation.speed, 0, 0);
     mbs::Joint j = mbs::Joint::free(body);
     j.name = s.bodies[i].name;
-    j.initial_position = {s.bodies[i].position.x(), s.bodies[i].position.y(), s.bodies[i].position.z(), 0, 0, 0};
-    j.initial_velocity = {s.simulation.speed, 0, 0, 0, 0, 0};
+    j.initial_position = {r.x(), r.y(), r.z(), frame.heading, frame.cant_angle, 0};
+    j.initial_velocity = {v.x(), v.y(), v.z(), frame.curvature * s.simulation.speed, 0, 0};
     joints.push_back(j);
   }
 
@@ -128,7 +208,7 @@ std::shared_ptr<const mbs::System> buildSystem(const model::Scenario& s, IssueLi
   if (!issues.empty()) return nullptr;
   try {
     return std::make_shared<mbs::System>(mbs::MultibodyTree(std::move(bodies), std::move(joints)), std::move(wheelsets),
-                                         std::move(elements), contact, s.simulation.gravity);
+                                         std::move(elements), contact, s.simulation.gravity, std::move(track));
   } catch (const InputError& e) {
     for (const auto& issue : e.issues()) issues.add("/vehicle/joints (" + issue.location + ")", issue.message);
     return nullptr;
@@ -149,6 +229,18 @@ std::vector<Issue> checkScenarioDocument(const nlohmann::json& document, const s
             mbs::readForceElement((*list)[i], fmt::format("/vehicle/force_elements/{}", i), elements);
     }
     issues.insert(issues.end(), elements.issues().begin(), elements.issues().end());
+    // The track's own checks (route, CSV files, model parameters) unless its schema already failed.
+    const bool track_schema_failed = std::any_of(issues.begin(), issues.end(), [](const Issue& i) {
+      return i.location == "/track" || i.location.rfind("/track/", 0) == 0;
+    });
+    const auto track = document.find("track");
+    if (!track_schema_failed && track != document.end()) {
+      try {
+        track::readScenarioTrack(*track, std::filesystem::path(file).parent_path(), file);
+      } catch (const InputError& e) {
+        issues.insert(issues.end(), e.issues().begin(), e.issues().end());
+      }
+    }
     return issues;
   }
   IssueList rest(file);

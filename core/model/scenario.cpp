@@ -7,6 +7,7 @@
 
 #include "core/model/json_file.h"
 #include "core/model/scenario_schema.h"
+#include "core/model/track_schema.h"
 
 namespace railflex::model {
 
@@ -180,7 +181,7 @@ Scenario scenarioFromJson(const json& document, const std::string& file) {
   for (const auto& j : vehicle["joints"]) s.joints.push_back(jointFromJson(j));
   s.force_elements = vehicle["force_elements"];
   const auto& t = doc["track"];
-  s.track = {t["model"], t["rail_head_radius"], t["sleeper_spacing"], t["length"]};
+  s.track = {t, t["model"]["type"], t["rail_head_radius"], t["model"]["elastic"]["sleeper_spacing"], t["length"]};
   const auto& c = doc["contact"];
   s.contact = {c["E"], c["nu"], c["creep_model"]};
   const auto& m = doc["simulation"];
@@ -194,6 +195,18 @@ Scenario scenarioFromJson(const json& document, const std::string& file) {
 Scenario loadScenario(const std::filesystem::path& file) {
   return scenarioFromJson(readJsonFile(file), file.string());
 }
+
+namespace {
+json trackJson(const TrackSpec& t) {
+  IssueList ignored;
+  json j = normalize(t.object.is_object() ? t.object : json::object(), *trackObjectSpec(), "/track", ignored);
+  j["model"]["type"] = t.model;
+  j["rail_head_radius"] = t.rail_head_radius;
+  j["model"]["elastic"]["sleeper_spacing"] = t.sleeper_spacing;
+  j["length"] = t.length;
+  return j;
+}
+}  // namespace
 
 json toJson(const Scenario& s) {
   json wheelsets = json::array();
@@ -220,11 +233,7 @@ json toJson(const Scenario& s) {
           {"description", s.description},
           {"vehicle",
            {{"wheelsets", wheelsets}, {"bodies", bodies}, {"joints", joints}, {"force_elements", s.force_elements}}},
-          {"track",
-           {{"model", s.track.model},
-            {"rail_head_radius", s.track.rail_head_radius},
-            {"sleeper_spacing", s.track.sleeper_spacing},
-            {"length", s.track.length}}},
+          {"track", trackJson(s.track)},
           {"contact", {{"E", s.contact.E}, {"nu", s.contact.nu}, {"creep_model", s.contact.creep_model}}},
           {"simulation",
            {{"speed", m.speed},

@@ -65,11 +65,15 @@ struct JointSpec {
   std::vector<PrescribedSpec> prescribed;
 };
 
+// The `track` object (schema: core/model/track_schema.h; read into the route, irregularities and track
+// model by core/track, track::readScenarioTrack). The fields below are the values the view and the
+// contact use; toJson writes them back into `object`.
 struct TrackSpec {
-  std::string model = "rigid";
-  double rail_head_radius = 0.3;  // transverse radius of the rail crown [m]
-  double sleeper_spacing = 0.6;   // [m]
-  double length = 100;            // length of track shown and simulated [m]
+  nlohmann::json object = nlohmann::json::object();  // the normalized track object (every field)
+  std::string model = "rigid";                       // model/type: rigid | massless | inertial | elastic
+  double rail_head_radius = 0.3;                     // transverse radius of the rail crown [m]
+  double sleeper_spacing = 0.6;                      // model/elastic/sleeper_spacing, also drawn in the view [m]
+  double length = 100;                               // length of track shown in the 3D view [m]
 };
 
 struct ContactSpec {

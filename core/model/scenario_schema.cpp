@@ -1,6 +1,7 @@
 #include "core/model/scenario_schema.h"
 
 #include "core/model/scenario.h"
+#include "core/model/track_schema.h"
 
 namespace railflex::model {
 
@@ -123,20 +124,6 @@ Spec vehicleSpec() {
       }});
 }
 
-Spec trackSpec() {
-  return std::make_shared<ObjectSpec>(ObjectSpec{
-      "track",
-      "The track under the vehicle.",
-      {
-          choice("model", {"rigid"}, "Track model: rigid rails fixed to the ground.").defaults("rigid"),
-          number("rail_head_radius", "m", "Transverse radius of the rail crown (Hertz contact).")
-              .defaults(0.3)
-              .positive(),
-          number("sleeper_spacing", "m", "Distance between sleepers.").defaults(0.6).positive(),
-          number("length", "m", "Length of the track section shown in the 3D view.").defaults(100.0).positive(),
-      }});
-}
-
 Spec contactSpec() {
   return std::make_shared<ObjectSpec>(
       ObjectSpec{"contact",
@@ -196,7 +183,7 @@ std::shared_ptr<const ObjectSpec> buildScenarioSchema() {
                      text("name", "Name of the case.").defaults(""),
                      text("description", "Free text.").defaults(""),
                      object("vehicle", vehicleSpec(), "The vehicle.").isRequired(),
-                     object("track", trackSpec(), "The track."),
+                     object("track", trackObjectSpec(), "The track (docs/track.md)."),
                      object("contact", contactSpec(), "Wheel-rail contact."),
                      object("simulation", simulationSpec(), "Simulation settings."),
                      object("output", outputSpec(), "Result file."),

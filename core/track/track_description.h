@@ -138,6 +138,8 @@ struct TrackDescription {
   RouteSpec route;
   IrregularitySpec irregularities;
   TrackModelSpec model;
+  double rail_head_radius = 0.3;  // transverse radius of the rail crown for the conical wheel contact [m]
+  double length = 100;            // track drawn in the 3D view; the straight of a scenario without a route [m]
 };
 
 // The alignment of a route: elements are turned into segments (transitions take their curvature, cant

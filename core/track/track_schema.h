@@ -19,4 +19,9 @@ const railflex::model::ObjectSpec& trackSchema();
 TrackDescription readTrack(const nlohmann::json& track, const std::filesystem::path& base_dir, const std::string& file,
                            const std::string& pointer = "");
 
+// The `track` object of a scenario file (errors below "/track"): as readTrack, but a track without a route
+// runs on a straight line of `length` (the scenario's default track).
+TrackDescription readScenarioTrack(const nlohmann::json& track, const std::filesystem::path& base_dir,
+                                   const std::string& file);
+
 }  // namespace railflex::track
