@@ -247,13 +247,14 @@ TEST(TrackCouplingValidation, InertialRailWheelBounceMatchesTheTwoMassModel) {
   M << kMass, 0, 0, m_r;
   K << 2 * k_c, -2 * k_c, -2 * k_c, 2 * k_c + 2 * k_r;
   C << 2 * c_c, -2 * c_c, -2 * c_c, 2 * c_c + 2 * c_r;
-  Eigen::Matrix4d A = Eigen::Matrix4d::Zero();
-  A.topRightCorner<2, 2>().setIdentity();
-  A.bottomLeftCorner<2, 2>() = -M.inverse() * K;
-  A.bottomRightCorner<2, 2>() = -M.inverse() * C;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(4, 4);
+  A.topRightCorner(2, 2).setIdentity();
+  A.bottomLeftCorner(2, 2) = -M.inverse() * K;
+  A.bottomRightCorner(2, 2) = -M.inverse() * C;
+  const Eigen::VectorXcd eigenvalues = Eigen::EigenSolver<Eigen::MatrixXd>(A).eigenvalues();
   double f_low = 1e30;
-  for (const auto& lambda : Eigen::EigenSolver<Eigen::Matrix4d>(A).eigenvalues())
-    if (lambda.imag() > 0) f_low = std::min(f_low, lambda.imag() / (2 * std::numbers::pi));
+  for (Eigen::Index i = 0; i < eigenvalues.size(); ++i)
+    if (eigenvalues[i].imag() > 0) f_low = std::min(f_low, eigenvalues[i].imag() / (2 * std::numbers::pi));
   // Undamped lower mode shape for the initial displacement.
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> modes(K, M);
   const Eigen::Vector2d shape = modes.eigenvectors().col(0) / modes.eigenvectors()(0, 0);
