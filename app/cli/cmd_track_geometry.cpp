@@ -129,7 +129,9 @@ int run(const Options& o) {
   const bool scenario_like = document.is_object() && document.contains("track");
   const json& track_json = scenario_like ? document["track"] : document;
   const auto base = std::filesystem::path(o.file).parent_path();
-  const auto description = track::readTrack(track_json, base, o.file, scenario_like ? "/track" : "");
+  // A scenario's track without a route is the straight of its `length`, as in a run.
+  const auto description =
+      scenario_like ? track::readScenarioTrack(track_json, base, o.file) : track::readTrack(track_json, base, o.file);
   const auto geometry = track::buildTrackGeometry(description);
   const double length = geometry.alignment.length();
   const size_t n = static_cast<size_t>(std::floor(length / o.ds + 1e-9)) + 1;

@@ -164,3 +164,31 @@ TEST(Cli, InterruptStopsCleanlyAndKeepsResults) {
   EXPECT_EQ(results.runInfo().status, "cancelled");
   EXPECT_GE(results.read("/time").size(), 1u);  // at least the initial sample, whatever the machine load
 }
+
+TEST(Cli, TrackOfAScenarioInTrackGeometryValidateAndRun) {
+  const auto curve = railflex::testing::sourceDir() / "examples" / "curve-bogie.json";
+  // track-geometry reads the scenario's route: 20 + 40 + 300 + 40 + 200 m.
+  auto r = runCli("track-geometry " + curve.string() + " --json --ds 10");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("\"length\": 600"), std::string::npos) << r.output.substr(0, 200);
+  // A scenario without a route runs on a straight of its track length.
+  r = runCli("track-geometry " + exampleScenario().string() + " --json --ds 50");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("\"length\": 100"), std::string::npos);
+  // A track model the engine does not couple: exit 2 with the pointer and the reason.
+  const auto dir = scratchDir();
+  std::ifstream in(exampleScenario());
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto pos = text.find("\"track\": {");
+  ASSERT_NE(pos, std::string::npos);
+  text.insert(pos + 10, "\"model\": {\"type\": \"elastic\"}, ");
+  const auto file = writeScenario(dir, text);
+  r = runCli("validate " + file.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("/track/model/type: track model \"elastic\" is not yet coupled to the engine"),
+            std::string::npos)
+      << r.output;
+  r = runCli("run " + file.string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_FALSE(fs::exists(dir / "out" / "results.h5"));
+}
