@@ -27,21 +27,26 @@ int motionIndex(const std::string& m) {
 // forward speed along the track and spin for pure rolling.
 mbs::Joint wheelsetJoint(int body, const model::WheelsetSpec& w, const model::Scenario& s,
                          const mbs::ConicalWheelsetGeometry& geometry, const mbs::ContactSettings& contact,
-                         const mbs::TrackFrame& frame, double rail_deflection) {
+                         const mbs::TrackFrame& frame, double rail_deflection,
+                         const track::IrregularityPoint& irregularity) {
   const double wheel_load = 0.5 * w.mass * s.simulation.gravity;
   const double approach = wheel_load > 0 ? mbs::staticApproach(geometry, contact, wheel_load) : 0.0;
   const double cone = std::atan(w.conicity);
-  const Eigen::Vector3d local(0.0, w.initial.y, w.radius - approach / std::cos(cone) - rail_deflection);
+  // On the irregular rails: their mean height and lateral alignment, rolled by the cross level.
+  const Eigen::Vector3d local(0.0, w.initial.y + irregularity.value[1],
+                              w.radius - approach / std::cos(cone) - rail_deflection + irregularity.value[0]);
+  const double cross_level_roll = irregularity.value[2] / (2 * geometry.contact_half_distance);
   const Eigen::Vector3d r = frame.origin + frame.A_inertial_local * local;
   const Eigen::Vector3d v = frame.A_inertial_local * Eigen::Vector3d(s.simulation.speed, w.initial.vy, 0.0);
   mbs::Joint j = mbs::Joint::free(body);
   j.name = w.name;
-  j.initial_position = {r.x(),
-                        r.y(),
-                        r.z(),
-                        frame.heading + w.initial.yaw,
-                        frame.cant_angle + std::atan(w.conicity * w.initial.y / geometry.contact_half_distance),
-                        0.0};
+  j.initial_position = {
+      r.x(),
+      r.y(),
+      r.z(),
+      frame.heading + w.initial.yaw,
+      frame.cant_angle + cross_level_roll + std::atan(w.conicity * w.initial.y / geometry.contact_half_distance),
+      0.0};
   j.initial_velocity = {v.x(), v.y(),
                         v.z(), frame.curvature * s.simulation.speed + w.initial.yaw_rate,
                         0.0,   s.simulation.speed / w.radius};
@@ -154,8 +159,9 @@ std::shared_ptr<const mbs::System> buildSystem(const model::Scenario& s, IssueLi
     bodies.push_back({w.name, w.mass, w.inertia});
     bodyIndex[w.name] = body;
     wheelsets.push_back({body, {w.radius, w.conicity, 0.5 * w.contact_distance, s.track.rail_head_radius}, w.position});
+    const auto irregularity = track.geometry->irregularities.evaluate(w.position);
     joints.push_back(wheelsetJoint(body, w, s, wheelsets.back().geometry, contact, placement.trackFrame(w.position),
-                                   rail_deflection[i]));
+                                   rail_deflection[i], irregularity));
   }
   for (const auto& b : s.bodies) {
     bodyIndex[b.name] = static_cast<int>(bodies.size());

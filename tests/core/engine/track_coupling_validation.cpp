@@ -86,6 +86,7 @@ std::vector<double> means(Probe& p, double t0, double t1, double dt,
 // order M (v^2/R - g cant / b); with balanced cant (cant deficiency 0) F_y = 0;
 // the load normal to the track plane is M (g cos(phi) + v^2/R sin(phi)). The bogie's lateral kinematic mode (period
 // about 1.8 s at 20 m/s) decays by about 0.4 per period; the mean is taken over one period after 8 s.
+// Tolerances: 0.2 % of M v^2/R (balanced), 0.5 % of the force (deficiency); measured: 0.1 N and 0.2 N.
 struct CurveResult {
   double lateral_force = 0, reference_force = 0, centrifugal = 0, speed = 0;
   double load_left = 0, load_right = 0, y_front = 0, y_rear = 0;
@@ -140,23 +141,27 @@ TEST(TrackCouplingValidation, BogieInACurveWithBalancedCantNeedsNoLateralForce) 
   const double radius = 500, speed = 20;
   const double cant = 1.5 * std::sin(std::atan(speed * speed / (radius * kGravity)));  // deficiency 0
   const auto r = steadyBogieCurve(radius, cant, speed);
-  // Balanced cant: the lateral rail force vanishes to within 1 % of M v^2 / R, the rails carry equal loads.
-  EXPECT_NEAR(r.lateral_force, r.reference_force, 0.01 * r.centrifugal)
+  // Balanced cant: the lateral rail force vanishes to within 0.2 % of M v^2 / R (measured: 0.1 N of 4.5 kN).
+  EXPECT_NEAR(r.lateral_force, r.reference_force, 0.002 * r.centrifugal)
       << "F_y " << r.lateral_force << " N, reference " << r.reference_force << " N, M v^2/R " << r.centrifugal;
   EXPECT_NEAR((r.load_left + r.load_right) / r.reference_normal, 1.0, 0.005);
-  std::printf("balanced: F_y %.1f N (M v^2/R %.0f N), loads %.0f / %.0f N, y %.2f / %.2f mm\n", r.lateral_force,
-              r.centrifugal, r.load_left, r.load_right, 1e3 * r.y_front, 1e3 * r.y_rear);
+  std::printf(
+      "balanced: F_y %.1f N, reference %.1f N (M v^2/R %.0f N), loads %.0f / %.0f N, normal ratio %.5f, y %.2f / "
+      "%.2f mm\n",
+      r.lateral_force, r.reference_force, r.centrifugal, r.load_left, r.load_right,
+      (r.load_left + r.load_right) / r.reference_normal, 1e3 * r.y_front, 1e3 * r.y_rear);
 }
 
 TEST(TrackCouplingValidation, BogieInACurveWithCantDeficiencyBalancesTheQuasiStaticForce) {
   const double radius = 500, speed = 20, cant = 0.06;  // about half the balancing cant
   const auto r = steadyBogieCurve(radius, cant, speed);
   EXPECT_GT(r.reference_force, 0.3 * r.centrifugal);  // the case has a real deficiency
-  EXPECT_NEAR(r.lateral_force / r.reference_force, 1.0, 0.02)
+  EXPECT_NEAR(r.lateral_force / r.reference_force, 1.0, 0.005)
       << "F_y " << r.lateral_force << " N, M (v^2/R cos phi - g sin phi) " << r.reference_force << " N";
   EXPECT_NEAR((r.load_left + r.load_right) / r.reference_normal, 1.0, 0.005);
-  std::printf("deficiency: F_y %.1f N, reference %.1f N, loads %.0f / %.0f N, y %.2f / %.2f mm\n", r.lateral_force,
-              r.reference_force, r.load_left, r.load_right, 1e3 * r.y_front, 1e3 * r.y_rear);
+  std::printf("deficiency: F_y %.1f N, reference %.1f N, loads %.0f / %.0f N, normal ratio %.5f, y %.2f / %.2f mm\n",
+              r.lateral_force, r.reference_force, r.load_left, r.load_right,
+              (r.load_left + r.load_right) / r.reference_normal, 1e3 * r.y_front, 1e3 * r.y_rear);
 }
 
 // A single cosine dip of depth a and length L in both rails (measured-irregularity CSV), run over at low
