@@ -60,7 +60,7 @@ mbs::TrackSetup buildTrack(const model::Scenario& s, IssueList& issues, std::vec
   rail_deflection.assign(s.wheelsets.size(), 0.0);
   track::TrackDescription d;
   try {
-    d = track::readScenarioTrack(s.track.object, s.file.parent_path(), s.file.string());
+    d = track::readScenarioTrack(model::trackDocument(s.track), s.file.parent_path(), s.file.string());
     setup.geometry = std::make_shared<const track::TrackGeometry>(track::buildTrackGeometry(d));
   } catch (const InputError& e) {
     for (const auto& issue : e.issues()) issues.add(issue.location, issue.message);

@@ -196,8 +196,7 @@ Scenario loadScenario(const std::filesystem::path& file) {
   return scenarioFromJson(readJsonFile(file), file.string());
 }
 
-namespace {
-json trackJson(const TrackSpec& t) {
+json trackDocument(const TrackSpec& t) {
   IssueList ignored;
   json j = normalize(t.object.is_object() ? t.object : json::object(), *trackObjectSpec(), "/track", ignored);
   j["model"]["type"] = t.model;
@@ -206,7 +205,6 @@ json trackJson(const TrackSpec& t) {
   j["length"] = t.length;
   return j;
 }
-}  // namespace
 
 json toJson(const Scenario& s) {
   json wheelsets = json::array();
@@ -233,7 +231,7 @@ json toJson(const Scenario& s) {
           {"description", s.description},
           {"vehicle",
            {{"wheelsets", wheelsets}, {"bodies", bodies}, {"joints", joints}, {"force_elements", s.force_elements}}},
-          {"track", trackJson(s.track)},
+          {"track", trackDocument(s.track)},
           {"contact", {{"E", s.contact.E}, {"nu", s.contact.nu}, {"creep_model", s.contact.creep_model}}},
           {"simulation",
            {{"speed", m.speed},

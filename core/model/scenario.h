@@ -114,6 +114,8 @@ struct Scenario {
   std::filesystem::path file;  // where it was read from (relative paths inside resolve against it)
 };
 
+// The complete track object: `object` with the fields of TrackSpec written into it (what a run uses).
+nlohmann::json trackDocument(const TrackSpec& track);
 // Validates a scenario document; throws InputError listing every problem with its JSON pointer.
 Scenario scenarioFromJson(const nlohmann::json& document, const std::string& file = {});
 // Reads and validates a scenario file.
