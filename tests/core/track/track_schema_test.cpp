@@ -166,5 +166,21 @@ TEST(TrackSchema, UserPsdTableInterpolatesLogLogAndSynthesizes) {
                        "/track/irregularities/table_file", "needs"));
 }
 
+TEST(TrackSchema, ScenarioTrackWithoutRouteIsAStraightOfItsLength) {
+  const auto d = readScenarioTrack(json{{"length", 250.0}, {"rail_head_radius", 0.2}}, ".", "s.json");
+  ASSERT_EQ(d.route.elements.size(), 1u);
+  EXPECT_EQ(d.route.elements[0].type, RouteElementType::Straight);
+  EXPECT_DOUBLE_EQ(d.route.elements[0].length, 250.0);
+  EXPECT_DOUBLE_EQ(d.rail_head_radius, 0.2);
+  EXPECT_DOUBLE_EQ(d.length, 250.0);
+  // Errors of a scenario's track point below /track.
+  try {
+    readScenarioTrack(json{{"length", -1.0}}, ".", "s.json");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(hasIssue(e.issues(), "/track/length", "> 0"));
+  }
+}
+
 }  // namespace
 }  // namespace railflex::track
