@@ -158,7 +158,10 @@ std::shared_ptr<const mbs::System> buildSystem(const model::Scenario& s, IssueLi
     const int body = static_cast<int>(bodies.size());
     bodies.push_back({w.name, w.mass, w.inertia});
     bodyIndex[w.name] = body;
-    wheelsets.push_back({body, {w.radius, w.conicity, 0.5 * w.contact_distance, s.track.rail_head_radius}, w.position});
+    wheelsets.push_back({body,
+                         {w.radius, w.conicity, 0.5 * w.contact_distance, s.track.rail_head_radius},
+                         w.position,
+                         s.simulation.speed});
     const auto irregularity = track.geometry->irregularities.evaluate(w.position);
     joints.push_back(wheelsetJoint(body, w, s, wheelsets.back().geometry, contact, placement.trackFrame(w.position),
                                    rail_deflection[i], irregularity));

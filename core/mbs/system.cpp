@@ -100,7 +100,9 @@ double System::project(const Vector3d& p, double s) const {
     const auto f = trackFrame(s);
     const Eigen::Vector2d t(std::cos(f.heading), std::sin(f.heading)), n(-t.y(), t.x());
     const Eigen::Vector2d d = p.head<2>() - f.origin.head<2>();
-    const double step = d.dot(t) / std::max(1.0 - f.curvature * d.dot(n), 0.1);
+    // Far from the solution (1 - curvature d small or negative) a plain step still converges on curves.
+    const double denominator = 1.0 - f.curvature * d.dot(n);
+    const double step = d.dot(t) / (denominator > 0.5 ? denominator : 1.0);
     s += step;
     if (std::abs(step) < 1e-10) break;
   }
@@ -125,7 +127,6 @@ SystemWorkspace System::makeWorkspace() const {
   ws.contacts.resize(wheelsets_.size());
   ws.elements.resize(elements_.size());
   ws.frames.resize(wheelsets_.size());
-  for (size_t i = 0; i < wheelsets_.size(); ++i) ws.frames[i].s = wheelsets_[i].s0;
   ws.rails.resize(wheelsets_.size());
   ws.track_force = Eigen::VectorXd::Zero(track_dofs_);
   return ws;
@@ -175,7 +176,7 @@ RailUnderWheel System::railUnderWheel(const TrackFrame& f, const WheelsetContact
   return r;
 }
 
-void System::wheelsetContacts(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot,
+void System::wheelsetContacts(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot,
                               SystemWorkspace& ws) const {
   const int offset = trackStateOffset();
   const auto q_track = x.segment(offset, track_dofs_);
@@ -185,11 +186,12 @@ void System::wheelsetContacts(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen:
   for (size_t i = 0; i < wheelsets_.size(); ++i) {
     const auto& w = wheelsets_[i];
     const auto& k = ws.tree.bodies[w.body];
-    const TrackFrame f = trackFrame(project(k.r_track, ws.frames[i].s));
+    const double guess = ws.frames_valid ? ws.frames[i].s : w.s0 + w.speed * t;
+    const TrackFrame f = trackFrame(project(k.r_track, guess));
     ws.frames[i] = f;
-    const Eigen::Vector2d t(std::cos(f.heading), std::sin(f.heading)), n(-t.y(), t.x());
-    const double lateral = (k.r_track.head<2>() - f.origin.head<2>()).dot(n);
-    const double s_rate = k.v_track.head<2>().dot(t) / std::max(1.0 - f.curvature * lateral, 0.1);
+    const Eigen::Vector2d tangent(std::cos(f.heading), std::sin(f.heading)), normal(-tangent.y(), tangent.x());
+    const double lateral = (k.r_track.head<2>() - f.origin.head<2>()).dot(normal);
+    const double s_rate = k.v_track.head<2>().dot(tangent) / std::max(1.0 - f.curvature * lateral, 0.1);
     for (Side side : {Side::Left, Side::Right}) {
       const int r = static_cast<int>(side);
       auto& rail = ws.rails[i][r];
@@ -237,6 +239,7 @@ void System::wheelsetContacts(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen:
       addShapeLoad(shape.vertical_dofs, shape.vertical, rail.force_local.z(), ws.track_force);
     }
   }
+  ws.frames_valid = true;
   if (inertial) {
     ws.track_force.noalias() -= C_ * v_track;
     ws.track_force.noalias() -= K_ * q_track;
@@ -253,7 +256,7 @@ void System::derivative(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Ei
     ws.wrenches[b] = Wrench{};
     ws.wrenches[b].force.z() = -tree_.bodies()[b].mass * gravity_;
   }
-  wheelsetContacts(x, xdot, ws);
+  wheelsetContacts(t, x, xdot, ws);
   auto kinematicsOf = [&](int body) -> const BodyKinematics& {
     return body < 0 ? groundKinematics() : ws.tree.bodies[body];
   };

@@ -28,7 +28,8 @@ namespace railflex::mbs {
 struct WheelsetContact {
   int body = 0;
   ConicalWheelsetGeometry geometry;
-  double s0 = 0;  // distance along the track at t = 0 (first guess of the projection) [m]
+  double s0 = 0;     // distance along the track at t = 0 [m]
+  double speed = 0;  // nominal forward speed: s0 + speed t is the first guess of the projection [m/s]
 };
 
 // A force element between two tree bodies (index -1: the ground), with its internal states at
@@ -85,6 +86,7 @@ struct SystemWorkspace {
   std::vector<ForceElementResult> elements;
   std::vector<std::array<WheelContactState, 2>> contacts;  // per wheelset: left, right
   std::vector<TrackFrame> frames;                          // per wheelset: track frame at its s
+  bool frames_valid = false;                               // frames hold a previous evaluation (projection guess)
   std::vector<std::array<RailPointState, 2>> rails;        // per wheelset: left, right
   Eigen::VectorXd track_force;                             // generalized force on the track DOFs
 };
@@ -118,7 +120,7 @@ class System {
  private:
   RailUnderWheel railUnderWheel(const TrackFrame& f, const WheelsetContact& w, Side side, double s_rate,
                                 const RailPointState& rail) const;
-  void wheelsetContacts(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot,
+  void wheelsetContacts(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot,
                         SystemWorkspace& ws) const;
 
   MultibodyTree tree_;
