@@ -36,6 +36,7 @@
 #include "ui/widgets/scenario_document.h"
 #include "ui/widgets/scenario_tree.h"
 #include "ui/widgets/track_layout_editor.h"
+#include "ui/widgets/wheelset_editor.h"
 #include "ui/widgets/vehicle_editor_actions.h"
 #include "ui/widgets/vtk_opengl_widget.h"
 
@@ -230,6 +231,8 @@ void MainWindow::createActions() {
       ->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_P));
   auto* track_layout = tools_menu->addAction(tr("&Track Layout..."), this, &MainWindow::openTrackLayout);
   track_layout->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_T));
+  tools_menu->addAction(tr("&Wheelset Model..."), this, &MainWindow::openWheelsetEditor)
+      ->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_W));
 
   auto* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About RailFlex"), this, [this] {
@@ -276,6 +279,12 @@ void MainWindow::openTrackLayout() {
   editor->setAttribute(Qt::WA_DeleteOnClose);
   const auto dir = document_->file().parent_path();
   editor->setTrack(TrackLayoutEditor::trackOrDefault(document_->value("/track"), dir), dir);
+  editor->show();
+}
+
+void MainWindow::openWheelsetEditor() {
+  auto* editor = new WheelsetEditor(this);
+  editor->setAttribute(Qt::WA_DeleteOnClose);
   editor->show();
 }
 

@@ -79,6 +79,7 @@ class MainWindow : public QMainWindow {
   void setCamera(scene::CameraPreset preset);
   void openProfileView();  // Tools > Profile View...
   void openTrackLayout();
+  void openWheelsetEditor();
 
   ScenarioDocument* document_;
   ScenarioTree* tree_ = nullptr;

@@ -5,6 +5,7 @@
 #include <QRegularExpression>
 
 #include "core/model/schema.h"
+#include "ui/widgets/json_document.h"
 #include "ui/widgets/track_document.h"
 
 namespace railflex::widgets {
@@ -42,7 +43,19 @@ bool problemAt(const Issue& issue, const std::string& pointer) {
 
 TrackPropertyPanel::TrackPropertyPanel(TrackDocument* document, std::string pointer, const model::ObjectSpec& spec,
                                        QWidget* parent)
-    : QTreeWidget(parent), document_(document), pointer_(std::move(pointer)), spec_(spec) {
+    : TrackPropertyPanel(
+          document, [document]() -> const std::vector<Issue>& { return document->issues(); },
+          [document](const std::string& p) { return describeTrackPointer(document->json(), p); }, std::move(pointer),
+          spec, parent) {}
+
+TrackPropertyPanel::TrackPropertyPanel(JsonDocument* document, IssueSource issues, PointerName describe,
+                                       std::string pointer, const model::ObjectSpec& spec, QWidget* parent)
+    : QTreeWidget(parent),
+      document_(document),
+      issues_(std::move(issues)),
+      describe_(std::move(describe)),
+      pointer_(std::move(pointer)),
+      spec_(spec) {
   setColumnCount(3);
   setHeaderLabels({tr("Property"), tr("Value"), tr("Unit")});
   header()->setSectionResizeMode(kName, QHeaderView::ResizeToContents);
@@ -64,13 +77,19 @@ void TrackPropertyPanel::refresh() {
   clear();
   addObject(invisibleRootItem(), pointer_, spec_);
   expandAll();
+  for (QTreeWidgetItem* item : collapsed_) item->setExpanded(false);
+  collapsed_.clear();
   if (auto* item = itemOf(current.toStdString())) setCurrentItem(item);
   updating_ = false;
 }
 
 void TrackPropertyPanel::addObject(QTreeWidgetItem* parent, const std::string& pointer, const model::ObjectSpec& spec) {
-  const auto& issues = document_->issues();
+  const auto& issues = issues_();
   for (const auto& f : spec.fields) {
+    if (f.type == ValueType::ObjectArray && show_arrays_ && f.object && (!filter_ || filter_(pointer, f.key))) {
+      addArray(parent, pointer + "/" + f.key, f);
+      continue;
+    }
     if (f.type == ValueType::ObjectArray || f.type == ValueType::ExternalArray) continue;
     if (filter_ && !filter_(pointer, f.key)) continue;
     const std::string at = pointer + "/" + f.key;
@@ -127,6 +146,37 @@ void TrackPropertyPanel::addObject(QTreeWidgetItem* parent, const std::string& p
   }
 }
 
+void TrackPropertyPanel::addArray(QTreeWidgetItem* parent, const std::string& pointer, const model::Field& f) {
+  const nlohmann::json array = document_->value(pointer);
+  const int count = array.is_array() ? static_cast<int>(array.size()) : 0;
+  auto* group = new QTreeWidgetItem(parent);
+  group->setText(kName, tr("%1 (%2)").arg(titleOf(f.key)).arg(count));
+  group->setData(0, kPointerRole, QString::fromStdString(pointer));
+  QFont bold = group->font(kName);
+  bold.setBold(true);
+  group->setFont(kName, bold);
+  group->setFirstColumnSpanned(true);
+  group->setToolTip(kName, QString::fromStdString(f.description));
+  group->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+  for (const auto& issue : issues_())
+    if (issue.location == pointer) group->setBackground(kName, QColor(255, 205, 205));
+  if (count > collapse_above_) collapsed_.push_back(group);
+  for (int i = 0; i < count; ++i) {
+    const std::string at = pointer + "/" + std::to_string(i);
+    auto* element = new QTreeWidgetItem(group);
+    QString label = tr("%1 %2").arg(QString::fromStdString(f.object->name)).arg(i + 1);
+    if (array[i].is_object() && array[i].contains("name") && array[i]["name"].is_string())
+      label += ": " + QString::fromStdString(array[i]["name"].get<std::string>());
+    element->setText(kName, label);
+    element->setData(0, kPointerRole, QString::fromStdString(at));
+    element->setFirstColumnSpanned(true);
+    element->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+    for (const auto& issue : issues_())
+      if (issue.location == at) element->setBackground(kName, QColor(255, 205, 205));
+    addObject(element, at, *f.object);
+  }
+}
+
 QTreeWidgetItem* TrackPropertyPanel::itemOf(const std::string& pointer) const {
   const QString p = QString::fromStdString(pointer);
   for (QTreeWidgetItemIterator it(const_cast<TrackPropertyPanel*>(this)); *it; ++it)
@@ -145,6 +195,9 @@ void TrackPropertyPanel::commit(const std::string& pointer, const QString& raw) 
   const model::ObjectSpec* spec = &spec_;
   const model::Field* field = nullptr;
   for (const QString& key : QString::fromStdString(pointer.substr(pointer_.size())).split('/', Qt::SkipEmptyParts)) {
+    bool is_index = false;
+    key.toInt(&is_index);
+    if (is_index && field && field->type == ValueType::ObjectArray) continue;  // element of an object array
     if (!spec) return;
     field = spec->find(key.toStdString());
     if (!field) return;
@@ -183,7 +236,7 @@ void TrackPropertyPanel::commit(const std::string& pointer, const QString& raw) 
         break;
     }
   }
-  const QString name = describeTrackPointer(document_->json(), pointer);
+  const QString name = describe_(pointer);
   if (!ok) {
     emit statusMessage(tr("%1: \"%2\" is not %3").arg(name, text, QString::fromStdString(model::describeType(f))));
     refresh();

@@ -2,12 +2,16 @@
 // A property tree for one object of the track schema (track::trackSchema()): its fields with value and
 // SI unit, nested objects as expandable groups, choices as combo boxes, the schema's description and
 // expected type as tooltip and in the help signal, problems highlighted in red. Edits go to the
-// TrackDocument as undoable commands. (The main window's PropertyEditor is bound to the scenario schema
-// and document; this is its counterpart for the track object.)
+// document as undoable commands. (The main window's PropertyEditor is bound to the scenario schema
+// and document; this is its counterpart for the track object, and, through the generic constructor, for
+// any JsonDocument with its schema: the wheelset editor uses it for fe::wheelsetGeometrySchema().)
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <QTreeWidget>
+
+#include "core/base/error.h"
 
 namespace railflex::model {
 struct Field;
@@ -16,6 +20,7 @@ struct ObjectSpec;
 
 namespace railflex::widgets {
 
+class JsonDocument;
 class TrackDocument;
 
 class TrackPropertyPanel : public QTreeWidget {
@@ -26,6 +31,18 @@ class TrackPropertyPanel : public QTreeWidget {
   using FieldFilter = std::function<bool(const std::string& object_pointer, const std::string& key)>;
   TrackPropertyPanel(TrackDocument* document, std::string pointer, const model::ObjectSpec& spec,
                      QWidget* parent = nullptr);
+  // Any JSON document: `issues` gives its current problems (JSON pointers), `describe` names a pointer
+  // in status messages and undo labels ("Wheel > Hub > Radius").
+  using IssueSource = std::function<const std::vector<Issue>&()>;
+  using PointerName = std::function<QString(const std::string& pointer)>;
+  TrackPropertyPanel(JsonDocument* document, IssueSource issues, PointerName describe, std::string pointer,
+                     const model::ObjectSpec& spec, QWidget* parent = nullptr);
+  // Arrays of objects shown as one group per element ("Segments 3"); arrays longer than
+  // `collapse_above` elements start collapsed. Off by default (the track editor edits them in tables).
+  void setShowObjectArrays(bool on, int collapse_above = 8) {
+    show_arrays_ = on;
+    collapse_above_ = collapse_above;
+  }
   void setFieldFilter(FieldFilter filter) { filter_ = std::move(filter); }
   // Text shown (grey) for an absent field without a schema default, e.g. the value a named rail section
   // supplies; empty for none.
@@ -44,15 +61,21 @@ class TrackPropertyPanel : public QTreeWidget {
 
  private:
   void addObject(QTreeWidgetItem* parent, const std::string& pointer, const model::ObjectSpec& spec);
+  void addArray(QTreeWidgetItem* parent, const std::string& pointer, const model::Field& field);
   void onItemChanged(QTreeWidgetItem* item, int column);
   void emitHelp(QTreeWidgetItem* item);
 
-  TrackDocument* document_;
+  JsonDocument* document_;
+  IssueSource issues_;
+  PointerName describe_;
   std::string pointer_;
   const model::ObjectSpec& spec_;
   FieldFilter filter_;
   DefaultHint hint_;
   bool updating_ = false;
+  std::vector<QTreeWidgetItem*> collapsed_;  // groups to collapse after the next refresh's expandAll
+  bool show_arrays_ = false;
+  int collapse_above_ = 8;
 };
 
 }  // namespace railflex::widgets

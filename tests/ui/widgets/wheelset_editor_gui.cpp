@@ -1,0 +1,165 @@
+// GUI tests of the wheelset model editor under Xvfb (xcb platform): the default wheelset's section drawn,
+// an edit and its undo, a bad value reported at its field, a coarse mesh made on the worker thread with the
+// same counts as fe::wheelsetMesh of the same geometry, its .vtu export, save and reopen; screenshot in
+// build/screenshots/wheelset_editor.png.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <numbers>
+
+#include <QApplication>
+#include <QCheckBox>
+#include <QLabel>
+#include <QListWidget>
+#include <QSignalSpy>
+#include <QTest>
+#include <QUndoStack>
+
+#include "core/fe/wheelset_mesh.h"
+#include "ui/gui_test_support.h"
+#include "ui/widgets/track_property_panel.h"
+#include "ui/widgets/vtk_opengl_widget.h"
+#include "ui/widgets/wheelset_document.h"
+#include "ui/widgets/wheelset_editor.h"
+
+namespace railflex {
+namespace {
+
+using widgets::WheelsetEditor;
+
+// Waits for the worker's mesh (coarse: a few seconds), processing events.
+bool waitForMesh(WheelsetEditor& editor, double seconds) {
+  const auto t0 = std::chrono::steady_clock::now();
+  while (editor.isMeshing()) {
+    QTest::qWait(50);
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > seconds) return false;
+  }
+  return true;
+}
+
+void makeCoarse(WheelsetEditor& editor) {
+  editor.propertyPanel()->commit("/mesh/element_size", "0.05");
+  editor.propertyPanel()->commit("/mesh/d_alpha", QString::number(10.0 * std::numbers::pi / 180.0, 'g', 12));
+}
+
+TEST(WheelsetEditorGui, DefaultWheelsetIsValidAndItsSectionIsDrawn) {
+  testing::guiApplication();
+  qputenv("RAILFLEX_NO_DIALOGS", "1");
+  WheelsetEditor editor;
+  editor.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&editor));
+  EXPECT_TRUE(editor.document()->issues().empty()) << editor.document()->issues().front().toString();
+  ASSERT_TRUE(editor.document()->geometry().has_value());
+  const auto outline = fe::wheelsetOutline(*editor.document()->geometry());
+  EXPECT_EQ(editor.sectionPlot().outlinePointCount(), static_cast<int>(outline.points.size()) + 1);  // closed
+  EXPECT_EQ(editor.sectionPlot().profilePointCount(),
+            static_cast<int>(outline.profile_points[0].size() + outline.profile_points[1].size()));
+  EXPECT_GT(editor.sectionPlot().profilePointCount(), 20);
+  // The profile (red) is on screen in the section view.
+  QTest::qWait(200);
+  const QImage section = editor.sectionView()->grabFramebuffer();
+  EXPECT_GT(testing::pixelsNear(section, QColor(214, 39, 40)), 150);
+  EXPECT_GT(testing::pixelsNear(section, QColor(45, 62, 85)), 300);
+}
+
+TEST(WheelsetEditorGui, EditUndoAndProblemAtTheField) {
+  testing::guiApplication();
+  qputenv("RAILFLEX_NO_DIALOGS", "1");
+  WheelsetEditor editor;
+  editor.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&editor));
+  auto* panel = editor.propertyPanel();
+  ASSERT_NE(panel->itemOf("/wheel/rim_inner_radius"), nullptr);
+  ASSERT_NE(panel->itemOf("/axle/segments/3/radius"), nullptr);  // array elements are editable rows
+  const int outline_before = editor.sectionPlot().outlinePointCount();
+
+  panel->commit("/wheel/rim_inner_radius", "0.38");
+  EXPECT_DOUBLE_EQ(editor.document()->geometry()->wheel.rim_inner_radius, 0.38);
+  EXPECT_TRUE(editor.document()->isModified());
+  EXPECT_EQ(panel->itemOf("/wheel/rim_inner_radius")->text(1), "0.38");
+  editor.document()->undoStack()->undo();
+  EXPECT_DOUBLE_EQ(editor.document()->geometry()->wheel.rim_inner_radius, 0.40);
+  EXPECT_FALSE(editor.document()->isModified());
+
+  // A rim inside the hub: reported at the field, highlighted, the section cleared, meshing refused.
+  panel->commit("/wheel/rim_inner_radius", "0.1");
+  EXPECT_FALSE(editor.document()->geometry().has_value());
+  ASSERT_GE(editor.problemList()->count(), 1);
+  EXPECT_TRUE(editor.problemList()->item(0)->text().contains("Rim inner radius"))
+      << editor.problemList()->item(0)->text().toStdString();
+  EXPECT_TRUE(editor.problemList()->item(0)->text().contains("hub radius"));
+  EXPECT_EQ(panel->itemOf("/wheel/rim_inner_radius")->background(1).color(), QColor(255, 205, 205));
+  EXPECT_EQ(editor.sectionPlot().outlinePointCount(), 0);
+  EXPECT_FALSE(editor.startMesh());
+  // Not a number: nothing changes, the status bar says why.
+  panel->commit("/wheel/nominal_radius", "abc");
+  EXPECT_EQ(editor.document()->value("/wheel/nominal_radius"), 0.46);
+  editor.document()->undoStack()->undo();
+  EXPECT_TRUE(editor.document()->geometry().has_value());
+  EXPECT_EQ(editor.sectionPlot().outlinePointCount(), outline_before);
+}
+
+TEST(WheelsetEditorGui, CoarseMeshOnTheWorkerMatchesTheCoreExportsSavesAndReopens) {
+  testing::guiApplication();
+  qputenv("RAILFLEX_NO_DIALOGS", "1");
+  WheelsetEditor editor;
+  editor.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&editor));
+  makeCoarse(editor);
+  ASSERT_TRUE(editor.document()->geometry().has_value());
+  const fe::Mesh reference = fe::wheelsetMesh(*editor.document()->geometry());
+
+  // Cancel: the result of that run is discarded.
+  ASSERT_TRUE(editor.startMesh());
+  EXPECT_TRUE(editor.isMeshing());
+  EXPECT_FALSE(editor.propertyPanel()->isEnabled());
+  editor.cancelMesh();
+  EXPECT_FALSE(editor.isMeshing());
+  EXPECT_TRUE(editor.propertyPanel()->isEnabled());
+
+  QSignalSpy finished(&editor, &WheelsetEditor::meshFinished);
+  ASSERT_TRUE(editor.startMesh());
+  ASSERT_TRUE(waitForMesh(editor, 60.0));
+  ASSERT_EQ(finished.count(), 1);  // the cancelled run did not report
+  ASSERT_TRUE(editor.mesh().has_value());
+  const auto& m = *editor.mesh();
+  EXPECT_EQ(m.nodeCount(), reference.nodeCount());
+  EXPECT_EQ(m.countOf(fe::ElementType::Hex8), reference.countOf(fe::ElementType::Hex8));
+  EXPECT_EQ(m.countOf(fe::ElementType::Wedge6), reference.countOf(fe::ElementType::Wedge6));
+  EXPECT_EQ(m.revolved.section_count, 36);
+  EXPECT_TRUE(editor.statisticsLabel()->text().contains(QString::number(reference.nodeCount())));
+  EXPECT_EQ(editor.meshScene().shownElementCount(), m.elementCount());
+
+  const auto dir = std::filesystem::path(RAILFLEX_BINARY_DIR) / "wheelset_editor_test";
+  std::filesystem::create_directories(dir);
+  ASSERT_TRUE(editor.exportMesh(dir / "coarse.vtu"));
+  EXPECT_GT(std::filesystem::file_size(dir / "coarse.vtu"), 10000u);
+
+  // Screenshot with the mesh clipped to show the section.
+  auto* clip = editor.findChild<QCheckBox*>();
+  ASSERT_NE(clip, nullptr);
+  clip->setChecked(true);
+  EXPECT_GT(editor.meshScene().shownElementCount(), m.elementCount() / 3);
+  EXPECT_LT(editor.meshScene().shownElementCount(), 2 * m.elementCount() / 3);
+  QTest::qWait(300);
+  const QImage shot = testing::windowPicture(editor);
+  EXPECT_GT(testing::colourCount(shot), 40);
+  shot.save(QString::fromStdString((testing::screenshotFolder() / "wheelset_editor.png").string()));
+
+  // Save, edit, reopen: the saved value comes back and the document is clean.
+  ASSERT_TRUE(editor.saveTo(dir / "coarse_wheelset.json"));
+  EXPECT_FALSE(editor.document()->isModified());
+  editor.propertyPanel()->commit("/wheel/hub/radius", "0.14");
+  ASSERT_TRUE(editor.openFile(dir / "coarse_wheelset.json"));
+  EXPECT_FALSE(editor.document()->isModified());
+  EXPECT_DOUBLE_EQ(editor.document()->geometry()->wheel.hub_radius, 0.13);
+  EXPECT_DOUBLE_EQ(editor.document()->geometry()->mesh.element_size, 0.05);
+  EXPECT_NO_THROW(fe::readWheelsetFile(dir / "coarse_wheelset.json"));
+  // A file that is not a wheelset is refused with the window unchanged.
+  EXPECT_FALSE(editor.openFile(std::filesystem::path(RAILFLEX_SOURCE_DIR) / "tests/data/fe/no_such_file.json"));
+  EXPECT_EQ(editor.file(), dir / "coarse_wheelset.json");
+}
+
+}  // namespace
+}  // namespace railflex
