@@ -4,10 +4,12 @@
 // build/screenshots/wheelset_editor.png.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <numbers>
 
+#include <QAction>
 #include <QApplication>
 #include <QCheckBox>
 #include <QLabel>
@@ -18,6 +20,7 @@
 
 #include "core/fe/wheelset_mesh.h"
 #include "ui/gui_test_support.h"
+#include "ui/widgets/main_window.h"
 #include "ui/widgets/track_property_panel.h"
 #include "ui/widgets/vtk_opengl_widget.h"
 #include "ui/widgets/wheelset_document.h"
@@ -159,6 +162,47 @@ TEST(WheelsetEditorGui, CoarseMeshOnTheWorkerMatchesTheCoreExportsSavesAndReopen
   // A file that is not a wheelset is refused with the window unchanged.
   EXPECT_FALSE(editor.openFile(std::filesystem::path(RAILFLEX_SOURCE_DIR) / "tests/data/fe/no_such_file.json"));
   EXPECT_EQ(editor.file(), dir / "coarse_wheelset.json");
+}
+
+TEST(WheelsetEditorGui, ProfileFileReplacesTheRunningSurface) {
+  testing::guiApplication();
+  qputenv("RAILFLEX_NO_DIALOGS", "1");
+  WheelsetEditor editor;
+  const auto before = editor.document()->geometry()->wheel.profile;
+  ASSERT_TRUE(editor.importProfile(std::string(RAILFLEX_SHARED_DIR) + "/profiles/MBench_S1002_v3.prw"));
+  ASSERT_TRUE(editor.document()->geometry().has_value()) << editor.document()->issues().front().toString();
+  const auto& after = editor.document()->geometry()->wheel.profile;
+  ASSERT_GT(after.size(), 20u);
+  // The same S1002: the flange top (largest z) within 1 mm of the built-in one, ~28 mm above the tape.
+  double z_before = -1, z_after = -1;
+  for (const auto& p : before) z_before = std::max(z_before, p.y());
+  for (const auto& p : after) z_after = std::max(z_after, p.y());
+  EXPECT_NEAR(z_after, z_before, 1e-3);
+  EXPECT_NEAR(z_after, 0.028, 1.5e-3);
+  editor.document()->undoStack()->undo();
+  EXPECT_EQ(editor.document()->geometry()->wheel.profile.size(), before.size());
+  EXPECT_FALSE(editor.importProfile(std::string(RAILFLEX_SOURCE_DIR) + "/tests/data/fe/wheelset_coarse.json"));
+  EXPECT_EQ(editor.document()->geometry()->wheel.profile.size(), before.size());
+}
+
+TEST(WheelsetEditorGui, ToolsMenuOpensTheEditor) {
+  testing::guiApplication();
+  widgets::MainWindow window;
+  window.newScenario();
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  QAction* action = nullptr;
+  for (auto* a : window.findChildren<QAction*>())
+    if (a->text() == "&Wheelset Model...") action = a;
+  ASSERT_NE(action, nullptr);
+  EXPECT_EQ(action->shortcut(), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_W));
+  action->trigger();
+  QTest::qWait(50);
+  auto* editor = window.findChild<WheelsetEditor*>();
+  ASSERT_NE(editor, nullptr);
+  EXPECT_TRUE(editor->isVisible());
+  EXPECT_TRUE(editor->document()->issues().empty());
+  editor->close();
 }
 
 }  // namespace
