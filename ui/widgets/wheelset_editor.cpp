@@ -1,5 +1,6 @@
 #include "ui/widgets/wheelset_editor.h"
 
+#include <chrono>
 #include <mutex>
 #include <thread>
 
@@ -9,6 +10,7 @@
 #include <QCloseEvent>
 #include <QFileDialog>
 #include <QHBoxLayout>
+#include <QInputDialog>
 #include <QLabel>
 #include <QListWidget>
 #include <QMenuBar>
@@ -28,6 +30,8 @@
 #include <vtkRenderer.h>
 
 #include "core/fe/mesh_export.h"
+#include "core/fe/model_input.h"
+#include "core/fe/rfmodal.h"
 #include "core/fe/wheelset_mesh.h"
 #include "core/model/json_file.h"
 #include "core/profile/profile_io.h"
@@ -55,6 +59,16 @@ std::mutex& meshMutex() {
 struct WheelsetEditor::Job {
   fe::WheelsetGeometry geometry;
   std::optional<fe::Mesh> mesh;
+  std::string error;
+  double seconds = 0;
+};
+
+// One reduction run.
+struct WheelsetEditor::ReduceJob {
+  fe::ReductionInputs inputs;
+  std::filesystem::path out;
+  std::vector<double> frequencies_hz;
+  bool reused = false;
   std::string error;
   double seconds = 0;
 };
@@ -224,6 +238,18 @@ void WheelsetEditor::createActions() {
   mesh_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_M));
   mesh_action_->setToolTip(tr("Mesh the wheelset (Gmsh quads revolved into hex8 / wedge6) on a worker thread"));
   cancel_action_ = wheelset_menu->addAction(tr("&Cancel Meshing"), this, &WheelsetEditor::cancelMesh);
+  reduce_action_ = wheelset_menu->addAction(tr("&Reduce..."), this, [this] {
+    bool ok = false;
+    const int modes =
+        QInputDialog::getInt(this, tr("Craig-Bampton reduction"),
+                             tr("Fixed-interface modes (interfaces: the two journals):"), 20, 1, 200, 1, &ok);
+    if (!ok) return;
+    QString f = QFileDialog::getSaveFileName(this, tr("Write modal body"), {}, tr("Modal bodies (*.rfmodal)"));
+    if (f.isEmpty()) return;
+    if (!f.endsWith(".rfmodal")) f += ".rfmodal";
+    startReduce(modes, f.toStdString());
+  });
+  reduce_action_->setToolTip(tr("Craig-Bampton reduction of the mesh to a .rfmodal on a worker thread"));
   export_action_ = wheelset_menu->addAction(tr("&Export Mesh..."), this, [this] {
     const QString f = QFileDialog::getSaveFileName(this, tr("Export mesh"), {},
                                                    tr("VTK unstructured grid (*.vtu);;CalculiX / Abaqus deck (*.inp)"));
@@ -239,6 +265,7 @@ void WheelsetEditor::createActions() {
   tools->addSeparator();
   tools->addAction(mesh_action_);
   tools->addAction(export_action_);
+  tools->addAction(reduce_action_);
   updateActions();
 }
 
@@ -310,6 +337,7 @@ bool WheelsetEditor::maybeSave() {
 void WheelsetEditor::closeEvent(QCloseEvent* event) {
   if (maybeSave()) {
     job_.reset();  // a running worker finishes on its own; its result is dropped
+    reduce_job_.reset();
     event->accept();
   } else {
     event->ignore();
@@ -360,12 +388,13 @@ void WheelsetEditor::onChanged() {
   section_.fitAxes(section_view_->width(), section_view_->height());
   section_view_->render();
   if (mesh_) mesh_current_ = false;
-  if (mesh_ && !job_) statistics_->setText(statistics_->text().split(" (out of date)").first() + tr(" (out of date)"));
+  if (mesh_ && !isBusy())
+    statistics_->setText(statistics_->text().split(" (out of date)").first() + tr(" (out of date)"));
   updateActions();
 }
 
 bool WheelsetEditor::startMesh() {
-  if (job_ || !document_->geometry()) return false;
+  if (isBusy() || !document_->geometry()) return false;
   auto job = std::make_shared<Job>();
   job->geometry = *document_->geometry();
   job_ = job;
@@ -391,10 +420,72 @@ bool WheelsetEditor::startMesh() {
 }
 
 void WheelsetEditor::cancelMesh() {
-  if (!job_) return;
+  if (!isBusy()) return;
+  const bool reducing = reduce_job_ != nullptr;
   job_.reset();
+  reduce_job_.reset();
   setBusy(false);
-  statistics_->setText(tr("Meshing cancelled (the worker finishes in the background; its result is discarded)"));
+  statistics_->setText(reducing ? tr("Reduction cancelled (the worker finishes in the background; its file is "
+                                     "written but not shown)")
+                                : tr("Meshing cancelled (the worker finishes in the background; its result is "
+                                     "discarded)"));
+}
+
+bool WheelsetEditor::startReduce(int modes, const std::filesystem::path& out) {
+  if (isBusy() || !mesh_ || !mesh_current_ || !document_->geometry() || modes < 1) return false;
+  auto job = std::make_shared<ReduceJob>();
+  auto& in = job->inputs;
+  in.mesh = *mesh_;
+  in.material = document_->geometry()->material;
+  const auto& axle = document_->geometry()->axle;
+  in.cb.interface_sets = {axle.front().name, axle.back().name};
+  in.cb.fixed_interface_modes = modes;
+  in.source = file_.empty() ? std::string("wheelset editor (unsaved)") : file_.string();
+  in.source_hash = fe::hashText(document_->json().dump());
+  job->out = out;
+  reduce_job_ = job;
+  setBusy(true);
+  statistics_->setText(tr("Reducing (%1 modes) on the worker thread...").arg(modes));
+  QPointer<WheelsetEditor> self(this);
+  std::thread([job, self] {
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      fe::ModalBody body;
+      job->reused = fe::reduceOrReuse(job->inputs, job->out, body);
+      job->frequencies_hz.assign(body.frequencies_hz.data(), body.frequencies_hz.data() + body.frequencies_hz.size());
+    } catch (const std::exception& e) {
+      job->error = e.what();
+    }
+    job->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    QMetaObject::invokeMethod(
+        qApp,
+        [job, self] {
+          if (self) self->onReduceDone(job);
+        },
+        Qt::QueuedConnection);
+  }).detach();
+  return true;
+}
+
+void WheelsetEditor::onReduceDone(const std::shared_ptr<ReduceJob>& job) {
+  if (job != reduce_job_) return;  // cancelled
+  reduce_job_.reset();
+  setBusy(false);
+  if (!job->error.empty()) {
+    statistics_->setText(tr("Reduction failed: %1").arg(QString::fromStdString(job->error)));
+    showError(tr("Reduction failed"), QString::fromStdString(job->error));
+  } else {
+    reduced_hz_ = job->frequencies_hz;
+    QStringList first;
+    for (size_t i = 0; i < reduced_hz_.size() && first.size() < 6; ++i)
+      first << QString::number(reduced_hz_[i], 'f', 1);
+    statistics_->setText(tr("%1 %2: %3 modes in %4 s; first frequencies [Hz]: %5")
+                             .arg(job->reused ? tr("Reused") : tr("Wrote"), toQString(job->out.filename()))
+                             .arg(reduced_hz_.size())
+                             .arg(job->seconds, 0, 'f', 1)
+                             .arg(first.join(", ")));
+  }
+  emit reduceFinished();
 }
 
 void WheelsetEditor::onMeshDone(const std::shared_ptr<Job>& job) {
@@ -456,9 +547,10 @@ void WheelsetEditor::setBusy(bool busy) {
 
 void WheelsetEditor::updateActions() {
   if (!mesh_action_) return;
-  mesh_action_->setEnabled(!job_ && document_->geometry().has_value());
-  cancel_action_->setEnabled(job_ != nullptr);
-  export_action_->setEnabled(mesh_.has_value() && !job_);
+  mesh_action_->setEnabled(!isBusy() && document_->geometry().has_value());
+  cancel_action_->setEnabled(isBusy());
+  export_action_->setEnabled(mesh_.has_value() && !isBusy());
+  reduce_action_->setEnabled(mesh_.has_value() && mesh_current_ && !isBusy());
 }
 
 void WheelsetEditor::updateTitle() {

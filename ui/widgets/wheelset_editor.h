@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include <QMainWindow>
 
@@ -44,9 +45,18 @@ class WheelsetEditor : public QMainWindow {
   bool startMesh();
   void cancelMesh();
   bool isMeshing() const { return job_ != nullptr; }
+  bool isBusy() const { return job_ || reduce_job_; }
   // The last mesh made (of the geometry at the time it was started), or nullopt.
   const std::optional<fe::Mesh>& mesh() const { return mesh_; }
   bool exportMesh(const std::filesystem::path& file);  // .inp or .vtu by the extension
+  // Craig-Bampton reduction of the current mesh (mesh first) on the worker: `modes` fixed-interface modes,
+  // the journals (first and last axle segment) as interfaces, written to `out` (.rfmodal; reused when its
+  // input hash matches). False when there is no up-to-date mesh or a worker is busy. Not interruptible
+  // either: cancelMesh() also discards a reduction's result.
+  bool startReduce(int modes, const std::filesystem::path& out);
+  bool isReducing() const { return reduce_job_ != nullptr; }
+  // Frequencies [Hz] of the last reduction written (empty before).
+  const std::vector<double>& reducedFrequencies() const { return reduced_hz_; }
   // Replaces the running surface by a profile file's points (readProfileFile); false on error.
   bool importProfile(const std::filesystem::path& file);
 
@@ -61,7 +71,8 @@ class WheelsetEditor : public QMainWindow {
   const scene::WheelsetMeshScene& meshScene() const { return mesh_scene_; }
 
  signals:
-  void meshFinished();  // a mesh arrived (not after a cancel) or failed
+  void meshFinished();    // a mesh arrived (not after a cancel) or failed
+  void reduceFinished();  // a reduction was written (not after a cancel) or failed
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -69,6 +80,8 @@ class WheelsetEditor : public QMainWindow {
 
  private:
   struct Job;
+  struct ReduceJob;
+  void onReduceDone(const std::shared_ptr<ReduceJob>& job);
   void createActions();
   void createLayout();
   void onChanged();
@@ -98,6 +111,9 @@ class WheelsetEditor : public QMainWindow {
   scene::WheelsetSectionPlot section_;
   scene::WheelsetMeshScene mesh_scene_;
   std::shared_ptr<Job> job_;
+  std::shared_ptr<ReduceJob> reduce_job_;
+  std::vector<double> reduced_hz_;
+  QAction* reduce_action_ = nullptr;
   std::optional<fe::Mesh> mesh_;
   bool mesh_current_ = false;  // the mesh matches the geometry as edited
 };

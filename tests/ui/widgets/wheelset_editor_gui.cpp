@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <iostream>
 #include <numbers>
 
 #include <QAction>
@@ -18,6 +19,7 @@
 #include <QTest>
 #include <QUndoStack>
 
+#include "core/fe/rfmodal.h"
 #include "core/fe/wheelset_mesh.h"
 #include "ui/gui_test_support.h"
 #include "ui/widgets/main_window.h"
@@ -183,6 +185,36 @@ TEST(WheelsetEditorGui, ProfileFileReplacesTheRunningSurface) {
   EXPECT_EQ(editor.document()->geometry()->wheel.profile.size(), before.size());
   EXPECT_FALSE(editor.importProfile(std::string(RAILFLEX_SOURCE_DIR) + "/tests/data/fe/wheelset_coarse.json"));
   EXPECT_EQ(editor.document()->geometry()->wheel.profile.size(), before.size());
+}
+
+TEST(WheelsetEditorGui, ReductionOnTheWorkerWritesAModalBody) {
+  testing::guiApplication();
+  qputenv("RAILFLEX_NO_DIALOGS", "1");
+  WheelsetEditor editor;
+  editor.propertyPanel()->commit("/mesh/element_size", "0.08");
+  editor.propertyPanel()->commit("/mesh/d_alpha", QString::number(15.0 * std::numbers::pi / 180.0, 'g', 12));
+  const auto out = std::filesystem::path(RAILFLEX_BINARY_DIR) / "wheelset_editor_test" / "very_coarse.rfmodal";
+  std::filesystem::create_directories(out.parent_path());
+  std::filesystem::remove(out);
+  EXPECT_FALSE(editor.startReduce(4, out));  // no mesh yet
+  ASSERT_TRUE(editor.startMesh());
+  ASSERT_TRUE(waitForMesh(editor, 60.0));
+  QSignalSpy finished(&editor, &WheelsetEditor::reduceFinished);
+  ASSERT_TRUE(editor.startReduce(4, out));
+  EXPECT_TRUE(editor.isReducing());
+  EXPECT_FALSE(editor.startMesh());  // one worker at a time
+  ASSERT_TRUE(finished.wait(120000));
+  EXPECT_FALSE(editor.isReducing());
+  // 4 fixed-interface modes + 2 x 6 interface DOFs - 6 rigid modes.
+  ASSERT_EQ(editor.reducedFrequencies().size(), 10u) << editor.statisticsLabel()->text().toStdString();
+  for (size_t i = 1; i < editor.reducedFrequencies().size(); ++i)
+    EXPECT_GE(editor.reducedFrequencies()[i], editor.reducedFrequencies()[i - 1]);
+  EXPECT_GT(editor.reducedFrequencies().front(), 10.0);
+  const auto body = fe::readRfmodal(out);
+  EXPECT_EQ(body.mesh.nodeCount(), editor.mesh()->nodeCount());
+  EXPECT_EQ(body.H.cols(), 10);
+  EXPECT_TRUE(editor.statisticsLabel()->text().contains("very_coarse.rfmodal"));
+  std::cout << editor.statisticsLabel()->text().toStdString() << '\n';
 }
 
 TEST(WheelsetEditorGui, ToolsMenuOpensTheEditor) {
