@@ -97,6 +97,10 @@ TEST(WheelsetEditorGui, EditUndoAndProblemAtTheField) {
   EXPECT_EQ(panel->itemOf("/wheel/rim_inner_radius")->background(1).color(), QColor(255, 205, 205));
   EXPECT_EQ(editor.sectionPlot().outlinePointCount(), 0);
   EXPECT_FALSE(editor.startMesh());
+  panel->setCurrentItem(panel->itemOf("/wheel/rim_inner_radius"));
+  QTest::qWait(200);
+  testing::windowPicture(editor).save(
+      QString::fromStdString((testing::screenshotFolder() / "wheelset_editor_bad_value.png").string()));
   // Not a number: nothing changes, the status bar says why.
   panel->commit("/wheel/nominal_radius", "abc");
   EXPECT_EQ(editor.document()->value("/wheel/nominal_radius"), 0.46);
@@ -147,6 +151,7 @@ TEST(WheelsetEditorGui, CoarseMeshOnTheWorkerMatchesTheCoreExportsSavesAndReopen
   clip->setChecked(true);
   EXPECT_GT(editor.meshScene().shownElementCount(), m.elementCount() / 3);
   EXPECT_LT(editor.meshScene().shownElementCount(), 2 * m.elementCount() / 3);
+  editor.propertyPanel()->setCurrentItem(editor.propertyPanel()->itemOf("/wheel/rim_inner_radius"));
   QTest::qWait(300);
   const QImage shot = testing::windowPicture(editor);
   EXPECT_GT(testing::colourCount(shot), 40);
