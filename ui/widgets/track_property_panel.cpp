@@ -2,6 +2,7 @@
 
 #include <QComboBox>
 #include <QHeaderView>
+#include <QMenu>
 #include <QRegularExpression>
 
 #include "core/model/schema.h"
@@ -16,6 +17,16 @@ namespace {
 
 enum Column { kName = 0, kValue = 1, kUnit = 2 };
 constexpr int kPointerRole = Qt::UserRole + 1;
+constexpr int kArrayRole = Qt::UserRole + 2;  // 1: an array group, 2: an element of an array
+
+// "/a/b/3" -> ("/a/b", 3); index -1 when the last token is not a number.
+std::pair<std::string, int> splitIndex(const std::string& pointer) {
+  const auto slash = pointer.rfind('/');
+  if (slash == std::string::npos) return {pointer, -1};
+  bool ok = false;
+  const int index = QString::fromStdString(pointer.substr(slash + 1)).toInt(&ok);
+  return ok ? std::pair{pointer.substr(0, slash), index} : std::pair{pointer, -1};
+}
 
 QString valueText(const nlohmann::json& v) {
   if (v.is_null()) return {};
@@ -158,6 +169,7 @@ void TrackPropertyPanel::addArray(QTreeWidgetItem* parent, const std::string& po
   group->setFirstColumnSpanned(true);
   group->setToolTip(kName, QString::fromStdString(f.description));
   group->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+  group->setData(0, kArrayRole, 1);
   for (const auto& issue : issues_())
     if (issue.location == pointer) group->setBackground(kName, QColor(255, 205, 205));
   if (count > collapse_above_) collapsed_.push_back(group);
@@ -171,10 +183,57 @@ void TrackPropertyPanel::addArray(QTreeWidgetItem* parent, const std::string& po
     element->setData(0, kPointerRole, QString::fromStdString(at));
     element->setFirstColumnSpanned(true);
     element->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+    element->setData(0, kArrayRole, 2);
     for (const auto& issue : issues_())
       if (issue.location == at) element->setBackground(kName, QColor(255, 205, 205));
     addObject(element, at, *f.object);
   }
+}
+
+void TrackPropertyPanel::setShowObjectArrays(bool on, int collapse_above) {
+  show_arrays_ = on;
+  collapse_above_ = collapse_above;
+  setContextMenuPolicy(on ? Qt::CustomContextMenu : Qt::DefaultContextMenu);
+  disconnect(this, &QWidget::customContextMenuRequested, this, nullptr);
+  if (on) connect(this, &QWidget::customContextMenuRequested, this, &TrackPropertyPanel::showContextMenu);
+}
+
+void TrackPropertyPanel::showContextMenu(const QPoint& at) {
+  QTreeWidgetItem* item = itemAt(at);
+  if (!item) return;
+  const int kind = item->data(0, kArrayRole).toInt();
+  if (kind == 0) return;
+  const std::string pointer = item->data(0, kPointerRole).toString().toStdString();
+  QMenu menu(this);
+  if (kind == 1) {
+    menu.addAction(tr("Append a copy of the last element"), this, [this, pointer] { duplicateArrayElement(pointer); });
+  } else {
+    menu.addAction(tr("Duplicate"), this, [this, pointer] { duplicateArrayElement(pointer); });
+    menu.addAction(tr("Remove"), this, [this, pointer] { removeArrayElement(pointer); });
+  }
+  menu.exec(viewport()->mapToGlobal(at));
+}
+
+bool TrackPropertyPanel::duplicateArrayElement(const std::string& pointer) {
+  nlohmann::json direct = document_->value(pointer);
+  auto [array_pointer, index] = direct.is_array() ? std::pair{pointer, -1} : splitIndex(pointer);
+  nlohmann::json array = document_->value(array_pointer);
+  if (!array.is_array()) return false;
+  if (index < 0) index = static_cast<int>(array.size()) - 1;
+  const nlohmann::json copy =
+      index >= 0 && index < static_cast<int>(array.size()) ? array[index] : nlohmann::json::object();
+  array.insert(array.begin() + (index + 1), copy);
+  document_->edit(array_pointer, array, tr("%1: add element").arg(describe_(array_pointer)));
+  return true;
+}
+
+bool TrackPropertyPanel::removeArrayElement(const std::string& element_pointer) {
+  const auto [array_pointer, index] = splitIndex(element_pointer);
+  nlohmann::json array = document_->value(array_pointer);
+  if (!array.is_array() || index < 0 || index >= static_cast<int>(array.size())) return false;
+  array.erase(array.begin() + index);
+  document_->edit(array_pointer, array, tr("%1: remove element %2").arg(describe_(array_pointer)).arg(index + 1));
+  return true;
 }
 
 QTreeWidgetItem* TrackPropertyPanel::itemOf(const std::string& pointer) const {

@@ -39,10 +39,12 @@ class TrackPropertyPanel : public QTreeWidget {
                      const model::ObjectSpec& spec, QWidget* parent = nullptr);
   // Arrays of objects shown as one group per element ("Segments 3"); arrays longer than
   // `collapse_above` elements start collapsed. Off by default (the track editor edits them in tables).
-  void setShowObjectArrays(bool on, int collapse_above = 8) {
-    show_arrays_ = on;
-    collapse_above_ = collapse_above;
-  }
+  // Their context menu adds, duplicates and removes elements (undoable edits of the whole array).
+  void setShowObjectArrays(bool on, int collapse_above = 8);
+  // Array edits as the context menu makes them: a copy of `element_pointer` inserted after it, or the
+  // element removed; for an array pointer, a copy of its last element appended. False when not an array.
+  bool duplicateArrayElement(const std::string& pointer);
+  bool removeArrayElement(const std::string& element_pointer);
   void setFieldFilter(FieldFilter filter) { filter_ = std::move(filter); }
   // Text shown (grey) for an absent field without a schema default, e.g. the value a named rail section
   // supplies; empty for none.
@@ -61,6 +63,7 @@ class TrackPropertyPanel : public QTreeWidget {
 
  private:
   void addObject(QTreeWidgetItem* parent, const std::string& pointer, const model::ObjectSpec& spec);
+  void showContextMenu(const QPoint& at);
   void addArray(QTreeWidgetItem* parent, const std::string& pointer, const model::Field& field);
   void onItemChanged(QTreeWidgetItem* item, int column);
   void emitHelp(QTreeWidgetItem* item);

@@ -107,6 +107,19 @@ TEST(WheelsetEditorGui, EditUndoAndProblemAtTheField) {
   editor.document()->undoStack()->undo();
   EXPECT_TRUE(editor.document()->geometry().has_value());
   EXPECT_EQ(editor.sectionPlot().outlinePointCount(), outline_before);
+
+  // Array elements (the context menu): an axle segment duplicated, another removed, both undone.
+  ASSERT_TRUE(panel->duplicateArrayElement("/axle/segments/0"));  // a second journal: the hub then misses its seat
+  EXPECT_EQ(editor.document()->value("/axle/segments").size(), 8u);
+  EXPECT_FALSE(editor.document()->geometry().has_value());
+  ASSERT_TRUE(panel->removeArrayElement("/axle/segments/1"));
+  EXPECT_EQ(editor.document()->value("/axle/segments").size(), 7u);
+  EXPECT_TRUE(editor.document()->geometry().has_value());
+  EXPECT_FALSE(panel->removeArrayElement("/axle/segments/9"));
+  editor.document()->undoStack()->undo();
+  editor.document()->undoStack()->undo();
+  EXPECT_EQ(editor.document()->value("/axle/segments").size(), 7u);
+  EXPECT_FALSE(editor.document()->isModified());
 }
 
 TEST(WheelsetEditorGui, CoarseMeshOnTheWorkerMatchesTheCoreExportsSavesAndReopens) {
