@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "core/mbs/force_elements/force_element_schema.h"
+#include "core/model/subsystems.h"
 #include "core/track/lumped_track.h"
 #include "core/track/track_schema.h"
 
@@ -224,7 +225,11 @@ std::shared_ptr<const mbs::System> buildSystem(const model::Scenario& s, IssueLi
   }
 }
 
-std::vector<Issue> checkScenarioDocument(const nlohmann::json& document, const std::string& file) {
+std::vector<Issue> checkScenarioDocument(const nlohmann::json& file_document, const std::string& file) {
+  // Subsystem instances first (docs/subsystems.md): every later check sees the plain vehicle.
+  IssueList expansion(file);
+  const nlohmann::json document = model::expandSubsystems(file_document, expansion);
+  if (!expansion.empty()) return expansion.issues();
   std::vector<Issue> issues = model::validateScenario(document, file);
   if (!issues.empty()) {
     // The force elements are checked even when other fields are wrong, so the user sees everything.

@@ -7,6 +7,7 @@
 
 #include "core/model/json_file.h"
 #include "core/model/scenario_schema.h"
+#include "core/model/subsystems.h"
 #include "core/model/track_schema.h"
 
 namespace railflex::model {
@@ -90,7 +91,9 @@ void crossCheckBodiesAndJoints(const json& vehicle, IssueList& issues) {
 }
 
 json normalized(const json& document, IssueList& issues) {
-  json doc = normalize(document, scenarioSchema(), "", issues);
+  const json expanded = expandSubsystems(document, issues);  // docs/subsystems.md
+  if (!issues.empty()) return expanded;
+  json doc = normalize(expanded, scenarioSchema(), "", issues);
   if (issues.empty()) crossCheck(doc, issues);
   if (issues.empty()) crossCheckBodiesAndJoints(doc["vehicle"], issues);
   return doc;

@@ -5,6 +5,7 @@
 
 #include "core/engine/vehicle_builder.h"
 #include "core/model/json_file.h"
+#include "core/model/subsystems.h"
 
 namespace railflex::widgets {
 
@@ -29,7 +30,8 @@ void ScenarioDocument::reset(nlohmann::json document, std::filesystem::path file
 void ScenarioDocument::open(const std::filesystem::path& file) {
   nlohmann::json document = model::readJsonFile(file);
   // A valid file is shown with every default filled in; an invalid one exactly as written.
-  if (model::validateScenario(document, file.string()).empty())
+  // A file with subsystems keeps its instances as written (filling defaults would expand them).
+  if (!model::hasSubsystems(document) && model::validateScenario(document, file.string()).empty())
     document = model::toJson(model::scenarioFromJson(document, file.string()));
   reset(std::move(document), file);
 }
