@@ -35,10 +35,11 @@
 #include "ui/widgets/property_editor.h"
 #include "ui/widgets/scenario_document.h"
 #include "ui/widgets/scenario_tree.h"
+#include "ui/widgets/track_document.h"
 #include "ui/widgets/track_layout_editor.h"
-#include "ui/widgets/wheelset_editor.h"
 #include "ui/widgets/vehicle_editor_actions.h"
 #include "ui/widgets/vtk_opengl_widget.h"
+#include "ui/widgets/wheelset_editor.h"
 
 namespace railflex::widgets {
 
@@ -274,12 +275,26 @@ void MainWindow::createActions() {
 }
 
 void MainWindow::openTrackLayout() {
-  // The scenario's track object once it follows track::trackSchema(), else the default route.
-  auto* editor = new TrackLayoutEditor(this);
-  editor->setAttribute(Qt::WA_DeleteOnClose);
+  // One editor, on the scenario's own track: its edits are edits of the scenario (undoable here too).
+  if (track_editor_) {
+    track_editor_->raise();
+    track_editor_->activateWindow();
+    return;
+  }
+  track_editor_ = new TrackLayoutEditor(this);
+  track_editor_->setAttribute(Qt::WA_DeleteOnClose);
+  syncTrackEditor();
+  connect(track_editor_, &TrackLayoutEditor::trackEdited, this,
+          [this](const nlohmann::json& track) { document_->edit("/track", track, tr("Edit track layout")); });
+  track_editor_->show();
+}
+
+void MainWindow::syncTrackEditor() {
+  if (!track_editor_) return;
+  const nlohmann::json track = document_->value("/track");
+  if (track.is_object() && track == track_editor_->document()->json()) return;  // its own edit coming back
   const auto dir = document_->file().parent_path();
-  editor->setTrack(TrackLayoutEditor::trackOrDefault(document_->value("/track"), dir), dir);
-  editor->show();
+  track_editor_->setTrack(track.is_object() ? track : TrackLayoutEditor::defaultTrack(), dir);
 }
 
 void MainWindow::openWheelsetEditor() {
@@ -420,11 +435,13 @@ void MainWindow::onDocumentReset() {
   playback_label_->setText(tr("t = -"));
   tree_->rebuild();
   tree_->selectPointer("/vehicle/wheelsets/0");
+  syncTrackEditor();
   rebuildScene();
   updateTitle();
 }
 
 void MainWindow::onValueChanged() {
+  syncTrackEditor();
   const std::string selected = tree_->selectedPointer();
   tree_->rebuild();
   tree_->selectPointer(selected);

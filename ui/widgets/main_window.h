@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <QMainWindow>
+#include <QPointer>
 
 #include "core/base/error.h"
 #include "core/engine/run.h"
@@ -26,6 +27,7 @@ namespace railflex::widgets {
 class PropertyEditor;
 class ScenarioDocument;
 class ScenarioTree;
+class TrackLayoutEditor;
 class VehicleEditorActions;
 class VtkOpenGLWidget;
 
@@ -79,11 +81,13 @@ class MainWindow : public QMainWindow {
   void setCamera(scene::CameraPreset preset);
   void openProfileView();  // Tools > Profile View...
   void openTrackLayout();
+  void syncTrackEditor();  // the open track editor shows the scenario's track
   void openWheelsetEditor();
 
   ScenarioDocument* document_;
   ScenarioTree* tree_ = nullptr;
   VehicleEditorActions* vehicle_actions_ = nullptr;
+  QPointer<TrackLayoutEditor> track_editor_;
   PropertyEditor* properties_ = nullptr;
   VtkOpenGLWidget* scene_view_ = nullptr;
   VtkOpenGLWidget* plot_view_ = nullptr;

@@ -30,6 +30,7 @@
 #include "ui/scene/snapshot.h"
 #include "ui/scene/track_structure_view.h"
 #include "ui/widgets/main_window.h"
+#include "ui/widgets/scenario_document.h"
 #include "ui/widgets/track_document.h"
 #include "ui/widgets/track_irregularity_panel.h"
 #include "ui/widgets/track_layout_editor.h"
@@ -296,8 +297,48 @@ TEST(TrackLayoutEditorGui, ToolsMenuOpensTheEditor) {
   auto* editor = window.findChild<TrackLayoutEditor*>();
   ASSERT_NE(editor, nullptr);
   EXPECT_TRUE(editor->isVisible());
-  // The scenario's track is not yet a trackSchema() object: the editor opens on the default route.
-  EXPECT_EQ(editor->track(), TrackLayoutEditor::defaultTrack());
+  // The editor shows the scenario's own track object.
+  EXPECT_EQ(editor->track(), window.document()->value("/track"));
+  EXPECT_TRUE(QTest::qWaitFor([&] { return !editor->isBusy(); }, 30000));
+  editor->close();
+}
+
+// The editor works on the scenario's track: its edits are scenario edits (undoable in the main window,
+// which the editor then follows), and opening another scenario shows that one's track.
+TEST(TrackLayoutEditorGui, EditsAreEditsOfTheScenario) {
+  ASSERT_TRUE(scene::haveDisplay()) << "GUI tests need an X display: run under xvfb-run";
+  application();
+  widgets::MainWindow window;
+  ASSERT_TRUE(window.openFile(QString(RAILFLEX_SOURCE_DIR) + "/examples/curve-bogie.json"));
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  actionNamed(window, "&Track Layout...")->trigger();
+  QTest::qWait(50);
+  auto* editor = window.findChild<TrackLayoutEditor*>();
+  ASSERT_NE(editor, nullptr);
+  const nlohmann::json original = window.document()->value("/track");
+  ASSERT_EQ(editor->track(), original);
+  const nlohmann::json elements = original["route"]["elements"];
+  ASSERT_GE(elements.size(), 3u);
+  size_t curve = 0;
+  while (curve < elements.size() && elements[curve]["type"] != "curve") ++curve;
+  ASSERT_LT(curve, elements.size());
+  const std::string radius = "/route/elements/" + std::to_string(curve) + "/radius";
+
+  editor->document()->edit(radius, 750.0, "radius");
+  QTest::qWait(80);
+  EXPECT_EQ(window.document()->value("/track" + radius), 750.0);
+  EXPECT_TRUE(window.document()->isModified());
+  EXPECT_TRUE(window.document()->issues().empty()) << window.document()->issues().front().toString();
+
+  window.document()->undoStack()->undo();  // undone in the main window: the editor follows
+  QTest::qWait(80);
+  EXPECT_EQ(window.document()->value("/track"), original);
+  EXPECT_EQ(editor->track(), original);
+
+  ASSERT_TRUE(window.openFile(QString(RAILFLEX_SOURCE_DIR) + "/examples/bogie.json"));
+  QTest::qWait(80);
+  EXPECT_EQ(editor->track(), window.document()->value("/track"));
   EXPECT_TRUE(QTest::qWaitFor([&] { return !editor->isBusy(); }, 30000));
   editor->close();
 }
