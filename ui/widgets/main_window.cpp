@@ -31,6 +31,7 @@
 
 #include "core/base/version.h"
 #include "core/engine/model.h"
+#include "ui/widgets/modal_import_wizard.h"
 #include "ui/widgets/profile_window.h"
 #include "ui/widgets/property_editor.h"
 #include "ui/widgets/scenario_document.h"
@@ -230,6 +231,8 @@ void MainWindow::createActions() {
       ->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_P));
   auto* track_layout = tools_menu->addAction(tr("&Track Layout..."), this, &MainWindow::openTrackLayout);
   track_layout->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_T));
+  tools_menu->addAction(tr("Import &Modal Model..."), this, &MainWindow::openModalImport)
+      ->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_M));
 
   auto* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About RailFlex"), this, [this] {
@@ -565,6 +568,12 @@ void MainWindow::openProfileView() {
   auto* window = new ProfileWindow(this);  // a separate, non-modal window
   window->setAttribute(Qt::WA_DeleteOnClose);
   window->show();
+}
+
+void MainWindow::openModalImport() {
+  auto* wizard = new ModalImportWizard(this);  // non-modal: the main window stays usable
+  wizard->setAttribute(Qt::WA_DeleteOnClose);
+  wizard->show();
 }
 
 }  // namespace railflex::widgets

@@ -79,6 +79,7 @@ class MainWindow : public QMainWindow {
   void setCamera(scene::CameraPreset preset);
   void openProfileView();  // Tools > Profile View...
   void openTrackLayout();
+  void openModalImport();  // Tools > Import Modal Model...
 
   ScenarioDocument* document_;
   ScenarioTree* tree_ = nullptr;

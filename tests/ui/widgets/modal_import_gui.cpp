@@ -1,0 +1,233 @@
+// GUI tests of the modal import wizard under Xvfb (xcb platform): the CalculiX bar fixture
+// (tests/data/fe/calculix/bar_modes.inp + bar_modes.frd: 99 nodes, 40 C3D8, 16 modes written by ccx 2.20,
+// tests/data/fe/calculix/make_fixture.py) imported through the pages as a user would. Reference values:
+// the bar's mass rho * V = 7850 kg/m^3 * 1.0 * 0.1 * 0.1 m^3 = 78.5 kg and its centre (0.5, 0.05, 0.05) m;
+// CalculiX's own frequencies in the .frd, which RailFlex's plain hex8 (the C3D8 element, consistent mass)
+// must reproduce to the .frd's printed digits (tests/core/fe/import_matrices_test.cpp found < 2e-6);
+// the saved .rfmodal read back with fe::readRfmodal. Screenshots in build/screenshots/.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <QAction>
+#include <QApplication>
+#include <QLabel>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QTableWidget>
+#include <QTest>
+
+#include "core/fe/rfmodal.h"
+#include "ui/gui_test_support.h"
+#include "ui/scene/modal_mode_view.h"
+#include "ui/widgets/main_window.h"
+#include "ui/widgets/modal_frequency_page.h"
+#include "ui/widgets/modal_import_wizard.h"
+#include "ui/widgets/modal_reduction_page.h"
+#include "ui/widgets/modal_shape_page.h"
+#include "ui/widgets/vtk_opengl_widget.h"
+
+namespace railflex {
+namespace {
+
+using widgets::ModalImportWizard;
+
+std::filesystem::path fixture(const std::string& relative) {
+  return std::filesystem::path(RAILFLEX_SOURCE_DIR) / "tests" / "data" / "fe" / relative;
+}
+
+widgets::ModalImportInputs calculixBar() {
+  widgets::ModalImportInputs in;
+  in.request.mesh = fixture("calculix/bar_modes.inp");
+  in.request.shapes = fixture("calculix/bar_modes.frd");
+  in.material = {2.1e11, 0.3, 7850};                       // the fixture's *ELASTIC / *DENSITY
+  in.assembly.formulation = fe::HexFormulation::Standard;  // C3D8
+  in.assembly.mass = fe::MassType::Consistent;
+  return in;
+}
+
+void save(QWidget& window, const char* name) {
+  QApplication::processEvents();
+  const QImage shot = testing::windowPicture(window);
+  ASSERT_TRUE(shot.save(QString::fromStdString((testing::screenshotFolder() / name).string())));
+}
+
+// Opens the wizard on the bar and moves to the frequency page with its eigen-solution done.
+void importBar(ModalImportWizard& wizard) {
+  wizard.filesPage()->setInputs(calculixBar());
+  wizard.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&wizard));
+  wizard.next();
+  ASSERT_EQ(wizard.currentId(), ModalImportWizard::StatisticsPage) << wizard.filesPage()->errorText().toStdString();
+}
+
+TEST(ModalImportWizard, CalculixBarThroughAllPages) {
+  testing::guiApplication();
+  ModalImportWizard wizard;
+  importBar(wizard);
+
+  const auto& st = wizard.session().statistics;
+  EXPECT_EQ(st.nodes, 99);
+  EXPECT_EQ(st.elements, 40);
+  EXPECT_EQ(st.hex8, 40);
+  EXPECT_EQ(st.dofs, 297);
+  EXPECT_EQ(st.fixed_dofs, 0);
+  EXPECT_EQ(st.imported_modes, 16);
+  ASSERT_EQ(st.node_sets.count("X0"), 1u);
+  EXPECT_EQ(st.node_sets.at("X0"), 9);
+  EXPECT_EQ(st.node_sets.at("X1"), 9);
+  EXPECT_NEAR(st.mass, 78.5, 78.5 * 1e-10);
+  EXPECT_NEAR(st.centre_of_mass.x(), 0.5, 1e-12);
+  EXPECT_NEAR(st.centre_of_mass.y(), 0.05, 1e-12);
+  EXPECT_NEAR(st.centre_of_mass.z(), 0.05, 1e-12);
+  EXPECT_LT(st.mass_normalization_error, 1e-4);  // .frd values carry 6 digits
+  // The page shows the same numbers.
+  auto* table = wizard.statisticsPage()->table();
+  ASSERT_GE(table->rowCount(), 4);
+  EXPECT_EQ(table->item(0, 1)->text(), "99");
+  EXPECT_EQ(table->item(3, 1)->text(), "297");
+  save(wizard, "modal_wizard_statistics.png");
+
+  // Frequencies: computed on entering the page, on a worker thread.
+  wizard.next();
+  ASSERT_EQ(wizard.currentId(), ModalImportWizard::FrequencyPage);
+  auto* freq = wizard.frequencyPage();
+  EXPECT_TRUE(freq->isComputing());
+  EXPECT_FALSE(freq->isComplete());  // Next is disabled while the solver runs
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !freq->isComputing(); }, 60000));
+  ASSERT_NE(wizard.session().eigen, nullptr) << freq->statusText().toStdString();
+  EXPECT_EQ(wizard.session().eigen->rigid_modes, 6);
+  auto* ft = freq->table();
+  ASSERT_EQ(ft->rowCount(), 16);
+  const auto& tool = wizard.session().model->frequencies_hz;
+  const auto& own = wizard.session().eigen->frequencies_hz;
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(ft->item(i, 4)->text(), "rigid") << "mode " << i + 1;
+  for (int i = 6; i < 16; ++i) {
+    EXPECT_NEAR(own[i] / tool[i], 1.0, 1e-5) << "mode " << i + 1;
+    bool ok = false;
+    const double shown = ft->item(i, 4)->text().toDouble(&ok);
+    ASSERT_TRUE(ok) << ft->item(i, 4)->text().toStdString();
+    EXPECT_LT(std::abs(shown), 1e-5) << "mode " << i + 1;
+  }
+  save(wizard, "modal_wizard_frequencies.png");
+
+  // Mode shapes: the first elastic mode is shown, deformed and coloured.
+  wizard.next();
+  ASSERT_EQ(wizard.currentId(), ModalImportWizard::ShapePage);
+  auto* shape = wizard.shapePage();
+  EXPECT_EQ(shape->modeCount(), 16);
+  EXPECT_EQ(shape->modeList()->currentRow(), 6);
+  EXPECT_EQ(shape->scene().faceCount(), 4 * 10 * 2 + 2 * 2 * 2);  // skin of 10 x 2 x 2 bricks: 4 long sides, 2 ends
+  shape->setScale(15);
+  shape->setAnimated(true);
+  QTest::qWait(300);          // a few animation frames
+  shape->setAnimated(false);  // the still picture at the largest displacement
+  shape->showMode(true, 7);   // the source tool's second elastic mode
+  EXPECT_GT(shape->scene().maxDisplacement(), 0);
+  EXPECT_NEAR(shape->scene().drawingFactor() * shape->scene().maxDisplacement(), 0.15 * 1.0, 1e-12);
+  QApplication::processEvents();
+  const QImage view = shape->view()->grabFramebuffer();
+  EXPECT_GT(testing::colourCount(view), 40);  // shaded, colour-mapped surface, colour bar, text
+  save(wizard, "modal_wizard_mode_shape.png");
+
+  // Reduction with both end faces as interfaces, saved and read back.
+  wizard.next();
+  ASSERT_EQ(wizard.currentId(), ModalImportWizard::ReductionPage);
+  auto* red = wizard.reductionPage();
+  red->setInterfaceSets({"X0", "X1"});
+  EXPECT_EQ(red->interfaceSets(), QStringList({"X0", "X1"}));
+  red->setModeCount(8);
+  red->reduce();
+  EXPECT_TRUE(red->isReducing());
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !red->isReducing(); }, 60000));
+  ASSERT_NE(red->body(), nullptr) << red->statusText().toStdString();
+  // 12 interface DOFs + 8 fixed-interface modes, 6 rigid-body modes removed.
+  EXPECT_EQ(red->body()->frequencies_hz.size(), 14);
+  EXPECT_EQ(red->table()->rowCount(), 14);
+  const auto file = std::filesystem::path(RAILFLEX_BINARY_DIR) / "modal_wizard_bar.rfmodal";
+  std::filesystem::remove(file);
+  ASSERT_TRUE(red->saveTo(QString::fromStdString(file.string()))) << red->statusText().toStdString();
+  const auto back = fe::readRfmodal(file);
+  EXPECT_EQ(back.mesh.nodeCount(), 99);
+  ASSERT_EQ(back.frequencies_hz.size(), 14);
+  EXPECT_LT((back.frequencies_hz - red->body()->frequencies_hz).norm(), 1e-9);
+  EXPECT_EQ(back.interface_sets, (std::vector<std::string>{"X0", "X1"}));
+  EXPECT_NEAR(back.mass, 78.5, 1e-6);
+  // The first elastic free-free bending mode of the CB set lies on the full model's (within 1 %).
+  EXPECT_NEAR(back.frequencies_hz[0] / own[6], 1.0, 1e-2);
+  save(wizard, "modal_wizard_reduction.png");
+  wizard.close();
+}
+
+TEST(ModalImportWizard, BadFileShowsErrorWithLine) {
+  testing::guiApplication();
+  const auto dir = std::filesystem::path(RAILFLEX_BINARY_DIR) / "modal_wizard_test";
+  std::filesystem::create_directories(dir);
+  const auto bad = dir / "broken.inp";
+  std::ofstream(bad) << "*NODE\n1, 0, 0, 0\n2, zero, 0, 0\n";
+  ModalImportWizard wizard;
+  auto in = calculixBar();
+  in.request.mesh = bad;
+  in.request.shapes.clear();
+  wizard.filesPage()->setInputs(in);
+  wizard.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&wizard));
+  wizard.next();
+  EXPECT_EQ(wizard.currentId(), ModalImportWizard::FilesPage);  // stays on the page
+  const QString error = wizard.filesPage()->errorText();
+  EXPECT_TRUE(error.contains("broken.inp")) << error.toStdString();
+  EXPECT_TRUE(error.contains("line 3")) << error.toStdString();
+  save(wizard, "modal_wizard_error.png");
+
+  // A missing file too.
+  in.request.mesh = dir / "no_such_file.inp";
+  wizard.filesPage()->setInputs(in);
+  wizard.next();
+  EXPECT_EQ(wizard.currentId(), ModalImportWizard::FilesPage);
+  EXPECT_TRUE(wizard.filesPage()->errorText().contains("no_such_file.inp"));
+  wizard.close();
+}
+
+TEST(ModalImportWizard, CancelDiscardsTheResult) {
+  testing::guiApplication();
+  ModalImportWizard wizard;
+  importBar(wizard);
+  wizard.next();  // starts the eigen-solution
+  auto* freq = wizard.frequencyPage();
+  ASSERT_TRUE(freq->isComputing());
+  freq->cancel();
+  EXPECT_FALSE(freq->isComputing());
+  EXPECT_TRUE(freq->isComplete());
+  EXPECT_TRUE(freq->statusText().contains("Cancelled"));
+  // The solver thread comes back (well within 5 s for the bar) and its result is dropped.
+  QTest::qWait(3000);
+  EXPECT_EQ(wizard.session().eigen, nullptr);
+  EXPECT_EQ(freq->table()->rowCount(), 0);
+  // Computing again works.
+  freq->compute();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !freq->isComputing(); }, 60000));
+  EXPECT_NE(wizard.session().eigen, nullptr);
+  wizard.close();
+}
+
+TEST(ModalImportWizard, MainWindowToolsMenuOpensIt) {
+  testing::guiApplication();
+  widgets::MainWindow window;
+  window.show();
+  QAction* action = nullptr;
+  for (auto* a : window.findChildren<QAction*>())
+    if (a->text() == "Import &Modal Model...") action = a;
+  ASSERT_NE(action, nullptr);
+  EXPECT_EQ(action->shortcut(), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_M));
+  action->trigger();
+  QTest::qWait(50);
+  auto* wizard = window.findChild<ModalImportWizard*>();
+  ASSERT_NE(wizard, nullptr);
+  EXPECT_TRUE(wizard->isVisible());
+  wizard->close();
+}
+
+}  // namespace
+}  // namespace railflex
