@@ -191,7 +191,8 @@ void ModalModeView::resetCamera() {
   camera->SetPosition(1.0, -1.6, 1.1);  // an oblique view from the front right, z up
   camera->SetViewUp(0, 0, 1);
   renderer_->ResetCamera(reference_->GetBounds());
-  camera->Zoom(1.15);
+  camera->Zoom(1.05);
+  camera->SetWindowCenter(0.12, 0.0);  // the model left of the colour bar
 }
 
 }  // namespace railflex::scene
