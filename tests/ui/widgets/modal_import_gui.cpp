@@ -161,6 +161,61 @@ TEST(ModalImportWizard, CalculixBarThroughAllPages) {
   wizard.close();
 }
 
+// NASTRAN bulk data (pyNastran small field) with SOL 103 punch eigenvectors (tests/data/fe/nastran/
+// make_fixture.py): the material comes from the file's MAT1, and the punch frequencies are RailFlex's
+// hex8 ones (docs/fe-import.md measured 2.5e-7).
+TEST(ModalImportWizard, NastranBarTakesTheFilesMaterial) {
+  testing::guiApplication();
+  ModalImportWizard wizard;
+  auto in = calculixBar();
+  in.request.mesh = fixture("nastran/bar_small.bdf");
+  in.request.shapes = fixture("nastran/bar.pch");
+  in.material = {1e9, 0.2, 1000};  // must be overridden by MAT1
+  wizard.filesPage()->setInputs(in);
+  wizard.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&wizard));
+  wizard.next();
+  ASSERT_EQ(wizard.currentId(), ModalImportWizard::StatisticsPage) << wizard.filesPage()->errorText().toStdString();
+  const auto& st = wizard.session().statistics;
+  EXPECT_EQ(st.material_source, "file");
+  EXPECT_EQ(wizard.session().material.E, 2.1e11);
+  EXPECT_EQ(st.nodes, 99);
+  EXPECT_EQ(st.imported_modes, 16);
+  EXPECT_NEAR(st.mass, 78.5, 1e-8);
+  wizard.next();
+  auto* freq = wizard.frequencyPage();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !freq->isComputing(); }, 60000));
+  ASSERT_NE(wizard.session().eigen, nullptr);
+  for (int i = 6; i < 16; ++i)
+    EXPECT_NEAR(wizard.session().eigen->frequencies_hz[i] / wizard.session().model->frequencies_hz[i], 1.0, 1e-5);
+  wizard.close();
+}
+
+// CalculiX stiffness without a mass matrix: imported, with checkImport's warning on the statistics page.
+TEST(ModalImportWizard, MissingMassMatrixIsWarned) {
+  testing::guiApplication();
+  ModalImportWizard wizard;
+  auto in = calculixBar();
+  in.request.mesh = fixture("calculix/bar.inp");
+  in.request.shapes.clear();
+  in.request.stiffness = fixture("calculix/bar.sti");  // bar.dof found beside it
+  wizard.filesPage()->setInputs(in);
+  wizard.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&wizard));
+  wizard.next();
+  ASSERT_EQ(wizard.currentId(), ModalImportWizard::StatisticsPage) << wizard.filesPage()->errorText().toStdString();
+  EXPECT_TRUE(wizard.session().statistics.stiffness_imported);
+  EXPECT_FALSE(wizard.session().statistics.mass_imported);
+  auto* warnings = wizard.statisticsPage()->warnings();
+  bool warned = false;
+  for (int i = 0; i < warnings->count(); ++i) warned |= warnings->item(i)->text().contains("no mass matrix");
+  EXPECT_TRUE(warned);
+  save(wizard, "modal_wizard_statistics_no_mass.png");
+  wizard.next();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !wizard.frequencyPage()->isComputing(); }, 60000));
+  wizard.close();
+}
+
 TEST(ModalImportWizard, BadFileShowsErrorWithLine) {
   testing::guiApplication();
   const auto dir = std::filesystem::path(RAILFLEX_BINARY_DIR) / "modal_wizard_test";
