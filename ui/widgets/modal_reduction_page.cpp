@@ -1,5 +1,8 @@
 #include "ui/widgets/modal_reduction_page.h"
 
+#include <cmath>
+
+#include <QCheckBox>
 #include <QElapsedTimer>
 #include <QFileDialog>
 #include <QFormLayout>
@@ -14,6 +17,8 @@
 #include <QSpinBox>
 #include <QTableWidget>
 #include <QVBoxLayout>
+
+#include <nlohmann/json.hpp>
 
 #include "core/fe/model_input.h"
 #include "ui/widgets/modal_background_job.h"
@@ -43,7 +48,7 @@ ModalReductionPage::ModalReductionPage(ModalSession& session, QWidget* parent)
   by_count_->setChecked(true);
   count_ = new QSpinBox;
   count_->setRange(1, 500);
-  count_->setValue(10);
+  count_->setValue(20);  // as railflex reduce
   fmax_ = new QDoubleSpinBox;
   fmax_->setRange(1, 1e6);
   fmax_->setDecimals(1);
@@ -57,6 +62,11 @@ ModalReductionPage::ModalReductionPage(ModalSession& session, QWidget* parent)
   bform->addRow(by_count_, count_);
   bform->addRow(by_fmax_, fmax_);
   bform->addRow(tr("Modal damping:"), damping_);
+  compare_ = new QCheckBox(tr("Compare with the full model (same ties)"));
+  compare_->setChecked(true);
+  compare_->setToolTip(
+      tr("Also solves the full model, free with the same rigid interface ties, in the retained band."));
+  bform->addRow(compare_);
   left->addWidget(band);
   auto* interfaces = new QGroupBox(tr("Interface node sets (one 6-DOF point each)"));
   auto* iform = new QVBoxLayout(interfaces);
@@ -89,8 +99,9 @@ ModalReductionPage::ModalReductionPage(ModalSession& session, QWidget* parent)
   status_->setWordWrap(true);
   status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   right->addWidget(status_);
-  table_ = new QTableWidget(0, 3);
-  table_->setHorizontalHeaderLabels({tr("Mode"), tr("Frequency [Hz]"), tr("Damping ratio")});
+  table_ = new QTableWidget(0, 5);
+  table_->setHorizontalHeaderLabels(
+      {tr("Mode"), tr("Craig-Bampton [Hz]"), tr("Full model [Hz]"), tr("Relative difference"), tr("Damping ratio")});
   table_->verticalHeader()->hide();
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setAlternatingRowColors(true);
@@ -181,6 +192,7 @@ void ModalReductionPage::reduce() {
   in->cb.fixed_interface_modes = count_->value();
   in->cb.fmax = by_fmax_->isChecked() ? fmax_->value() : 0.0;
   in->cb.damping_ratio = damping_->value() / 100;
+  in->cb.compare_full_model = compare_->isChecked();
   if (model.hasStiffness() || model.hasMass()) in->matrices = *session_.system;
   std::string hashes;
   for (const auto& f : model.files) hashes += fe::hashFile(f) + ";";
@@ -198,11 +210,24 @@ void ModalReductionPage::reduce() {
     return [this, body, revision, timer] {
       if (revision != session_.revision) return;
       body_ = body;
-      status_->setText(tr("%1 modes (orthogonalized Craig-Bampton set, rigid-body modes removed), mass %2 kg, "
-                          "reduced in %3 s.")
-                           .arg(body->frequencies_hz.size())
-                           .arg(body->mass, 0, 'g', 6)
-                           .arg(timer->elapsed() / 1000.0, 0, 'f', 2));
+      // The reduction's checks travel in the provenance (core/fe/model_input.cpp).
+      const auto p = nlohmann::json::parse(body->provenance, nullptr, false);
+      full_model_hz_.resize(0);
+      orthonormality_error_ = -1;
+      if (p.is_object()) {
+        if (p.contains("full_model_hz")) {
+          const auto f = p["full_model_hz"].get<std::vector<double>>();
+          full_model_hz_ = Eigen::Map<const Eigen::VectorXd>(f.data(), static_cast<Eigen::Index>(f.size()));
+        }
+        orthonormality_error_ = p.value("orthonormality_error", -1.0);
+      }
+      summary_ = tr("%1 modes (orthogonalized Craig-Bampton set, rigid-body modes removed), "
+                    "max |HᵀMH − I| = %2, mass %3 kg, reduced in %4 s.")
+                     .arg(body->frequencies_hz.size())
+                     .arg(orthonormality_error_, 0, 'g', 2)
+                     .arg(body->mass, 0, 'g', 6)
+                     .arg(timer->elapsed() / 1000.0, 0, 'f', 2);
+      status_->setText(summary_);
     };
   });
 }
@@ -214,7 +239,8 @@ void ModalReductionPage::cancel() {
 void ModalReductionPage::setBusy(bool busy) {
   progress_->setRange(0, busy ? 0 : 1);
   progress_->setValue(busy ? 0 : 1);
-  for (QWidget* w : std::initializer_list<QWidget*>{reduce_, by_count_, by_fmax_, count_, fmax_, damping_, sets_})
+  for (QWidget* w :
+       std::initializer_list<QWidget*>{reduce_, by_count_, by_fmax_, count_, fmax_, damping_, compare_, sets_})
     w->setEnabled(!busy);
   save_->setEnabled(!busy && body_);
   cancel_->setEnabled(busy);
@@ -229,7 +255,14 @@ void ModalReductionPage::fillTable() {
   for (int i = 0; i < f.size(); ++i) {
     table_->setItem(i, 0, number(QString::number(i + 1)));
     table_->setItem(i, 1, number(QString::number(f[i], 'f', 3)));
-    table_->setItem(i, 2,
+    const bool full = i < full_model_hz_.size();
+    const double rel = full ? f[i] / full_model_hz_[i] - 1 : 0.0;
+    table_->setItem(i, 2, number(full ? QString::number(full_model_hz_[i], 'f', 3) : "-"));
+    auto* diff = number(full ? QString::number(rel, 'e', 2) : "-");
+    // Craig-Bampton is accurate well below the highest fixed-interface mode and drifts above it.
+    if (full) diff->setForeground(std::abs(rel) < 1e-2 ? QColor(20, 120, 40) : QColor(170, 100, 0));
+    table_->setItem(i, 3, diff);
+    table_->setItem(i, 4,
                     number(i < body_->damping_ratio.size() ? QString::number(body_->damping_ratio[i], 'f', 4) : "-"));
   }
 }
@@ -238,7 +271,7 @@ bool ModalReductionPage::saveTo(const QString& file) {
   if (!body_) return false;
   try {
     fe::writeRfmodal(file.toStdString(), *body_);
-    status_->setText(tr("Saved %1.").arg(file));
+    status_->setText(summary_ + "<br>" + tr("Saved %1.").arg(file.toHtmlEscaped()));
     return true;
   } catch (const std::exception& e) {
     status_->setText(

@@ -9,6 +9,7 @@
 #include "core/fe/rfmodal.h"
 #include "ui/widgets/modal_session.h"
 
+class QCheckBox;
 class QDoubleSpinBox;
 class QLabel;
 class QListWidget;
@@ -43,6 +44,9 @@ class ModalReductionPage : public QWizardPage {
   void save();  // asks for the file
   QString statusText() const;
   QTableWidget* table() const { return table_; }
+  // Full model's frequencies in the band (same interface ties, free), when the comparison was asked for.
+  const Eigen::VectorXd& fullModelHz() const { return full_model_hz_; }
+  double orthonormalityError() const { return orthonormality_error_; }
 
  signals:
   void reduced();
@@ -56,12 +60,16 @@ class ModalReductionPage : public QWizardPage {
   QRadioButton *by_count_, *by_fmax_;
   QSpinBox* count_;
   QDoubleSpinBox *fmax_, *damping_;
+  QCheckBox* compare_;
   QListWidget* sets_;
   QPushButton *reduce_, *cancel_, *save_;
   QProgressBar* progress_;
   QLabel* status_;
   QTableWidget* table_;
   std::shared_ptr<const fe::ModalBody> body_;
+  Eigen::VectorXd full_model_hz_;
+  double orthonormality_error_ = -1;
+  QString summary_;  // of the last reduction
   int sets_revision_ = -1;
 };
 

@@ -138,25 +138,37 @@ TEST(ModalImportWizard, CalculixBarThroughAllPages) {
   auto* red = wizard.reductionPage();
   red->setInterfaceSets({"X0", "X1"});
   EXPECT_EQ(red->interfaceSets(), QStringList({"X0", "X1"}));
-  red->setModeCount(8);
+  red->setModeCount(20);
   red->reduce();
   EXPECT_TRUE(red->isReducing());
   ASSERT_TRUE(QTest::qWaitFor([&] { return !red->isReducing(); }, 60000));
   ASSERT_NE(red->body(), nullptr) << red->statusText().toStdString();
-  // 12 interface DOFs + 8 fixed-interface modes, 6 rigid-body modes removed.
-  EXPECT_EQ(red->body()->frequencies_hz.size(), 14);
-  EXPECT_EQ(red->table()->rowCount(), 14);
+  // 12 interface DOFs + 20 fixed-interface modes, 6 rigid-body modes removed.
+  EXPECT_EQ(red->body()->frequencies_hz.size(), 26);
+  EXPECT_EQ(red->table()->rowCount(), 26);
+  EXPECT_EQ(red->table()->item(0, 1)->text(), QString::number(red->body()->frequencies_hz[0], 'f', 3));
+  EXPECT_NE(red->table()->item(0, 3)->text(), "-");  // relative difference to the full model shown
   const auto file = std::filesystem::path(RAILFLEX_BINARY_DIR) / "modal_wizard_bar.rfmodal";
   std::filesystem::remove(file);
   ASSERT_TRUE(red->saveTo(QString::fromStdString(file.string()))) << red->statusText().toStdString();
   const auto back = fe::readRfmodal(file);
   EXPECT_EQ(back.mesh.nodeCount(), 99);
-  ASSERT_EQ(back.frequencies_hz.size(), 14);
+  ASSERT_EQ(back.frequencies_hz.size(), 26);
   EXPECT_LT((back.frequencies_hz - red->body()->frequencies_hz).norm(), 1e-9);
   EXPECT_EQ(back.interface_sets, (std::vector<std::string>{"X0", "X1"}));
   EXPECT_NEAR(back.mass, 78.5, 1e-6);
-  // The first elastic free-free bending mode of the CB set lies on the full model's (within 1 %).
+  // The CB set against the full model with the same rigid end ties (solved by the page on request): a
+  // Rayleigh-Ritz bound from above, within 1e-3 for the first bending pair, torsion, second bending pair
+  // (measured 9.6e-5, 4.8e-4, 2.1e-4 with 20 fixed-interface modes; 7e-4 and a missed torsion mode with 8).
+  const auto& full = red->fullModelHz();
+  ASSERT_GE(full.size(), 5);
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_GE(back.frequencies_hz[i], full[i] * (1 - 1e-9)) << "mode " << i + 1;
+    EXPECT_NEAR(back.frequencies_hz[i] / full[i], 1.0, 1e-3) << "mode " << i + 1;
+  }
   EXPECT_NEAR(back.frequencies_hz[0] / own[6], 1.0, 1e-2);
+  EXPECT_GE(red->orthonormalityError(), 0);
+  EXPECT_LT(red->orthonormalityError(), 1e-8);
   save(wizard, "modal_wizard_reduction.png");
   wizard.close();
 }
