@@ -66,6 +66,15 @@ ModalFilesPage::ModalFilesPage(ModalSession& session, QWidget* parent) : QWizard
   shapes_ = fileRow(form, tr("Mode shapes:"), tr("Mode shapes (*.frd *.pch);;All files (*)"));
   shapes_->setPlaceholderText(tr("optional: CalculiX .frd, NASTRAN .pch (a .unv mesh brings its own)"));
   layout->addWidget(files);
+  auto* hint =
+      new QLabel(tr("<small>What each tool brings: <b>CalculiX</b> .inp with the .sti / .mas (+ .dof) of "
+                    "<tt>*FREQUENCY, SOLVER=MATRIXSTORAGE</tt>, or its .frd modes; <b>Abaqus</b> .inp with the .mtx of "
+                    "<tt>*MATRIX GENERATE</tt>; <b>NASTRAN</b> bulk data with SOL 103 punch (.pch) eigenvectors; "
+                    "<b>ANSYS</b> .cdb with Harwell-Boeing matrices and their .mapping; <b>universal file</b> .unv "
+                    "with datasets 2411/2412 and 55/2414. Without matrices RailFlex assembles its own from the "
+                    "material below.</small>"));
+  hint->setWordWrap(true);
+  layout->addWidget(hint);
 
   auto* lower = new QHBoxLayout;
   auto* material = new QGroupBox(tr("Material (used when the files state none)"));

@@ -66,6 +66,10 @@ void importBar(ModalImportWizard& wizard) {
 TEST(ModalImportWizard, CalculixBarThroughAllPages) {
   testing::guiApplication();
   ModalImportWizard wizard;
+  wizard.filesPage()->setInputs(calculixBar());
+  wizard.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&wizard));
+  save(wizard, "modal_wizard_files.png");
   importBar(wizard);
 
   const auto& st = wizard.session().statistics;
