@@ -1,6 +1,7 @@
 #include "core/model/scenario_schema.h"
 
 #include "core/model/scenario.h"
+#include "core/model/track_schema.h"
 
 namespace railflex::model {
 
@@ -123,20 +124,6 @@ Spec vehicleSpec() {
       }});
 }
 
-Spec trackSpec() {
-  return std::make_shared<ObjectSpec>(ObjectSpec{
-      "track",
-      "The track under the vehicle.",
-      {
-          choice("model", {"rigid"}, "Track model: rigid rails fixed to the ground.").defaults("rigid"),
-          number("rail_head_radius", "m", "Transverse radius of the rail crown (Hertz contact).")
-              .defaults(0.3)
-              .positive(),
-          number("sleeper_spacing", "m", "Distance between sleepers.").defaults(0.6).positive(),
-          number("length", "m", "Length of the track section shown in the 3D view.").defaults(100.0).positive(),
-      }});
-}
-
 Spec contactSpec() {
   return std::make_shared<ObjectSpec>(
       ObjectSpec{"contact",
@@ -160,9 +147,10 @@ Spec simulationSpec() {
                      number("output_rate", "Hz", "Output samples per second, independent of the integrator step.")
                          .defaults(200.0)
                          .positive(),
-                     choice("integrator", {"cvode_bdf", "park"},
+                     choice("integrator", {"cvode_bdf", "park", "ida_dense", "ida_klu"},
                             "Integrator: \"cvode_bdf\" SUNDIALS CVODE, BDF of variable order 1-5 with Newton; \"park\" "
-                            "Park's stiffly stable 2nd-order multistep method (docs/integrators.md).")
+                            "Park's stiffly stable 2nd-order multistep method; \"ida_dense\", \"ida_klu\" SUNDIALS "
+                            "IDA, BDF of order 1-5 on the residual form, dense or KLU sparse LU (docs/integrators.md).")
                          .defaults("cvode_bdf"),
                      number("rtol", "", "Relative error tolerance of the integrator.").defaults(1e-6).positive(),
                      number("atol", "", "Absolute error tolerance of the integrator (SI units of each state).")
@@ -196,7 +184,7 @@ std::shared_ptr<const ObjectSpec> buildScenarioSchema() {
                      text("name", "Name of the case.").defaults(""),
                      text("description", "Free text.").defaults(""),
                      object("vehicle", vehicleSpec(), "The vehicle.").isRequired(),
-                     object("track", trackSpec(), "The track."),
+                     object("track", trackObjectSpec(), "The track (docs/track.md)."),
                      object("contact", contactSpec(), "Wheel-rail contact."),
                      object("simulation", simulationSpec(), "Simulation settings."),
                      object("output", outputSpec(), "Result file."),

@@ -2,9 +2,11 @@
 
 #include <QComboBox>
 #include <QHeaderView>
+#include <QMenu>
 #include <QRegularExpression>
 
 #include "core/model/schema.h"
+#include "ui/widgets/json_document.h"
 #include "ui/widgets/track_document.h"
 
 namespace railflex::widgets {
@@ -15,6 +17,16 @@ namespace {
 
 enum Column { kName = 0, kValue = 1, kUnit = 2 };
 constexpr int kPointerRole = Qt::UserRole + 1;
+constexpr int kArrayRole = Qt::UserRole + 2;  // 1: an array group, 2: an element of an array
+
+// "/a/b/3" -> ("/a/b", 3); index -1 when the last token is not a number.
+std::pair<std::string, int> splitIndex(const std::string& pointer) {
+  const auto slash = pointer.rfind('/');
+  if (slash == std::string::npos) return {pointer, -1};
+  bool ok = false;
+  const int index = QString::fromStdString(pointer.substr(slash + 1)).toInt(&ok);
+  return ok ? std::pair{pointer.substr(0, slash), index} : std::pair{pointer, -1};
+}
 
 QString valueText(const nlohmann::json& v) {
   if (v.is_null()) return {};
@@ -42,7 +54,19 @@ bool problemAt(const Issue& issue, const std::string& pointer) {
 
 TrackPropertyPanel::TrackPropertyPanel(TrackDocument* document, std::string pointer, const model::ObjectSpec& spec,
                                        QWidget* parent)
-    : QTreeWidget(parent), document_(document), pointer_(std::move(pointer)), spec_(spec) {
+    : TrackPropertyPanel(
+          document, [document]() -> const std::vector<Issue>& { return document->issues(); },
+          [document](const std::string& p) { return describeTrackPointer(document->json(), p); }, std::move(pointer),
+          spec, parent) {}
+
+TrackPropertyPanel::TrackPropertyPanel(JsonDocument* document, IssueSource issues, PointerName describe,
+                                       std::string pointer, const model::ObjectSpec& spec, QWidget* parent)
+    : QTreeWidget(parent),
+      document_(document),
+      issues_(std::move(issues)),
+      describe_(std::move(describe)),
+      pointer_(std::move(pointer)),
+      spec_(spec) {
   setColumnCount(3);
   setHeaderLabels({tr("Property"), tr("Value"), tr("Unit")});
   header()->setSectionResizeMode(kName, QHeaderView::ResizeToContents);
@@ -64,13 +88,19 @@ void TrackPropertyPanel::refresh() {
   clear();
   addObject(invisibleRootItem(), pointer_, spec_);
   expandAll();
+  for (QTreeWidgetItem* item : collapsed_) item->setExpanded(false);
+  collapsed_.clear();
   if (auto* item = itemOf(current.toStdString())) setCurrentItem(item);
   updating_ = false;
 }
 
 void TrackPropertyPanel::addObject(QTreeWidgetItem* parent, const std::string& pointer, const model::ObjectSpec& spec) {
-  const auto& issues = document_->issues();
+  const auto& issues = issues_();
   for (const auto& f : spec.fields) {
+    if (f.type == ValueType::ObjectArray && show_arrays_ && f.object && (!filter_ || filter_(pointer, f.key))) {
+      addArray(parent, pointer + "/" + f.key, f);
+      continue;
+    }
     if (f.type == ValueType::ObjectArray || f.type == ValueType::ExternalArray) continue;
     if (filter_ && !filter_(pointer, f.key)) continue;
     const std::string at = pointer + "/" + f.key;
@@ -127,6 +157,85 @@ void TrackPropertyPanel::addObject(QTreeWidgetItem* parent, const std::string& p
   }
 }
 
+void TrackPropertyPanel::addArray(QTreeWidgetItem* parent, const std::string& pointer, const model::Field& f) {
+  const nlohmann::json array = document_->value(pointer);
+  const int count = array.is_array() ? static_cast<int>(array.size()) : 0;
+  auto* group = new QTreeWidgetItem(parent);
+  group->setText(kName, tr("%1 (%2)").arg(titleOf(f.key)).arg(count));
+  group->setData(0, kPointerRole, QString::fromStdString(pointer));
+  QFont bold = group->font(kName);
+  bold.setBold(true);
+  group->setFont(kName, bold);
+  group->setFirstColumnSpanned(true);
+  group->setToolTip(kName, QString::fromStdString(f.description));
+  group->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+  group->setData(0, kArrayRole, 1);
+  for (const auto& issue : issues_())
+    if (issue.location == pointer) group->setBackground(kName, QColor(255, 205, 205));
+  if (count > collapse_above_) collapsed_.push_back(group);
+  for (int i = 0; i < count; ++i) {
+    const std::string at = pointer + "/" + std::to_string(i);
+    auto* element = new QTreeWidgetItem(group);
+    QString label = tr("%1 %2").arg(QString::fromStdString(f.object->name)).arg(i + 1);
+    if (array[i].is_object() && array[i].contains("name") && array[i]["name"].is_string())
+      label += ": " + QString::fromStdString(array[i]["name"].get<std::string>());
+    element->setText(kName, label);
+    element->setData(0, kPointerRole, QString::fromStdString(at));
+    element->setFirstColumnSpanned(true);
+    element->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+    element->setData(0, kArrayRole, 2);
+    for (const auto& issue : issues_())
+      if (issue.location == at) element->setBackground(kName, QColor(255, 205, 205));
+    addObject(element, at, *f.object);
+  }
+}
+
+void TrackPropertyPanel::setShowObjectArrays(bool on, int collapse_above) {
+  show_arrays_ = on;
+  collapse_above_ = collapse_above;
+  setContextMenuPolicy(on ? Qt::CustomContextMenu : Qt::DefaultContextMenu);
+  disconnect(this, &QWidget::customContextMenuRequested, this, nullptr);
+  if (on) connect(this, &QWidget::customContextMenuRequested, this, &TrackPropertyPanel::showContextMenu);
+}
+
+void TrackPropertyPanel::showContextMenu(const QPoint& at) {
+  QTreeWidgetItem* item = itemAt(at);
+  if (!item) return;
+  const int kind = item->data(0, kArrayRole).toInt();
+  if (kind == 0) return;
+  const std::string pointer = item->data(0, kPointerRole).toString().toStdString();
+  QMenu menu(this);
+  if (kind == 1) {
+    menu.addAction(tr("Append a copy of the last element"), this, [this, pointer] { duplicateArrayElement(pointer); });
+  } else {
+    menu.addAction(tr("Duplicate"), this, [this, pointer] { duplicateArrayElement(pointer); });
+    menu.addAction(tr("Remove"), this, [this, pointer] { removeArrayElement(pointer); });
+  }
+  menu.exec(viewport()->mapToGlobal(at));
+}
+
+bool TrackPropertyPanel::duplicateArrayElement(const std::string& pointer) {
+  nlohmann::json direct = document_->value(pointer);
+  auto [array_pointer, index] = direct.is_array() ? std::pair{pointer, -1} : splitIndex(pointer);
+  nlohmann::json array = document_->value(array_pointer);
+  if (!array.is_array()) return false;
+  if (index < 0) index = static_cast<int>(array.size()) - 1;
+  const nlohmann::json copy =
+      index >= 0 && index < static_cast<int>(array.size()) ? array[index] : nlohmann::json::object();
+  array.insert(array.begin() + (index + 1), copy);
+  document_->edit(array_pointer, array, tr("%1: add element").arg(describe_(array_pointer)));
+  return true;
+}
+
+bool TrackPropertyPanel::removeArrayElement(const std::string& element_pointer) {
+  const auto [array_pointer, index] = splitIndex(element_pointer);
+  nlohmann::json array = document_->value(array_pointer);
+  if (!array.is_array() || index < 0 || index >= static_cast<int>(array.size())) return false;
+  array.erase(array.begin() + index);
+  document_->edit(array_pointer, array, tr("%1: remove element %2").arg(describe_(array_pointer)).arg(index + 1));
+  return true;
+}
+
 QTreeWidgetItem* TrackPropertyPanel::itemOf(const std::string& pointer) const {
   const QString p = QString::fromStdString(pointer);
   for (QTreeWidgetItemIterator it(const_cast<TrackPropertyPanel*>(this)); *it; ++it)
@@ -145,6 +254,9 @@ void TrackPropertyPanel::commit(const std::string& pointer, const QString& raw) 
   const model::ObjectSpec* spec = &spec_;
   const model::Field* field = nullptr;
   for (const QString& key : QString::fromStdString(pointer.substr(pointer_.size())).split('/', Qt::SkipEmptyParts)) {
+    bool is_index = false;
+    key.toInt(&is_index);
+    if (is_index && field && field->type == ValueType::ObjectArray) continue;  // element of an object array
     if (!spec) return;
     field = spec->find(key.toStdString());
     if (!field) return;
@@ -183,7 +295,7 @@ void TrackPropertyPanel::commit(const std::string& pointer, const QString& raw) 
         break;
     }
   }
-  const QString name = describeTrackPointer(document_->json(), pointer);
+  const QString name = describe_(pointer);
   if (!ok) {
     emit statusMessage(tr("%1: \"%2\" is not %3").arg(name, text, QString::fromStdString(model::describeType(f))));
     refresh();
