@@ -31,6 +31,7 @@
 
 #include "core/base/version.h"
 #include "core/engine/model.h"
+#include "ui/widgets/modal_import_wizard.h"
 #include "ui/widgets/profile_window.h"
 #include "ui/widgets/property_editor.h"
 #include "ui/widgets/scenario_document.h"
@@ -234,6 +235,8 @@ void MainWindow::createActions() {
   track_layout->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_T));
   tools_menu->addAction(tr("&Wheelset Model..."), this, &MainWindow::openWheelsetEditor)
       ->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_W));
+  tools_menu->addAction(tr("Import &Modal Model..."), this, &MainWindow::openModalImport)
+      ->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_M));
 
   auto* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About RailFlex"), this, [this] {
@@ -591,6 +594,12 @@ void MainWindow::openProfileView() {
   auto* window = new ProfileWindow(this);  // a separate, non-modal window
   window->setAttribute(Qt::WA_DeleteOnClose);
   window->show();
+}
+
+void MainWindow::openModalImport() {
+  auto* wizard = new ModalImportWizard(this);  // non-modal: the main window stays usable
+  wizard->setAttribute(Qt::WA_DeleteOnClose);
+  wizard->show();
 }
 
 }  // namespace railflex::widgets

@@ -83,6 +83,7 @@ class MainWindow : public QMainWindow {
   void openTrackLayout();
   void syncTrackEditor();  // the open track editor shows the scenario's track
   void openWheelsetEditor();
+  void openModalImport();  // Tools > Import Modal Model...
 
   ScenarioDocument* document_;
   ScenarioTree* tree_ = nullptr;
