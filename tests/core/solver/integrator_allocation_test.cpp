@@ -14,14 +14,7 @@ namespace {
 
 using railflex::solver::testing::oscillatorRhs;
 
-IntegratorSettings settings(double rtol, double atol, double max_step, double end) {
-  IntegratorSettings s;
-  s.rtol = rtol;
-  s.atol = atol;
-  s.max_step = max_step;
-  s.end_time = end;
-  return s;
-}
+using railflex::solver::testing::settings;
 
 }  // namespace
 

@@ -6,6 +6,8 @@
 
 #include <Eigen/Core>
 
+#include "core/solver/integrator.h"
+
 namespace railflex::solver::testing {
 
 inline constexpr double kOmega = 2 * std::numbers::pi, kZeta = 0.1;
@@ -18,6 +20,16 @@ inline void oscillatorRhs(double, const Eigen::Ref<const Eigen::VectorXd>& x, Ei
 inline double oscillatorExact(double t) {
   const double wd = kOmega * std::sqrt(1 - kZeta * kZeta);
   return std::exp(-kZeta * kOmega * t) * (std::cos(wd * t) + kZeta * kOmega / wd * std::sin(wd * t));
+}
+
+// Integrator settings of the tests in one call.
+inline IntegratorSettings settings(double rtol, double atol, double max_step, double end) {
+  IntegratorSettings s;
+  s.rtol = rtol;
+  s.atol = atol;
+  s.max_step = max_step;
+  s.end_time = end;
+  return s;
 }
 
 }  // namespace railflex::solver::testing
