@@ -197,6 +197,10 @@ int main(int argc, char** argv) {
     else
       return usage();
   }
+  if (!(o.step > 0) || !(o.end > o.step) || o.modes < 1 || o.modes > 60 || !std::isfinite(o.spin)) {
+    std::fprintf(stderr, "bench_ffrf_shaft: need --step > 0, --end > step, 1 <= --modes <= 60, a finite --spin\n");
+    return 2;
+  }
   std::filesystem::create_directories(o.out_dir);
   const Shaft shaft = buildShaft(o.modes);
   writeShaft(shaft, o.out_dir);
