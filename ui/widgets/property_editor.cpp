@@ -41,6 +41,38 @@ QString fieldTitle(const std::string& key) {
   return t;
 }
 
+bool parseFieldText(const model::Field& f, const QString& text, nlohmann::json& value) {
+  if (text.isEmpty()) {
+    value = nullptr;
+    return true;
+  }
+  bool ok = true;
+  switch (f.type) {
+    case ValueType::Number:
+      value = text.toDouble(&ok);
+      return ok;
+    case ValueType::Integer:
+      value = text.toLongLong(&ok);
+      return ok;
+    case ValueType::Boolean:
+      value = text == "true";
+      return text == "true" || text == "false";
+    case ValueType::Vector: {
+      nlohmann::json array = nlohmann::json::array();
+      for (const QString& part : text.split(QRegularExpression("[,;\\s]+"), Qt::SkipEmptyParts)) {
+        bool part_ok = false;
+        array.push_back(part.toDouble(&part_ok));
+        ok = ok && part_ok;
+      }
+      value = array;
+      return ok && !array.empty();
+    }
+    default:
+      value = text.toStdString();
+      return true;
+  }
+}
+
 PropertyEditor::PropertyEditor(ScenarioDocument* document, QWidget* parent)
     : QTableWidget(0, 3, parent), document_(document) {
   setHorizontalHeaderLabels({tr("Property"), tr("Value"), tr("Unit")});
@@ -175,32 +207,7 @@ void PropertyEditor::commit(int row, const QString& raw) {
   const std::string field_pointer = pointer_ + "/" + f.key;
   const QString text = raw.trimmed();
   nlohmann::json v;
-  bool ok = true;
-  switch (f.type) {
-    case ValueType::Number:
-      v = text.toDouble(&ok);
-      break;
-    case ValueType::Integer:
-      v = text.toLongLong(&ok);
-      break;
-    case ValueType::Boolean:
-      v = text == "true";
-      break;
-    case ValueType::Vector: {
-      nlohmann::json array = nlohmann::json::array();
-      for (const QString& part : text.split(QRegularExpression("[,;\\s]+"), Qt::SkipEmptyParts)) {
-        bool part_ok = false;
-        array.push_back(part.toDouble(&part_ok));
-        ok = ok && part_ok;
-      }
-      ok = ok && !array.empty();
-      v = array;
-      break;
-    }
-    default:
-      v = text.toStdString();
-      break;
-  }
+  const bool ok = parseFieldText(f, text, v);
   if (!ok) {
     emit statusMessage(
         tr("%1: \"%2\" is not %3").arg(fieldTitle(f.key), text, QString::fromStdString(model::describeType(f))));

@@ -7,6 +7,8 @@
 
 #include <QTableWidget>
 
+#include <nlohmann/json.hpp>
+
 #include "core/base/error.h"
 
 namespace railflex::model {
@@ -51,5 +53,8 @@ class PropertyEditor : public QTableWidget {
 
 // Title of a field for display ("contact_distance" -> "Contact distance").
 QString fieldTitle(const std::string& key);
+// The value a user typed for field `f`: empty text is null (the field becomes absent, its default
+// applies); false when the text is not of the field's type (then `value` is unspecified).
+bool parseFieldText(const model::Field& f, const QString& text, nlohmann::json& value);
 
 }  // namespace railflex::widgets

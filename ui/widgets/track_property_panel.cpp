@@ -3,10 +3,10 @@
 #include <QComboBox>
 #include <QHeaderView>
 #include <QMenu>
-#include <QRegularExpression>
 
 #include "core/model/schema.h"
 #include "ui/widgets/json_document.h"
+#include "ui/widgets/property_editor.h"
 #include "ui/widgets/track_document.h"
 
 namespace railflex::widgets {
@@ -266,35 +266,7 @@ void TrackPropertyPanel::commit(const std::string& pointer, const QString& raw) 
   const model::Field& f = *field;
   const QString text = raw.trimmed();
   nlohmann::json v;
-  bool ok = true;
-  if (text.isEmpty()) {
-    v = nullptr;  // absent: the default applies
-  } else {
-    switch (f.type) {
-      case ValueType::Number:
-        v = text.toDouble(&ok);
-        break;
-      case ValueType::Integer:
-        v = text.toLongLong(&ok);
-        break;
-      case ValueType::Boolean:
-        v = text == "true";
-        break;
-      case ValueType::Vector: {
-        nlohmann::json array = nlohmann::json::array();
-        for (const QString& part : text.split(QRegularExpression("[,;\\s]+"), Qt::SkipEmptyParts)) {
-          bool part_ok = false;
-          array.push_back(part.toDouble(&part_ok));
-          ok = ok && part_ok;
-        }
-        v = array;
-        break;
-      }
-      default:
-        v = text.toStdString();
-        break;
-    }
-  }
+  const bool ok = parseFieldText(f, text, v);
   const QString name = describe_(pointer);
   if (!ok) {
     emit statusMessage(tr("%1: \"%2\" is not %3").arg(name, text, QString::fromStdString(model::describeType(f))));
