@@ -10,7 +10,6 @@
 #include <vtkAssembly.h>
 #include <vtkCamera.h>
 #include <vtkCubeSource.h>
-#include <vtkLight.h>
 #include <vtkMatrix4x4.h>
 #include <vtkPlaneSource.h>
 #include <vtkPoints.h>
@@ -23,6 +22,7 @@
 
 #include "core/base/error.h"
 #include "core/engine/state.h"
+#include "ui/scene/scene_look.h"
 #include "ui/scene/visual_mesh.h"
 #include "ui/scene/wheelset_geometry.h"
 
@@ -135,42 +135,9 @@ void matrixFromPose(const WheelsetPose& p, vtkMatrix4x4* m) {
 }  // namespace
 
 TrackScene::TrackScene() {
-  renderer_->GradientBackgroundOn();
-  renderer_->SetBackground(0.86, 0.89, 0.93);   // bottom
-  renderer_->SetBackground2(0.46, 0.58, 0.73);  // top
-  renderer_->UseFXAAOn();
-
   // A key light from the front left above, a weaker fill from the right, and the headlight.
-  renderer_->AutomaticLightCreationOff();
-  vtkNew<vtkLight> key;
-  key->SetLightTypeToSceneLight();
-  key->SetPosition(30, 25, 40);
-  key->SetFocalPoint(0, 0, 0);
-  key->SetIntensity(0.75);
-  renderer_->AddLight(key);
-  vtkNew<vtkLight> fill;
-  fill->SetLightTypeToSceneLight();
-  fill->SetPosition(-10, -30, 15);
-  fill->SetFocalPoint(0, 0, 0);
-  fill->SetIntensity(0.35);
-  renderer_->AddLight(fill);
-  vtkNew<vtkLight> head;
-  head->SetLightTypeToHeadlight();
-  head->SetIntensity(0.3);
-  renderer_->AddLight(head);
-
-  for (auto* text : {title_.Get(), caption_.Get()}) {
-    auto* p = text->GetTextProperty();
-    p->SetFontFamilyToArial();
-    p->SetColor(0.08, 0.1, 0.14);
-    p->SetFontSize(15);
-    text->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-    renderer_->AddActor2D(text);
-  }
-  title_->GetTextProperty()->BoldOn();
-  title_->GetTextProperty()->SetVerticalJustificationToTop();
-  title_->SetPosition(0.012, 0.985);
-  caption_->SetPosition(0.012, 0.015);
+  applySceneLook(renderer_, {30, 25, 40}, {-10, -30, 15});
+  addTitleAndCaption(renderer_, title_, caption_);
 }
 
 TrackScene::~TrackScene() = default;

@@ -9,7 +9,6 @@
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
-#include <vtkLight.h>
 #include <vtkLookupTable.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -26,6 +25,7 @@
 #include <Eigen/SparseCholesky>
 
 #include "core/base/error.h"
+#include "ui/scene/scene_look.h"
 
 namespace railflex::scene {
 
@@ -144,40 +144,8 @@ Eigen::VectorXd staticDeflection(const track::ElasticTrack& t, const std::vector
 }
 
 TrackStructureScene::TrackStructureScene() {
-  renderer_->GradientBackgroundOn();
-  renderer_->SetBackground(0.86, 0.89, 0.93);
-  renderer_->SetBackground2(0.46, 0.58, 0.73);
-  renderer_->UseFXAAOn();
-  renderer_->AutomaticLightCreationOff();
-  vtkNew<vtkLight> key;
-  key->SetLightTypeToSceneLight();
-  key->SetPosition(-30, 25, 40);
-  key->SetFocalPoint(0, 0, 0);
-  key->SetIntensity(0.75);
-  renderer_->AddLight(key);
-  vtkNew<vtkLight> fill;
-  fill->SetLightTypeToSceneLight();
-  fill->SetPosition(20, -30, 15);
-  fill->SetFocalPoint(0, 0, 0);
-  fill->SetIntensity(0.35);
-  renderer_->AddLight(fill);
-  vtkNew<vtkLight> head;
-  head->SetLightTypeToHeadlight();
-  head->SetIntensity(0.3);
-  renderer_->AddLight(head);
-
-  for (auto* text : {title_.Get(), caption_.Get()}) {
-    auto* p = text->GetTextProperty();
-    p->SetFontFamilyToArial();
-    p->SetColor(0.08, 0.1, 0.14);
-    p->SetFontSize(15);
-    text->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-    renderer_->AddActor2D(text);
-  }
-  title_->GetTextProperty()->BoldOn();
-  title_->GetTextProperty()->SetVerticalJustificationToTop();
-  title_->SetPosition(0.012, 0.985);
-  caption_->SetPosition(0.012, 0.015);
+  applySceneLook(renderer_, {-30, 25, 40}, {20, -30, 15});
+  addTitleAndCaption(renderer_, title_, caption_);
 
   // Diverging blue - grey - red map for the displacement; the range is set symmetric about zero.
   colours_->SetNumberOfTableValues(256);
