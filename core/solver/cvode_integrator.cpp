@@ -1,17 +1,16 @@
 #include "core/solver/cvode_integrator.h"
 
 #include <chrono>
+#include <memory>
 
 #include <cvode/cvode.h>
-#include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <fmt/format.h>
 
 #include "core/base/error.h"
-#include "core/solver/timed_linear_solver.h"
+#include "core/solver/sundials_resources.h"
 
 namespace railflex::solver {
 
@@ -21,38 +20,31 @@ class CvodeIntegrator final : public Integrator {
  public:
   CvodeIntegrator(int n, RhsFunction rhs, const IntegratorSettings& s, double t0, const Eigen::VectorXd& x0)
       : n_(n), rhs_(std::move(rhs)), t_(t0) {
-    check(SUNContext_Create(nullptr, &ctx_), "SUNContext_Create");
-    y_ = N_VNew_Serial(n, ctx_);
-    for (int i = 0; i < n; ++i) NV_Ith_S(y_, i) = x0[i];
-    mem_ = CVodeCreate(CV_BDF, ctx_);
+    if (n <= 0 || x0.size() != n) throw SystemError(fmt::format("CVODE: state size {} != {}", x0.size(), n));
+    y_ = sundials_.newVector(n, &x0);
+    dky_ = sundials_.newVector(n);
+    mem_.reset(CVodeCreate(CV_BDF, sundials_.context()));
     if (!mem_) throw SystemError("CVODE: cannot allocate the integrator");
-    check(CVodeInit(mem_, &CvodeIntegrator::rhsCallback, t0, y_), "CVodeInit");
-    check(CVodeSetUserData(mem_, this), "CVodeSetUserData");
-    check(CVodeSStolerances(mem_, s.rtol, s.atol), "CVodeSStolerances");
-    check(CVodeSetMaxStep(mem_, s.max_step), "CVodeSetMaxStep");
-    check(CVodeSetStopTime(mem_, s.end_time), "CVodeSetStopTime");
-    check(CVodeSetMaxNumSteps(mem_, 1000000), "CVodeSetMaxNumSteps");
-    A_ = SUNDenseMatrix(n, n, ctx_);
-    inner_ls_ = SUNLinSol_Dense(y_, A_, ctx_);
-    ls_ = makeTimedLinearSolver(inner_ls_, &linear_solver_seconds_, ctx_);
-    check(CVodeSetLinearSolver(mem_, ls_, A_), "CVodeSetLinearSolver");
-    dky_ = N_VNew_Serial(n, ctx_);
+    void* mem = mem_.get();
+    check(CVodeInit(mem, &CvodeIntegrator::rhsCallback, t0, y_), "CVodeInit");
+    check(CVodeSetUserData(mem, this), "CVodeSetUserData");
+    check(CVodeSStolerances(mem, s.rtol, s.atol), "CVodeSStolerances");
+    check(CVodeSetMaxStep(mem, s.max_step), "CVodeSetMaxStep");
+    check(CVodeSetStopTime(mem, s.end_time), "CVodeSetStopTime");
+    check(CVodeSetMaxNumSteps(mem, 1000000), "CVodeSetMaxNumSteps");
+    SUNMatrix A = SUNDenseMatrix(n, n, sundials_.context());
+    SUNLinearSolver ls =
+        sundials_.adoptLinearSolver(A, SUNLinSol_Dense(y_, A, sundials_.context()), &linear_solver_seconds_);
+    check(CVodeSetLinearSolver(mem, ls, A), "CVodeSetLinearSolver");
   }
 
-  ~CvodeIntegrator() override {
-    CVodeFree(&mem_);
-    SUNLinSolFree(ls_);
-    SUNLinSolFree(inner_ls_);
-    SUNMatDestroy(A_);
-    N_VDestroy(y_);
-    N_VDestroy(dky_);
-    SUNContext_Free(&ctx_);
-  }
+  CvodeIntegrator(const CvodeIntegrator&) = delete;
+  CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
 
   double step() override {
     const auto start = std::chrono::steady_clock::now();
     double t_reached = t_;
-    const int flag = CVode(mem_, t_ + 1.0, y_, &t_reached, CV_ONE_STEP);
+    const int flag = CVode(mem_.get(), t_ + 1.0, y_, &t_reached, CV_ONE_STEP);
     solver_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (flag < 0) {
       throw NumericalError(t_reached, "CVODE BDF integrator", describeFailure(flag));
@@ -63,7 +55,7 @@ class CvodeIntegrator final : public Integrator {
 
   void interpolate(double t, Eigen::VectorXd& x) const override {
     x.resize(n_);
-    if (CVodeGetDky(mem_, t, 0, dky_) != CV_SUCCESS) {
+    if (CVodeGetDky(mem_.get(), t, 0, dky_) != CV_SUCCESS) {
       for (int i = 0; i < n_; ++i) x[i] = NV_Ith_S(y_, i);
       return;
     }
@@ -75,18 +67,18 @@ class CvodeIntegrator final : public Integrator {
   SolverStats stats() const override {
     SolverStats s;
     long v = 0;
-    CVodeGetNumSteps(mem_, &v), s.steps = v;
-    CVodeGetNumErrTestFails(mem_, &v), s.rejected_steps = v;
-    CVodeGetNumNonlinSolvIters(mem_, &v), s.newton_iterations = v;
-    CVodeGetNumNonlinSolvConvFails(mem_, &v), s.newton_failures = v;
+    CVodeGetNumSteps(mem_.get(), &v), s.steps = v;
+    CVodeGetNumErrTestFails(mem_.get(), &v), s.rejected_steps = v;
+    CVodeGetNumNonlinSolvIters(mem_.get(), &v), s.newton_iterations = v;
+    CVodeGetNumNonlinSolvConvFails(mem_.get(), &v), s.newton_failures = v;
     long rhs = 0, rhs_jac = 0;
-    CVodeGetNumRhsEvals(mem_, &rhs);
-    CVodeGetNumLinRhsEvals(mem_, &rhs_jac);
+    CVodeGetNumRhsEvals(mem_.get(), &rhs);
+    CVodeGetNumLinRhsEvals(mem_.get(), &rhs_jac);
     s.rhs_evaluations = rhs + rhs_jac;
     s.jacobian_rhs_evaluations = rhs_jac;
-    CVodeGetNumJacEvals(mem_, &v), s.jacobian_evaluations = v;
-    CVodeGetNumLinSolvSetups(mem_, &v), s.factorizations = v;
-    CVodeGetLastStep(mem_, &s.last_step);
+    CVodeGetNumJacEvals(mem_.get(), &v), s.jacobian_evaluations = v;
+    CVodeGetNumLinSolvSetups(mem_.get(), &v), s.factorizations = v;
+    CVodeGetLastStep(mem_.get(), &s.last_step);
     s.rhs_seconds = rhs_seconds_;
     s.solver_seconds = solver_seconds_ - rhs_seconds_;
     s.linear_solver_seconds = linear_solver_seconds_;  // CVODE's own Jacobian time is not separable
@@ -133,15 +125,16 @@ class CvodeIntegrator final : public Integrator {
     if (flag < 0) throw SystemError(fmt::format("CVODE: {} failed with error {}", what, flag));
   }
 
+  struct FreeCvode {
+    void operator()(void* mem) const { CVodeFree(&mem); }
+  };
+
   int n_;
   RhsFunction rhs_;
   double t_;
-  SUNContext ctx_ = nullptr;
-  void* mem_ = nullptr;
-  N_Vector y_ = nullptr;
-  N_Vector dky_ = nullptr;
-  SUNMatrix A_ = nullptr;
-  SUNLinearSolver inner_ls_ = nullptr, ls_ = nullptr;
+  SundialsResources sundials_;  // declared before mem_: freed after it
+  std::unique_ptr<void, FreeCvode> mem_;
+  N_Vector y_ = nullptr, dky_ = nullptr;  // owned by sundials_
   double rhs_seconds_ = 0;
   double linear_solver_seconds_ = 0;
   double solver_seconds_ = 0;

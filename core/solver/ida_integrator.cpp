@@ -4,10 +4,9 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <memory>
 
 #include <ida/ida.h>
-#include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_dense.h>
@@ -17,7 +16,7 @@
 
 #include "core/base/error.h"
 #include "core/solver/fd_jacobian.h"
-#include "core/solver/timed_linear_solver.h"
+#include "core/solver/sundials_resources.h"
 
 namespace railflex::solver {
 
@@ -54,15 +53,8 @@ class IdaIntegrator final : public Integrator {
     fd_ = FdJacobian(pattern, fdIncrementScale(s));
     setUpMatrixPattern(pattern.withDiagonal());
 
-    try {
-      createIda(n, differential, s, t0, x0, xdot0, opt);
-    } catch (...) {
-      release();  // the destructor does not run for a half-built object
-      throw;
-    }
+    createIda(n, differential, s, t0, x0, xdot0, opt);
   }
-
-  ~IdaIntegrator() override { release(); }
 
   IdaIntegrator(const IdaIntegrator&) = delete;
   IdaIntegrator& operator=(const IdaIntegrator&) = delete;
@@ -72,7 +64,7 @@ class IdaIntegrator final : public Integrator {
     const auto start = std::chrono::steady_clock::now();
     pending_ = nullptr;
     double t_reached = t_;
-    const int flag = IDASolve(mem_, settings_.end_time, &t_reached, yy_, yp_, IDA_ONE_STEP);
+    const int flag = IDASolve(mem_.get(), settings_.end_time, &t_reached, yy_, yp_, IDA_ONE_STEP);
     solver_seconds_ += secondsSince(start);
     if (flag < 0) {
       if (pending_) std::rethrow_exception(pending_);
@@ -82,7 +74,7 @@ class IdaIntegrator final : public Integrator {
     t_ = t_reached;
     if (options_.fixed_step && t_ < settings_.end_time) {
       double h = 0;
-      IDAGetLastStep(mem_, &h);
+      IDAGetLastStep(mem_.get(), &h);
       if (std::abs(h / settings_.max_step - 1.0) > 1e-9) {
         throw NumericalError(
             t_, kWhere,
@@ -94,7 +86,7 @@ class IdaIntegrator final : public Integrator {
 
   void interpolate(double t, Eigen::VectorXd& x) const override {
     x.resize(n_);
-    if (IDAGetDky(mem_, t, 0, dky_) != IDA_SUCCESS) {
+    if (IDAGetDky(mem_.get(), t, 0, dky_) != IDA_SUCCESS) {
       for (int i = 0; i < n_; ++i) x[i] = NV_Ith_S(yy_, i);
       return;
     }
@@ -106,16 +98,16 @@ class IdaIntegrator final : public Integrator {
   SolverStats stats() const override {
     SolverStats s;
     long v = 0;
-    IDAGetNumSteps(mem_, &v), s.steps = v;
-    IDAGetNumErrTestFails(mem_, &v), s.rejected_steps = v;
-    IDAGetNumNonlinSolvIters(mem_, &v), s.newton_iterations = v;
-    IDAGetNumNonlinSolvConvFails(mem_, &v), s.newton_failures = v;
-    IDAGetNumResEvals(mem_, &v);
+    IDAGetNumSteps(mem_.get(), &v), s.steps = v;
+    IDAGetNumErrTestFails(mem_.get(), &v), s.rejected_steps = v;
+    IDAGetNumNonlinSolvIters(mem_.get(), &v), s.newton_iterations = v;
+    IDAGetNumNonlinSolvConvFails(mem_.get(), &v), s.newton_failures = v;
+    IDAGetNumResEvals(mem_.get(), &v);
     s.rhs_evaluations = v + initial_evaluations_ + jacobian_rhs_evaluations_;
     s.jacobian_rhs_evaluations = jacobian_rhs_evaluations_;
     s.jacobian_evaluations = jacobian_evaluations_;
-    IDAGetNumLinSolvSetups(mem_, &v), s.factorizations = v;
-    IDAGetLastStep(mem_, &s.last_step);
+    IDAGetNumLinSolvSetups(mem_.get(), &v), s.factorizations = v;
+    IDAGetLastStep(mem_.get(), &s.last_step);
     s.rhs_seconds = rhs_seconds_;
     s.solver_seconds = solver_seconds_ - rhs_seconds_;
     s.jacobian_seconds = jacobian_seconds_;
@@ -126,11 +118,10 @@ class IdaIntegrator final : public Integrator {
  private:
   void createIda(int n, const std::vector<bool>& differential, const IntegratorSettings& s, double t0,
                  const Eigen::VectorXd& x0, const Eigen::VectorXd* xdot0, const IdaOptions& opt) {
-    check(SUNContext_Create(nullptr, &ctx_), "SUNContext_Create");
-    yy_ = N_VNew_Serial(n, ctx_);
-    yp_ = N_VNew_Serial(n, ctx_);
-    dky_ = N_VNew_Serial(n, ctx_);
-    for (int i = 0; i < n; ++i) NV_Ith_S(yy_, i) = x0[i];
+    SUNContext ctx = sundials_.context();
+    yy_ = sundials_.newVector(n, &x0);
+    yp_ = sundials_.newVector(n);
+    dky_ = sundials_.newVector(n);
     if (xdot0) {
       if (xdot0->size() != n)
         throw SystemError(fmt::format("{}: x'0 has {} entries, not {}", kWhere, xdot0->size(), n));
@@ -142,63 +133,47 @@ class IdaIntegrator final : public Integrator {
       for (int i = 0; i < n; ++i) NV_Ith_S(yp_, i) = f_[i];
     }
 
-    mem_ = IDACreate(ctx_);
+    mem_.reset(IDACreate(ctx));
     if (!mem_) throw SystemError("IDA: cannot allocate the integrator");
-    check(IDAInit(mem_, &IdaIntegrator::residualCallback, t0, yy_, yp_), "IDAInit");
-    check(IDASetUserData(mem_, this), "IDASetUserData");
+    void* mem = mem_.get();
+    check(IDAInit(mem, &IdaIntegrator::residualCallback, t0, yy_, yp_), "IDAInit");
+    check(IDASetUserData(mem, this), "IDASetUserData");
     // Failures reach the caller as exceptions with the reason; IDA's own printing would only duplicate them.
     check(IDASetErrHandlerFn(
-              mem_, [](int, const char*, const char*, char*, void*) {}, nullptr),
+              mem, [](int, const char*, const char*, char*, void*) {}, nullptr),
           "IDASetErrHandlerFn");
-    check(IDASetStopTime(mem_, s.end_time), "IDASetStopTime");
-    check(IDASetMaxNumSteps(mem_, 1000000), "IDASetMaxNumSteps");
-    check(IDASetMaxOrd(mem_, opt.max_order), "IDASetMaxOrd");
+    check(IDASetStopTime(mem, s.end_time), "IDASetStopTime");
+    check(IDASetMaxNumSteps(mem, 1000000), "IDASetMaxNumSteps");
+    check(IDASetMaxOrd(mem, opt.max_order), "IDASetMaxOrd");
     if (opt.fixed_step) {
-      check(IDASStolerances(mem_, 1.0, 1.0), "IDASStolerances");
-      check(IDASetInitStep(mem_, s.max_step), "IDASetInitStep");
-      check(IDASetNonlinConvCoef(mem_, 1e-9), "IDASetNonlinConvCoef");
-      check(IDASetMaxNonlinIters(mem_, 12), "IDASetMaxNonlinIters");
+      check(IDASStolerances(mem, 1.0, 1.0), "IDASStolerances");
+      check(IDASetInitStep(mem, s.max_step), "IDASetInitStep");
+      check(IDASetNonlinConvCoef(mem, 1e-9), "IDASetNonlinConvCoef");
+      check(IDASetMaxNonlinIters(mem, 12), "IDASetMaxNonlinIters");
       delta_cj_ = kFixedStepDeltaCj;
     } else {
-      check(IDASStolerances(mem_, s.rtol, s.atol), "IDASStolerances");
-      if (opt.initial_step > 0) check(IDASetInitStep(mem_, opt.initial_step), "IDASetInitStep");
+      check(IDASStolerances(mem, s.rtol, s.atol), "IDASStolerances");
+      if (opt.initial_step > 0) check(IDASetInitStep(mem, opt.initial_step), "IDASetInitStep");
     }
-    check(IDASetMaxStep(mem_, s.max_step), "IDASetMaxStep");
-    check(IDASetDeltaCjLSetup(mem_, delta_cj_), "IDASetDeltaCjLSetup");
+    check(IDASetMaxStep(mem, s.max_step), "IDASetMaxStep");
+    check(IDASetDeltaCjLSetup(mem, delta_cj_), "IDASetDeltaCjLSetup");
     if (!differential.empty()) {
-      N_Vector id = N_VNew_Serial(n, ctx_);
+      N_Vector id = sundials_.newVector(n);
       for (int i = 0; i < n; ++i) NV_Ith_S(id, i) = differential[i] ? 1.0 : 0.0;
-      const int flag = IDASetId(mem_, id);
-      N_VDestroy(id);
-      check(flag, "IDASetId");
+      check(IDASetId(mem, id), "IDASetId");
     }
 
+    SUNLinearSolver ls = nullptr;
     if (opt.linear_solver == IdaLinearSolver::kKlu) {
-      A_ = SUNSparseMatrix(n, n, static_cast<sunindextype>(matrix_rows_.size()), CSC_MAT, ctx_);
-      restoreSparseStructure();
-      inner_ls_ = SUNLinSol_KLU(yy_, A_, ctx_);
+      A_ = SUNSparseMatrix(n, n, static_cast<sunindextype>(matrix_rows_.size()), CSC_MAT, ctx);
+      if (A_) restoreSparseStructure();
+      ls = sundials_.adoptLinearSolver(A_, A_ ? SUNLinSol_KLU(yy_, A_, ctx) : nullptr, &linear_solver_seconds_);
     } else {
-      A_ = SUNDenseMatrix(n, n, ctx_);
-      inner_ls_ = SUNLinSol_Dense(yy_, A_, ctx_);
+      A_ = SUNDenseMatrix(n, n, ctx);
+      ls = sundials_.adoptLinearSolver(A_, A_ ? SUNLinSol_Dense(yy_, A_, ctx) : nullptr, &linear_solver_seconds_);
     }
-    if (!A_ || !inner_ls_) throw SystemError("IDA: cannot create the linear solver");
-    ls_ = makeTimedLinearSolver(inner_ls_, &linear_solver_seconds_, ctx_);
-    check(IDASetLinearSolver(mem_, ls_, A_), "IDASetLinearSolver");
-    check(IDASetJacFn(mem_, &IdaIntegrator::jacobianCallback), "IDASetJacFn");
-  }
-
-  void release() {
-    IDAFree(&mem_);
-    SUNLinSolFree(ls_);
-    SUNLinSolFree(inner_ls_);
-    SUNMatDestroy(A_);
-    N_VDestroy(yy_);
-    N_VDestroy(yp_);
-    N_VDestroy(dky_);
-    SUNContext_Free(&ctx_);
-    ls_ = inner_ls_ = nullptr;
-    A_ = nullptr;
-    yy_ = yp_ = dky_ = nullptr;
+    check(IDASetLinearSolver(mem, ls, A_), "IDASetLinearSolver");
+    check(IDASetJacFn(mem, &IdaIntegrator::jacobianCallback), "IDASetJacFn");
   }
 
   // Matrix structure: the pattern with the diagonal; where each finite-difference entry and each
@@ -287,8 +262,8 @@ class IdaIntegrator final : public Integrator {
       if (!ok) return 1;  // recoverable: IDA cuts the step
       ++jacobian_evaluations_;
       long steps = 0, failures = 0;
-      IDAGetNumSteps(mem_, &steps);
-      IDAGetNumNonlinSolvConvFails(mem_, &failures);
+      IDAGetNumSteps(mem_.get(), &steps);
+      IDAGetNumNonlinSolvConvFails(mem_.get(), &failures);
       steps_at_jacobian_ = steps;
       failures_at_jacobian_ = failures;
       jacobian_valid_ = true;
@@ -314,8 +289,8 @@ class IdaIntegrator final : public Integrator {
   bool needsFreshJacobian(double cj) const {
     if (!jacobian_valid_) return true;
     long steps = 0, failures = 0;
-    IDAGetNumSteps(mem_, &steps);
-    IDAGetNumNonlinSolvConvFails(mem_, &failures);
+    IDAGetNumSteps(mem_.get(), &steps);
+    IDAGetNumNonlinSolvConvFails(mem_.get(), &failures);
     if (failures > failures_at_jacobian_) return true;
     if (steps - steps_at_jacobian_ >= options_.max_jacobian_age) return true;
     const double ratio = cj / cj_matrix_;
@@ -374,11 +349,13 @@ class IdaIntegrator final : public Integrator {
   IdaOptions options_;
   double t_, t_prev_;
   double delta_cj_ = kDefaultDeltaCj;
-  SUNContext ctx_ = nullptr;
-  void* mem_ = nullptr;
-  N_Vector yy_ = nullptr, yp_ = nullptr, dky_ = nullptr;
-  SUNMatrix A_ = nullptr;
-  SUNLinearSolver inner_ls_ = nullptr, ls_ = nullptr;
+  struct FreeIda {
+    void operator()(void* mem) const { IDAFree(&mem); }
+  };
+  SundialsResources sundials_;  // declared before mem_: freed after it
+  std::unique_ptr<void, FreeIda> mem_;
+  N_Vector yy_ = nullptr, yp_ = nullptr, dky_ = nullptr;  // owned by sundials_
+  SUNMatrix A_ = nullptr;                                 // owned by sundials_
   // Finite-difference Jacobian and where its entries go in the matrix.
   FdJacobian fd_;
   std::vector<sunindextype> matrix_column_start_, matrix_rows_;
