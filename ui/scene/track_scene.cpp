@@ -8,6 +8,8 @@
 #include <vtkActor.h>
 #include <vtkAppendPolyData.h>
 #include <vtkAssembly.h>
+#include <vtkAssemblyNode.h>
+#include <vtkAssemblyPath.h>
 #include <vtkCamera.h>
 #include <vtkCubeSource.h>
 #include <vtkMatrix4x4.h>
@@ -15,6 +17,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkPropPicker.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkTextActor.h>
@@ -451,6 +454,18 @@ void TrackScene::highlight(const std::string& pointer) {
       a->GetProperty()->SetColor(1.0, 0.42, 0.08);
       a->GetProperty()->SetAmbient(0.45);
     }
+}
+
+std::string TrackScene::pick(int x, int y) const {
+  vtkNew<vtkPropPicker> picker;
+  if (!picker->Pick(x, y, 0.0, renderer_)) return {};
+  // A wheelset is an assembly: the picked part is the path's last node.
+  vtkAssemblyPath* path = picker->GetPath();
+  vtkProp* part = path && path->GetLastNode() ? path->GetLastNode()->GetViewProp() : picker->GetViewProp();
+  for (const auto& p : pickables_)
+    for (vtkActor* a : p.actors)
+      if (a == part) return p.pointer;
+  return {};
 }
 
 std::string TrackScene::highlighted() const {

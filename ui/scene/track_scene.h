@@ -71,6 +71,9 @@ class TrackScene {
   void highlight(const std::string& pointer);
   // The pointer of the highlighted object, or "".
   std::string highlighted() const;
+  // The pointer of the object drawn at display pixel (x, y) (VTK display coordinates: origin bottom
+  // left), or "" when the pixel shows the track, the ground or nothing. Needs a rendered window.
+  std::string pick(int x, int y) const;
   // Joints and force elements drawn.
   size_t connectionCount() const { return connections_.size(); }
   // Problems met while building (e.g. a visual mesh that could not be read: the body is drawn as its box).

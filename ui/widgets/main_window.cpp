@@ -155,6 +155,11 @@ void MainWindow::createLayout() {
     scene_.highlight(pointer.toStdString());
     scene_view_->render();
   });
+  // Clicking an object in the 3D view selects it in the tree (which highlights it and shows its fields).
+  connect(scene_view_, &VtkOpenGLWidget::clicked, this, [this](int x, int y) {
+    const std::string pointer = scene_.pick(x, y);
+    if (!pointer.empty()) tree_->selectPointer(pointer);
+  });
   connect(properties_, &PropertyEditor::statusMessage, this,
           [this](const QString& text) { statusBar()->showMessage(text, 6000); });
 }
@@ -220,9 +225,9 @@ void MainWindow::createActions() {
   auto* reset = view->addAction(style()->standardIcon(QStyle::SP_BrowserReload), tr("&Reset view"), this,
                                 [this] { setCamera(scene::CameraPreset::Perspective); });
   reset->setShortcut(Qt::Key_R | Qt::CTRL);
-  view->addAction(tr("&Front"), this, [this] { setCamera(scene::CameraPreset::Front); });
-  view->addAction(tr("&Side"), this, [this] { setCamera(scene::CameraPreset::Side); });
-  view->addAction(tr("&Top"), this, [this] { setCamera(scene::CameraPreset::Top); });
+  view->addAction(tr("&Front"), this, [this] { setCamera(scene::CameraPreset::Front); })->setObjectName("camera_front");
+  view->addAction(tr("&Side"), this, [this] { setCamera(scene::CameraPreset::Side); })->setObjectName("camera_side");
+  view->addAction(tr("&Top"), this, [this] { setCamera(scene::CameraPreset::Top); })->setObjectName("camera_top");
   auto* follow = view->addAction(tr("Camera &follows wheelset"));
   follow->setCheckable(true);
   follow->setChecked(true);

@@ -7,6 +7,8 @@
 #include <QSurfaceFormat>
 #include <QWheelEvent>
 
+#include <cmath>
+
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -17,6 +19,10 @@
 #include <vtkRenderWindowInteractor.h>
 
 namespace railflex::widgets {
+
+namespace {
+constexpr double kClickTolerance = 4.0;  // press-to-release distance below which a left drag is a click [px]
+}  // namespace
 
 void VtkOpenGLWidget::setDefaultSurfaceFormat() {
   QSurfaceFormat format;
@@ -160,6 +166,8 @@ void VtkOpenGLWidget::mousePressEvent(QMouseEvent* event) {
   setEventPosition(event->position(), event->modifiers());
   switch (event->button()) {
     case Qt::LeftButton:
+      press_position_ = event->position();
+      left_pressed_ = true;
       interactor_->InvokeEvent(vtkCommand::LeftButtonPressEvent);
       break;
     case Qt::MiddleButton:
@@ -181,9 +189,18 @@ void VtkOpenGLWidget::mouseDoubleClickEvent(QMouseEvent* event) {
 void VtkOpenGLWidget::mouseReleaseEvent(QMouseEvent* event) {
   setEventPosition(event->position(), event->modifiers());
   switch (event->button()) {
-    case Qt::LeftButton:
+    case Qt::LeftButton: {
       interactor_->InvokeEvent(vtkCommand::LeftButtonReleaseEvent);
+      // Within a few pixels of the press it was a click, not a rotation of the camera.
+      const QPointF moved = event->position() - press_position_;
+      if (left_pressed_ && std::abs(moved.x()) + std::abs(moved.y()) < kClickTolerance) {
+        const qreal ratio = devicePixelRatioF();
+        emit clicked(static_cast<int>(event->position().x() * ratio),
+                     window_->GetSize()[1] - 1 - static_cast<int>(event->position().y() * ratio));
+      }
+      left_pressed_ = false;
       break;
+    }
     case Qt::MiddleButton:
       interactor_->InvokeEvent(vtkCommand::MiddleButtonReleaseEvent);
       break;

@@ -3,6 +3,7 @@
 // forwards Qt input to a VTK interactor. (Debian's QVTKOpenGLNativeWidget is built for Qt5 only.)
 // VTK renders into its own framebuffer inside paintGL(); the result is blitted into the widget's.
 #include <QOpenGLWidget>
+#include <QPointF>
 
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
@@ -27,6 +28,11 @@ class VtkOpenGLWidget : public QOpenGLWidget {
 
   // The default OpenGL format VTK needs (3.2 core, depth 24, stencil 8); set before QApplication.
   static void setDefaultSurfaceFormat();
+
+ signals:
+  // A left click without dragging (the camera did not move) at display pixel (x, y) in VTK's
+  // coordinates: device pixels, origin at the bottom left (what vtkRenderer pickers take).
+  void clicked(int x, int y);
 
  public slots:
   void render() { update(); }
@@ -53,6 +59,8 @@ class VtkOpenGLWidget : public QOpenGLWidget {
   vtkNew<vtkGenericOpenGLRenderWindow> window_;
   vtkNew<vtkGenericRenderWindowInteractor> interactor_;
   vtkSmartPointer<vtkInteractorObserver> style_;
+  QPointF press_position_;
+  bool left_pressed_ = false;
   bool initialized_ = false;
   bool in_paint_ = false;
 };

@@ -13,6 +13,10 @@
 #include <QTreeWidgetItemIterator>
 #include <QUndoStack>
 
+#include <vtkCamera.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkRenderer.h>
+
 #include "core/model/json_file.h"
 #include "ui/gui_test_support.h"
 #include "ui/scene/snapshot.h"
@@ -21,6 +25,7 @@
 #include "ui/widgets/scenario_document.h"
 #include "ui/widgets/scenario_tree.h"
 #include "ui/widgets/vehicle_editor_actions.h"
+#include "ui/widgets/vtk_opengl_widget.h"
 
 namespace railflex {
 namespace {
@@ -178,6 +183,54 @@ TEST_F(VehicleEditorGui, VisualMeshFilesAreDrawnAndBadOnesFallBackToTheBox) {
   EXPECT_NE(window_->scene().warnings().front().find("broken.obj"), std::string::npos)
       << window_->scene().warnings().front();
   EXPECT_EQ(window_->scene().connectionCount(), 12u) << "the rest of the vehicle is still drawn";
+}
+
+// Where the world point p shows in the scene view, in widget coordinates (for QTest mouse events).
+QPoint widgetPointOf(const widgets::MainWindow& w, const Eigen::Vector3d& p) {
+  vtkRenderer* renderer = w.scene().renderer();
+  renderer->SetWorldPoint(p.x(), p.y(), p.z(), 1.0);
+  renderer->WorldToDisplay();
+  const double* d = renderer->GetDisplayPoint();
+  const int height = w.sceneView()->renderWindow()->GetSize()[1];
+  const double ratio = w.sceneView()->devicePixelRatioF();
+  return QPoint(static_cast<int>(d[0] / ratio), static_cast<int>((height - 1 - d[1]) / ratio));
+}
+
+TEST_F(VehicleEditorGui, ClickingAnObjectInTheViewSelectsIt) {
+  open(kBogie);
+  auto& w = *window_;
+  auto* side = w.findChild<QAction*>("camera_side");
+  ASSERT_NE(side, nullptr);
+  side->trigger();
+  settle();
+  w.sceneView()->renderWindow()->Render();
+  // The side view looks along y at the wheels: a point on the near wheel's disc, clear of the axle box
+  // that sits on the axle (0.3 m long), and a point on the bogie frame's side (2.1 m wide, 0.9 m up).
+  const auto& pose = w.scene().wheelsetPose(0);
+  const double* camera = w.scene().renderer()->GetActiveCamera()->GetPosition();
+  const double near_side = camera[1] > 0 ? 1.0 : -1.0;
+  const QPoint on_wheel = widgetPointOf(w, {pose.x + 0.32, near_side * 0.75, pose.z});
+  w.scenarioTree()->selectPointer("/vehicle/force_elements/0");  // opening selects the first wheelset
+  settle();
+  QTest::mouseClick(w.sceneView(), Qt::LeftButton, {}, on_wheel);
+  settle();
+  EXPECT_EQ(w.scenarioTree()->selectedPointer(), "/vehicle/wheelsets/0");
+  EXPECT_EQ(w.scene().highlighted(), "/vehicle/wheelsets/0");
+
+  const QPoint on_frame = widgetPointOf(w, {0.0, near_side * 1.05, 0.9});
+  QTest::mouseClick(w.sceneView(), Qt::LeftButton, {}, on_frame);
+  settle();
+  EXPECT_EQ(w.scenarioTree()->selectedPointer(), "/vehicle/bodies/4") << "the frame";
+
+  // A drag rotates the camera and selects nothing; a click on the sky leaves the selection alone.
+  QTest::mousePress(w.sceneView(), Qt::LeftButton, {}, on_wheel);
+  QTest::mouseMove(w.sceneView(), on_wheel + QPoint(40, 0));
+  QTest::mouseRelease(w.sceneView(), Qt::LeftButton, {}, on_wheel + QPoint(40, 0));
+  settle();
+  EXPECT_EQ(w.scenarioTree()->selectedPointer(), "/vehicle/bodies/4");
+  QTest::mouseClick(w.sceneView(), Qt::LeftButton, {}, QPoint(w.sceneView()->width() / 2, 3));
+  settle();
+  EXPECT_EQ(w.scenarioTree()->selectedPointer(), "/vehicle/bodies/4");
 }
 
 }  // namespace
