@@ -64,14 +64,18 @@ System::System(MultibodyTree tree, std::vector<WheelsetContact> wheelsets, std::
 }
 
 TrackFrame System::trackFrame(double s) const {
+  return trackFrameAt(track_, s);
+}
+
+TrackFrame trackFrameAt(const TrackSetup& track, double s) {
   TrackFrame f;
   f.s = s;
-  f.gauge = track_.nominal_gauge;
-  if (!track_.geometry) {
+  f.gauge = track.nominal_gauge;
+  if (!track.geometry) {
     f.origin = Vector3d(s, 0, 0);
     return f;
   }
-  const auto& alignment = track_.geometry->alignment;
+  const auto& alignment = track.geometry->alignment;
   const double clamped = std::clamp(s, 0.0, alignment.length());
   const auto p = alignment.evaluate(clamped);
   f.origin = Vector3d(p.x, p.y, p.z);

@@ -65,6 +65,9 @@ struct TrackFrame {
   double gradient = 0;
 };
 
+// The local track frame of `track` at s (what System::trackFrame gives; also for drawing the route).
+TrackFrame trackFrameAt(const TrackSetup& track, double s);
+
 // A body's position and motion relative to the track (the output channels).
 struct TrackRelative {
   double s = 0;                                       // projected distance along the track [m]

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <fmt/format.h>
+#include <Eigen/Geometry>
 
 #include <vtkActor.h>
 #include <vtkAppendPolyData.h>
@@ -38,6 +39,7 @@ constexpr double kPadThickness = 0.01;
 constexpr double kSleeperTop = -kRailHeight - kPadThickness;
 constexpr double kBallastTop = kSleeperTop - 0.16;
 constexpr double kBallastBottom = -0.75;
+constexpr double kRoutePieceLength = 2.0;  // rails and ballast bend in pieces this long on a route [m]
 
 struct Look {
   double r, g, b;
@@ -161,7 +163,11 @@ void TrackScene::clear() {
 }
 
 void TrackScene::build(const model::Scenario& scenario, const std::vector<engine::Channel>& channels) {
-  clear();
+  route_ = RouteMap();
+  buildScene(scenario, channels);
+}
+
+void TrackScene::buildTrack(const model::Scenario& scenario) {
   const double half_gauge = scenario.wheelsets.empty() ? 0.75 : 0.5 * scenario.wheelsets.front().contact_distance;
   double first = 0, last = scenario.track.length;
   for (const auto& w : scenario.wheelsets) {
@@ -175,18 +181,42 @@ void TrackScene::build(const model::Scenario& scenario, const std::vector<engine
   const Look ballast{0.50, 0.47, 0.44, 0.0, 1};
   const Look ground{0.56, 0.60, 0.50, 0.0, 1};
   const Look pad{0.12, 0.12, 0.13, 0.1, 5};
+  // On a route the long parts are made of short pieces so that they bend with the curves when warped.
+  const double piece = route_.straight() ? x1 - x0 : kRoutePieceLength;
+  auto pieces = [&](auto make) {
+    vtkNew<vtkAppendPolyData> parts;
+    for (double a = x0; a < x1 - 1e-9; a += piece) parts->AddInputData(make(a, std::min(a + piece, x1)));
+    parts->Update();
+    vtkSmartPointer<vtkPolyData> out = parts->GetOutput();
+    route_.warp(out);
+    return out;
+  };
   for (const double side : {-1.0, 1.0})
-    track_actors_.push_back(makeActor(railSurface(x0, x1, side * half_gauge), steel));
-  track_actors_.push_back(makeActor(sleepers(x0, x1, scenario.track.sleeper_spacing), concrete));
-  track_actors_.push_back(makeActor(railPads(x0, x1, scenario.track.sleeper_spacing, half_gauge), pad));
-  track_actors_.push_back(makeActor(ballastBed(x0, x1, 1.65, 2.45), ballast));
+    track_actors_.push_back(
+        makeActor(pieces([&](double a, double b) { return railSurface(a, b, side * half_gauge); }), steel));
+  auto warped = [&](vtkSmartPointer<vtkPolyData> data) {
+    route_.warp(data);
+    return data;
+  };
+  track_actors_.push_back(makeActor(warped(sleepers(x0, x1, scenario.track.sleeper_spacing)), concrete));
+  track_actors_.push_back(makeActor(warped(railPads(x0, x1, scenario.track.sleeper_spacing, half_gauge)), pad));
+  track_actors_.push_back(makeActor(pieces([](double a, double b) { return ballastBed(a, b, 1.65, 2.45); }), ballast));
+  // The ground: a plane under the whole route with a margin.
+  Eigen::AlignedBox2d plan;
+  for (double x = x0; x <= x1 + piece; x += piece)
+    plan.extend(route_.toWorld(Eigen::Vector3d(std::min(x, x1), 0.0, 0.0)).head<2>());
   vtkNew<vtkPlaneSource> plane;
-  plane->SetOrigin(x0 - 40, -45, kBallastBottom);
-  plane->SetPoint1(x1 + 40, -45, kBallastBottom);
-  plane->SetPoint2(x0 - 40, 45, kBallastBottom);
+  plane->SetOrigin(plan.min().x() - 40, plan.min().y() - 45, kBallastBottom);
+  plane->SetPoint1(plan.max().x() + 40, plan.min().y() - 45, kBallastBottom);
+  plane->SetPoint2(plan.min().x() - 40, plan.max().y() + 45, kBallastBottom);
   plane->Update();
   track_actors_.push_back(makeActor(plane->GetOutput(), ground));
   for (auto& a : track_actors_) renderer_->AddActor(a);
+}
+
+void TrackScene::buildScene(const model::Scenario& scenario, const std::vector<engine::Channel>& channels) {
+  clear();
+  buildTrack(scenario);
 
   const Look wheel_look{0.42, 0.44, 0.48, 0.6, 40};
   const Look axle_look{0.62, 0.24, 0.18, 0.3, 20};
@@ -268,7 +298,8 @@ void TrackScene::build(const model::Scenario& scenario, const std::vector<engine
 }
 
 void TrackScene::build(const engine::Model& model) {
-  build(model.scenario(), model.channels());
+  route_ = RouteMap(model.system().track());
+  buildScene(model.scenario(), model.channels());
   const engine::State state = engine::initialState(model);
   Eigen::VectorXd values(static_cast<Eigen::Index>(model.channels().size()));
   model.evaluateChannels(state.t, state.x, values);
@@ -299,13 +330,18 @@ void TrackScene::setPose(double t, std::span<const double> values) {
     applyPose(i);
   }
   if (follow_ && !poses_.empty()) {
+    // The camera keeps its place relative to the track frame at the first wheelset (wherever the user
+    // turned it): world <- frame(s_new) <- frame(s_old)^-1 <- world.
     auto* camera = renderer_->GetActiveCamera();
-    const double dx = poses_.front().x - camera_anchor_x_;
-    double p[3], f[3];
-    camera->GetPosition(p);
-    camera->GetFocalPoint(f);
-    camera->SetPosition(p[0] + dx, p[1], p[2]);
-    camera->SetFocalPoint(f[0] + dx, f[1], f[2]);
+    const Eigen::Matrix4d move = route_.frame(poses_.front().x) * route_.frame(camera_anchor_x_).inverse();
+    auto moved = [&](const double* p) { return (move * Eigen::Vector4d(p[0], p[1], p[2], 1.0)).head<3>().eval(); };
+    const Eigen::Vector3d position = moved(camera->GetPosition()), focus = moved(camera->GetFocalPoint());
+    double up[3];
+    camera->GetViewUp(up);
+    const Eigen::Vector3d view_up = move.topLeftCorner<3, 3>() * Eigen::Vector3d(up[0], up[1], up[2]);
+    camera->SetPosition(position.data());
+    camera->SetFocalPoint(focus.data());
+    camera->SetViewUp(view_up.data());
     camera_anchor_x_ = poses_.front().x;
   }
   updateConnections();
@@ -337,9 +373,13 @@ void TrackScene::applyPose(size_t i) {
   shown.roll = r.roll + k * (p.roll - r.roll);
   vtkNew<vtkMatrix4x4> m;
   matrixFromPose(shown, m);
-  wheelsets_[i].assembly->SetUserMatrix(m);
+  Eigen::Matrix4d developed;
   for (int row = 0; row < 4; ++row)
-    for (int col = 0; col < 4; ++col) shown_[i](row, col) = m->GetElement(row, col);
+    for (int col = 0; col < 4; ++col) developed(row, col) = m->GetElement(row, col);
+  shown_[i] = route_.poseToWorld(developed);
+  for (int row = 0; row < 4; ++row)
+    for (int col = 0; col < 4; ++col) m->SetElement(row, col, shown_[i](row, col));
+  wheelsets_[i].assembly->SetUserMatrix(m);
 }
 
 void TrackScene::addPickable(std::string pointer, std::vector<vtkActor*> actors) {
@@ -418,7 +458,8 @@ void TrackScene::buildConnections(const model::Scenario& scenario) {
 }
 
 Eigen::Vector3d TrackScene::shownPoint(int object, const Eigen::Vector3d& point) const {
-  if (object < 0 || static_cast<size_t>(object) >= shown_.size()) return point;  // ground: the track frame
+  if (object < 0 || static_cast<size_t>(object) >= shown_.size())
+    return point;  // ground: inertial coordinates, the world of the drawing
   return (shown_[static_cast<size_t>(object)] * point.homogeneous()).head<3>();
 }
 
@@ -491,26 +532,31 @@ void TrackScene::setCameraPreset(CameraPreset preset) {
   camera_anchor_x_ = x;
   auto* camera = renderer_->GetActiveCamera();
   camera->SetViewAngle(30.0);
-  camera->SetViewUp(0, 0, 1);
+  // Placed in the local track frame at the first wheelset (developed coordinates), then into the world.
+  Eigen::Vector3d focus(x, 0.0, 0.35), position, up(0, 0, 1);
   switch (preset) {
     case CameraPreset::Perspective:
-      camera->SetFocalPoint(x - 0.25, 0.0, 0.05);
-      camera->SetPosition(x + 3.8, 3.3, 2.7);
+      focus = {x - 0.25, 0.0, 0.05};
+      position = {x + 3.8, 3.3, 2.7};
       break;
     case CameraPreset::Front:
-      camera->SetFocalPoint(x, 0.0, 0.35);
-      camera->SetPosition(x + 5.5, 0.0, 0.55);
+      position = {x + 5.5, 0.0, 0.55};
       break;
     case CameraPreset::Side:
-      camera->SetFocalPoint(x, 0.0, 0.35);
-      camera->SetPosition(x, 6.0, 0.7);
+      position = {x, 6.0, 0.7};
       break;
     case CameraPreset::Top:
-      camera->SetFocalPoint(x, 0.0, 0.0);
-      camera->SetPosition(x, 0.0, 6.5);
-      camera->SetViewUp(1, 0, 0);
+      focus = {x, 0.0, 0.0};
+      position = {x, 0.0, 6.5};
+      up = {1, 0, 0};
       break;
   }
+  const Eigen::Matrix3d A = route_.frame(x).topLeftCorner<3, 3>();
+  const Eigen::Vector3d world_focus = route_.toWorld(focus), world_position = route_.toWorld(position);
+  const Eigen::Vector3d world_up = A * up;
+  camera->SetFocalPoint(world_focus.data());
+  camera->SetPosition(world_position.data());
+  camera->SetViewUp(world_up.data());
   renderer_->ResetCameraClippingRange();
   // Clipping must also cover the far end of the track and the ground.
   camera->SetClippingRange(0.05, 400.0);

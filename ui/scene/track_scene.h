@@ -15,6 +15,7 @@
 #include "core/engine/channel.h"
 #include "core/engine/model.h"
 #include "core/model/scenario.h"
+#include "ui/scene/route_map.h"
 #include "ui/scene/vehicle_glyphs.h"
 
 class vtkActor;
@@ -44,9 +45,11 @@ class TrackScene {
   // Rebuilds every actor for `scenario`; the wheelsets take their initial pose. `channels` (the
   // model's output channels) tell setPose() where each wheelset's x, y, z, yaw, roll, pitch are;
   // when empty, the standard paths "/NAME/x" ... are assumed in the model's order.
+  // The track is drawn straight (the developed view: the body channels are track-relative).
   void build(const model::Scenario& scenario, const std::vector<engine::Channel>& channels = {});
   // Builds for a finalized model and poses every object at the model's initial state (bodies placed
-  // by joints get their true initial pose, which the scenario alone does not give).
+  // by joints get their true initial pose, which the scenario alone does not give). The track follows
+  // the model's route (curves, transitions, cant) and the objects are posed on it.
   void build(const engine::Model& model);
 
   // Poses the wheelsets from one output sample (values in `channels` order) at time t.
@@ -80,6 +83,10 @@ class TrackScene {
   const std::vector<std::string>& warnings() const { return warnings_; }
 
   vtkRenderer* renderer() const { return renderer_; }
+  // Developed track coordinates to the world of the drawing (identity for a straight track).
+  const RouteMap& route() const { return route_; }
+  // The drawn (magnified) world pose of object i (wheelsets first).
+  const Eigen::Matrix4d& shownPose(size_t i) const { return shown_.at(i); }
 
  private:
   // A posed object: a wheelset (the first wheelsetCount() entries) or another vehicle body.
@@ -102,6 +109,8 @@ class TrackScene {
     std::vector<vtkActor*> actors;
     std::vector<std::array<double, 3>> colors;
   };
+  void buildScene(const model::Scenario& scenario, const std::vector<engine::Channel>& channels);
+  void buildTrack(const model::Scenario& scenario);
   void buildConnections(const model::Scenario& scenario);
   void addPickable(std::string pointer, std::vector<vtkActor*> actors);
   void updateConnections();
@@ -111,6 +120,7 @@ class TrackScene {
   void updateCaption();
   void clear();
 
+  RouteMap route_;
   vtkNew<vtkRenderer> renderer_;
   vtkNew<vtkTextActor> title_;
   vtkNew<vtkTextActor> caption_;
@@ -127,7 +137,7 @@ class TrackScene {
   double displacement_scale_ = 1.0;
   double time_ = 0;
   bool follow_ = true;
-  double camera_anchor_x_ = 0;
+  double camera_anchor_x_ = 0;  // s of the first wheelset when the camera was last placed
   CameraPreset preset_ = CameraPreset::Perspective;
 };
 

@@ -2,10 +2,17 @@
 // with the baselines in tests/baselines/ (run under xvfb-run; see docs/gui.md).
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <filesystem>
+
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+
 #include "core/base/monitor.h"
 #include "core/engine/model.h"
 #include "core/engine/simulation.h"
 #include "core/engine/state.h"
+#include "core/model/json_file.h"
 #include "core/model/scenario.h"
 #include "ui/image_compare.h"
 #include "ui/scene/result_plot.h"
@@ -70,6 +77,46 @@ TEST(SceneRender, BogieExampleWithBodiesMatchesBaseline) {
   auto image = scene::renderImage(view.renderer(), kWidth, kHeight);
   const std::string problem = test::checkAgainstBaseline(image, "scene_bogie_start");
   EXPECT_TRUE(problem.empty()) << problem;
+}
+
+// The scene is modelled developed (x = s) and bent onto the route: on a left curve of radius R from the
+// origin (heading 0, no cant) the developed point (s, y, z) is at ((R - y) sin(s/R), R - (R - y) cos(s/R), z)
+// (circle geometry), and a wheelset is posed at its track-relative channels on it.
+TEST(SceneRender, CurvedRouteIsDrawnAlongItsCircle) {
+  ASSERT_TRUE(scene::haveDisplay()) << "render tests need an X display: run under xvfb-run";
+  nlohmann::json document = model::readJsonFile(kExample);
+  const double R = 100.0;
+  document["track"] = {
+      {"length", 200.0},
+      {"route", {{"elements", {{{"type", "curve"}, {"length", 200.0}, {"radius", R}, {"direction", "left"}}}}}}};
+  const auto model = engine::Model::finalize(model::scenarioFromJson(document, kExample));
+  scene::TrackScene view;
+  view.build(*model);
+  ASSERT_FALSE(view.route().straight());
+  for (const double s : {0.0, 10.0, 57.3, 150.0})
+    for (const double y : {-0.75, 0.0, 0.75}) {
+      const Eigen::Vector3d p = view.route().toWorld({s, y, 0.172});
+      EXPECT_NEAR(p.x(), (R - y) * std::sin(s / R), 1e-6) << "s " << s << " y " << y;
+      EXPECT_NEAR(p.y(), R - (R - y) * std::cos(s / R), 1e-6) << "s " << s << " y " << y;
+      EXPECT_NEAR(p.z(), 0.172, 1e-9);
+    }
+  const auto& pose = view.wheelsetPose(0);
+  const Eigen::Vector3d centre = view.shownPose(0).topRightCorner<3, 1>();
+  EXPECT_NEAR(centre.x(), (R - pose.y) * std::sin(pose.x / R), 1e-6);
+  EXPECT_NEAR(centre.y(), R - (R - pose.y) * std::cos(pose.x / R), 1e-6);
+  EXPECT_NEAR(centre.z(), pose.z, 1e-9);
+  // The axle (body y axis) points to the curve centre: heading s/R.
+  const Eigen::Vector3d axle = view.shownPose(0).block<3, 1>(0, 1);
+  EXPECT_NEAR(std::atan2(-axle.x(), axle.y()), pose.x / R + pose.yaw, 1e-6);
+  // A look from above for the reader (not a baseline): the rails bend out of the picture.
+  view.setCameraPreset(scene::CameraPreset::Top);
+  auto* camera = view.renderer()->GetActiveCamera();
+  camera->SetFocalPoint(25.0, 3.0, 0.0);
+  camera->SetPosition(25.0, 3.0, 70.0);
+  auto image = scene::renderImage(view.renderer(), kWidth, kHeight);
+  const auto folder = std::filesystem::path(RAILFLEX_BINARY_DIR) / "screenshots";
+  std::filesystem::create_directories(folder);
+  scene::writePng(image, folder / "scene_curve_top.png");
 }
 
 TEST(SceneRender, ResultPlotOfShortRunMatchesBaseline) {
