@@ -63,7 +63,8 @@ Spec bodySpec() {
               .positive(),
           text("visual",
                "Visual mesh file (STL, OBJ, glTF, ... read with assimp), relative to the scenario; empty: the box.")
-              .defaults(""),
+              .defaults("")
+              .files("3D meshes (*.stl *.obj *.gltf *.glb *.ply *.fbx *.dae *.3ds *.off);;All files (*)"),
       }});
 }
 
@@ -166,7 +167,9 @@ Spec outputSpec() {
       ObjectSpec{"output",
                  "Result file settings.",
                  {
-                     path("file", "Result file (HDF5), relative to the output folder.").defaults("results.h5"),
+                     path("file", "Result file (HDF5), relative to the output folder.")
+                         .defaults("results.h5")
+                         .files("HDF5 result files (*.h5 *.hdf5)", true),
                      number("flush_interval", "s", "Wall time between flushes of the result file to disk.")
                          .defaults(2.0)
                          .positive(),

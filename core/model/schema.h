@@ -33,6 +33,10 @@ struct Field {
   std::vector<std::string> choices;          // Enum
   int vector_size = 0;                       // Vector: fixed length, 0 = any length >= 1
   std::shared_ptr<const ObjectSpec> object;  // Object / ObjectArray element
+  // A file name (Path, or a String that names a file): the GUI offers a file dialog with this filter
+  // (Qt syntax, e.g. "CSV files (*.csv)"); `written`: the file is an output (a save dialog).
+  std::string file_filter;
+  bool written = false;
 
   // Fluent setters used by the schema tables.
   Field&& isRequired() && {
@@ -60,6 +64,13 @@ struct Field {
     maximum = v;
     return std::move(*this);
   }
+  Field&& files(std::string filter, bool output = false) && {
+    file_filter = std::move(filter);
+    written = output;
+    return std::move(*this);
+  }
+  // Whether the GUI offers a file dialog for the field.
+  bool namesFile() const { return type == ValueType::Path || !file_filter.empty(); }
   Field&& range(double lo, double hi) && {
     minimum = lo;
     maximum = hi;

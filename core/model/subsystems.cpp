@@ -23,8 +23,7 @@ std::string escape(const std::string& key) {  // JSON pointer token (RFC 6901)
 
 // Replaces every string "$name" by the parameter's value. Names the subsystem does not declare are
 // reported at their pointer; declared ones without a value were reported with the instance.
-void substitute(json& node, const json& values, const json& declared, const std::string& pointer,
-                IssueList& issues) {
+void substitute(json& node, const json& values, const json& declared, const std::string& pointer, IssueList& issues) {
   if (node.is_string()) {
     const auto& s = node.get_ref<const std::string&>();
     if (s.size() > 1 && s[0] == '$') {
@@ -92,7 +91,8 @@ void expandInstance(const json& instance, const std::string& pointer, const json
   const std::string name = textOf(instance, "name");
   const std::string which = textOf(instance, "subsystem");
   if (name.empty()) issues.add(pointer + "/name", "a non-empty instance name");
-  if (name.find_first_of("/. ") != std::string::npos) issues.add(pointer + "/name", "a name without '/', '.' or spaces");
+  if (name.find_first_of("/. ") != std::string::npos)
+    issues.add(pointer + "/name", "a name without '/', '.' or spaces");
   if (!subsystems.is_object() || !subsystems.contains(which)) {
     std::string known;
     if (subsystems.is_object())
@@ -105,7 +105,8 @@ void expandInstance(const json& instance, const std::string& pointer, const json
   const std::string subsystem_pointer = "/subsystems/" + escape(which);
   const json& subsystem = subsystems[which];
   if (!subsystem.is_object() || !subsystem.contains("vehicle") || !subsystem["vehicle"].is_object()) {
-    issues.add(subsystem_pointer + "/vehicle", "an object with the subsystem's wheelsets, bodies, joints, force elements");
+    issues.add(subsystem_pointer + "/vehicle",
+               "an object with the subsystem's wheelsets, bodies, joints, force elements");
     return;
   }
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();
@@ -156,7 +157,8 @@ void expandInstance(const json& instance, const std::string& pointer, const json
       } else if (array_name == "bodies") {
         shift(item, "position", offset);
       } else if (array_name == "wheelsets") {
-        const double s = item.contains("position") && item["position"].is_number() ? item["position"].get<double>() : 0.0;
+        const double s =
+            item.contains("position") && item["position"].is_number() ? item["position"].get<double>() : 0.0;
         item["position"] = s + offset.x();
       }
       rename(item, "name");

@@ -39,7 +39,8 @@ Spec routeSpec() {
                  {object("start", startSpec(), "Where s = 0 lies."),
                   objectArray("elements", elementSpec(), "Straights, transitions and curves in order of s.")
                       .defaults(json::array()),
-                  path("table_file", "CSV file with columns s, curvature, cant (instead of elements)."),
+                  path("table_file", "CSV file with columns s, curvature, cant (instead of elements).")
+                      .files("CSV tables (*.csv *.txt);;All files (*)"),
                   number("gauge", "m", "Nominal track gauge.").defaults(1.435).range(0.5, 2.0),
                   number("rail_distance", "m", "Lateral distance between the rail centres (turns cant into an angle).")
                       .defaults(1.5)
@@ -62,7 +63,8 @@ Spec irregularitySpec() {
                       .defaults("ore_b176_low"),
                   path("table_file",
                        "User PSD: CSV with column wavenumber [rad/m] and any of vertical, alignment, "
-                       "cross_level, gauge [m^2/(rad/m)]."),
+                       "cross_level, gauge [m^2/(rad/m)].")
+                      .files("CSV tables (*.csv *.txt);;All files (*)"),
                   number("wavelength_min", "m", "Shortest wavelength synthesized.").defaults(1.0).positive(),
                   number("wavelength_max", "m", "Longest wavelength synthesized.").defaults(120.0).positive(),
                   integer("seed", "Seed of the random phases (same seed, same track).").defaults(1).nonNegative(),
@@ -70,7 +72,8 @@ Spec irregularitySpec() {
                   number("scale", "", "Factor on all amplitudes.").defaults(1.0).nonNegative(),
                   path("file",
                        "Measured irregularities for source measured: CSV with column s and any of vertical_left, "
-                       "vertical_right, lateral_left, lateral_right, vertical, alignment, cross_level, gauge [m].")}});
+                       "vertical_right, lateral_left, lateral_right, vertical, alignment, cross_level, gauge [m].")
+                      .files("CSV tables (*.csv *.txt);;All files (*)")}});
 }
 
 Spec masslessSpec() {

@@ -3,10 +3,12 @@
 #include <QComboBox>
 #include <QHeaderView>
 #include <QRegularExpression>
+#include <QToolButton>
 
 #include "core/model/scenario_schema.h"
 #include "core/model/schema.h"
 #include "ui/widgets/object_specs.h"
+#include "ui/widgets/path_field.h"
 #include "ui/widgets/scenario_document.h"
 
 namespace railflex::widgets {
@@ -181,6 +183,16 @@ void PropertyEditor::refresh() {
       combo->setToolTip(tip);
       connect(combo, &QComboBox::currentTextChanged, this, [this, row](const QString& text) { commit(row, text); });
       setCellWidget(row, kValue, combo);
+    }
+    if (f.namesFile()) {
+      setCellWidget(row, kUnit,
+                    makeBrowseButton(
+                        this, f, [this] { return document_->file().parent_path(); },
+                        [this, row] {
+                          auto* shown = item(row, kValue);
+                          return shown ? shown->text() : QString();
+                        },
+                        [this, row](const QString& text) { commit(row, text); }));
     }
   }
   updating_ = false;

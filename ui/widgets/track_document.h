@@ -27,6 +27,8 @@ class TrackDocument : public JsonDocument {
   const std::vector<Issue>& issues() const { return issues_; }
   // The validated track, or nullopt while it has problems.
   const std::optional<track::TrackDescription>& description() const { return description_; }
+  // The folder relative file names of the track resolve against.
+  const std::filesystem::path& baseDir() const { return base_dir_; }
   // The elements of the route ("/route/elements"), an empty array if absent.
   nlohmann::json elements() const;
 

@@ -3,9 +3,11 @@
 #include <QComboBox>
 #include <QHeaderView>
 #include <QMenu>
+#include <QToolButton>
 
 #include "core/model/schema.h"
 #include "ui/widgets/json_document.h"
+#include "ui/widgets/path_field.h"
 #include "ui/widgets/property_editor.h"
 #include "ui/widgets/track_document.h"
 
@@ -57,7 +59,9 @@ TrackPropertyPanel::TrackPropertyPanel(TrackDocument* document, std::string poin
     : TrackPropertyPanel(
           document, [document]() -> const std::vector<Issue>& { return document->issues(); },
           [document](const std::string& p) { return describeTrackPointer(document->json(), p); }, std::move(pointer),
-          spec, parent) {}
+          spec, parent) {
+  setBaseFolder([document] { return document->baseDir(); });
+}
 
 TrackPropertyPanel::TrackPropertyPanel(JsonDocument* document, IssueSource issues, PointerName describe,
                                        std::string pointer, const model::ObjectSpec& spec, QWidget* parent)
@@ -153,6 +157,12 @@ void TrackPropertyPanel::addObject(QTreeWidgetItem* parent, const std::string& p
       combo->setToolTip(tip);
       connect(combo, &QComboBox::currentTextChanged, this, [this, at](const QString& text) { commit(at, text); });
       setItemWidget(item, kValue, combo);
+    }
+    if (f.namesFile()) {
+      setItemWidget(item, kUnit,
+                    makeBrowseButton(
+                        this, f, base_folder_, [item] { return item->text(kValue); },
+                        [this, at](const QString& text) { commit(at, text); }));
     }
   }
 }

@@ -5,6 +5,7 @@
 // document as undoable commands. (The main window's PropertyEditor is bound to the scenario schema
 // and document; this is its counterpart for the track object, and, through the generic constructor, for
 // any JsonDocument with its schema: the wheelset editor uses it for fe::wheelsetGeometrySchema().)
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -50,6 +51,9 @@ class TrackPropertyPanel : public QTreeWidget {
   // supplies; empty for none.
   using DefaultHint = std::function<QString(const std::string& field_pointer)>;
   void setDefaultHint(DefaultHint hint) { hint_ = std::move(hint); }
+  // The folder relative file names resolve against (file fields get a "..." button that browses there).
+  using BaseFolder = std::function<std::filesystem::path()>;
+  void setBaseFolder(BaseFolder folder) { base_folder_ = std::move(folder); }
 
   void refresh();
   // The row of a field, by its JSON pointer ("/irregularities/seed"); nullptr if not shown.
@@ -75,6 +79,7 @@ class TrackPropertyPanel : public QTreeWidget {
   const model::ObjectSpec& spec_;
   FieldFilter filter_;
   DefaultHint hint_;
+  BaseFolder base_folder_;
   bool updating_ = false;
   std::vector<QTreeWidgetItem*> collapsed_;  // groups to collapse after the next refresh's expandAll
   bool show_arrays_ = false;

@@ -23,17 +23,21 @@
 #include <QTabWidget>
 #include <QTest>
 #include <QToolBar>
+#include <QToolButton>
 #include <QUndoStack>
 
+#include "core/model/schema.h"
 #include "core/track/elastic_track.h"
 #include "ui/gui_test_support.h"
 #include "ui/scene/snapshot.h"
 #include "ui/scene/track_structure_view.h"
 #include "ui/widgets/main_window.h"
+#include "ui/widgets/path_field.h"
 #include "ui/widgets/scenario_document.h"
 #include "ui/widgets/track_document.h"
 #include "ui/widgets/track_irregularity_panel.h"
 #include "ui/widgets/track_layout_editor.h"
+#include "ui/widgets/track_property_panel.h"
 #include "ui/widgets/track_route_table.h"
 #include "ui/widgets/track_structure_panel.h"
 #include "ui/widgets/vtk_opengl_widget.h"
@@ -279,6 +283,52 @@ TEST(TrackLayoutEditorGui, RouteFromATableFileIsShownNotEditedAsElements) {
   EXPECT_NEAR(editor.endPoint()->y, 500 * (1 - std::cos(0.2)), 1e-9);
   EXPECT_FALSE(editor.routeTable()->isEnabled());
   EXPECT_TRUE(editor.summaryLabel()->text().contains("Route from the table"));
+  EXPECT_TRUE(QTest::qWaitFor([&] { return !editor.isBusy(); }, 30000));
+}
+
+TEST(TrackLayoutEditorGui, FileFieldsAreChosenWithTheBrowseButton) {
+  ASSERT_TRUE(scene::haveDisplay()) << "GUI tests need an X display: run under xvfb-run";
+  application();
+  const auto dir = std::filesystem::path(RAILFLEX_BINARY_DIR) / "track_layout_editor_gui";
+  std::filesystem::create_directories(dir / "measured");
+  {
+    std::ofstream csv(dir / "measured" / "run1.csv");
+    csv << "s,vertical\n0,0\n100,0.001\n";
+  }
+  TrackLayoutEditor editor;
+  editor.setTrack({{"route", {{"elements", {{{"type", "straight"}, {"length", 100.0}}}}}},
+                   {"irregularities", {{"source", "measured"}}}},
+                  dir);
+  editor.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&editor));
+  QString offered_start;
+  QString answer = QString::fromStdString((dir / "measured" / "run1.csv").string());
+  widgets::setFileChooser([&](QWidget*, const model::Field& f, const QString& start) {
+    EXPECT_EQ(f.key, "file");
+    offered_start = start;
+    return answer;
+  });
+  auto browse = [&] {
+    auto* button = editor.irregularityPanel()->properties()->findChild<QToolButton*>("browse_file");
+    EXPECT_NE(button, nullptr) << "no browse button for the measured irregularity file";
+    if (button) button->click();
+    QTest::qWait(30);
+  };
+  browse();
+  EXPECT_EQ(offered_start.toStdString(), dir.string()) << "the dialog starts in the track's folder";
+  // Inside the folder: stored relative to it, as scenario files keep file names.
+  EXPECT_EQ(editor.document()->value("/irregularities/file"), "measured/run1.csv");
+  answer = "/opt/elsewhere/run2.csv";
+  browse();
+  EXPECT_EQ(QString::fromStdString((dir / "measured" / "run1.csv").string()), offered_start)
+      << "the dialog starts at the current file";
+  EXPECT_EQ(editor.document()->value("/irregularities/file"), "/opt/elsewhere/run2.csv") << "outside: absolute";
+  editor.document()->undoStack()->undo();
+  EXPECT_EQ(editor.document()->value("/irregularities/file"), "measured/run1.csv");
+  answer.clear();  // cancelled: nothing changes
+  browse();
+  EXPECT_EQ(editor.document()->value("/irregularities/file"), "measured/run1.csv");
+  widgets::setFileChooser({});
   EXPECT_TRUE(QTest::qWaitFor([&] { return !editor.isBusy(); }, 30000));
 }
 

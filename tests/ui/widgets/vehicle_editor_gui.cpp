@@ -10,6 +10,7 @@
 #include <QAction>
 #include <QTableWidget>
 #include <QTest>
+#include <QToolButton>
 #include <QTreeWidgetItemIterator>
 #include <QUndoStack>
 
@@ -18,9 +19,11 @@
 #include <vtkRenderer.h>
 
 #include "core/model/json_file.h"
+#include "core/model/schema.h"
 #include "ui/gui_test_support.h"
 #include "ui/scene/snapshot.h"
 #include "ui/widgets/main_window.h"
+#include "ui/widgets/path_field.h"
 #include "ui/widgets/property_editor.h"
 #include "ui/widgets/scenario_document.h"
 #include "ui/widgets/scenario_tree.h"
@@ -183,6 +186,29 @@ TEST_F(VehicleEditorGui, VisualMeshFilesAreDrawnAndBadOnesFallBackToTheBox) {
   EXPECT_NE(window_->scene().warnings().front().find("broken.obj"), std::string::npos)
       << window_->scene().warnings().front();
   EXPECT_EQ(window_->scene().connectionCount(), 12u) << "the rest of the vehicle is still drawn";
+}
+
+TEST_F(VehicleEditorGui, VisualMeshFileIsChosenWithTheBrowseButton) {
+  open(kBogie);
+  auto& w = *window_;
+  w.scenarioTree()->selectPointer("/vehicle/bodies/4");
+  settle();
+  const auto folder = std::filesystem::path(RAILFLEX_SOURCE_DIR) / "examples";
+  widgets::setFileChooser([&](QWidget*, const model::Field& f, const QString& start) {
+    EXPECT_EQ(f.key, "visual");
+    EXPECT_EQ(std::filesystem::path(start.toStdString()), folder) << "starts in the scenario's folder";
+    return QString::fromStdString((folder / "meshes" / "frame.obj").string());
+  });
+  auto* editor = w.findChild<widgets::PropertyEditor*>();
+  ASSERT_NE(editor, nullptr);
+  auto* button = editor->findChild<QToolButton*>("browse_visual");
+  ASSERT_NE(button, nullptr) << "no browse button for the visual mesh";
+  button->click();
+  settle();
+  widgets::setFileChooser({});
+  EXPECT_EQ(w.document()->value("/vehicle/bodies/4/visual"), "meshes/frame.obj");
+  w.document()->undoStack()->undo();
+  EXPECT_EQ(w.document()->value("/vehicle/bodies/4/visual"), "") << "the box again";
 }
 
 // Where the world point p shows in the scene view, in widget coordinates (for QTest mouse events).
