@@ -128,6 +128,13 @@ class WheelsetContact {
   void evaluate(const WheelsetPose& pose, const WheelsetMotion& motion, ContactWorkspace& ws,
                 WheelsetResult& out) const;
 
+  // One wheel only (side +1 left, -1 right), as evaluate() gives it; for callers that pose each wheel on
+  // its own rail (a multibody system with rail offsets per side). No allocation.
+  void evaluateWheel(const WheelsetPose& pose, int side, const WheelsetMotion& motion, ContactWorkspace& ws,
+                     WheelResult& out) const {
+    evaluateWheel(pose, side, 0.0, motion, ws, out);
+  }
+
   // Pose with z and roll from rigid contact (both wheels touching, zero penetration) at y, yaw.
   WheelsetPose rigidPose(double y, double yaw, ContactWorkspace& ws) const;
 
@@ -143,6 +150,7 @@ class WheelsetContact {
   const profile::Profile& railProfile() const { return rail_; }
   double railLateralOffset() const { return rail_offset_; }  // track Y of the rail profile origin (left)
   double tapingLineY() const { return taping_y_; }           // wheelset-frame y of the taping line (left)
+  const WheelsetDimensions& dimensions() const { return dims_; }
   int coarseSampleCount() const { return static_cast<int>(coarse_u_.size()); }
 
  private:

@@ -7,7 +7,9 @@
 
 #include <fmt/format.h>
 
+#include "core/engine/profile_contact_builder.h"
 #include "core/mbs/force_elements/force_element_schema.h"
+#include "core/mbs/profile_wheel_contact.h"
 #include "core/model/subsystems.h"
 #include "core/track/lumped_track.h"
 #include "core/track/track_schema.h"
@@ -27,30 +29,39 @@ int motionIndex(const std::string& m) {
 // deflection of a massless or inertial track), roll from the cone radii at the initial lateral shift,
 // forward speed along the track and spin for pure rolling.
 mbs::Joint wheelsetJoint(int body, const model::WheelsetSpec& w, const model::Scenario& s,
-                         const mbs::ConicalWheelsetGeometry& geometry, const mbs::ContactSettings& contact,
+                         const mbs::WheelsetContact& contact_model, const mbs::ContactSettings& contact,
                          const mbs::TrackFrame& frame, double rail_deflection,
                          const track::IrregularityPoint& irregularity) {
+  const mbs::ConicalWheelsetGeometry& geometry = contact_model.geometry;
   const double wheel_load = 0.5 * w.mass * s.simulation.gravity;
-  const double approach = wheel_load > 0 ? mbs::staticApproach(geometry, contact, wheel_load) : 0.0;
-  const double cone = std::atan(w.conicity);
+  // Height of the axle centre above the top of rail and roll on nominal rails, resting under its weight.
+  double height = 0, roll = 0, rolling_radius = w.radius;
+  if (contact_model.profile) {
+    contact::ContactWorkspace scratch(*contact_model.profile);
+    const auto pose = mbs::restingPose(*contact_model.profile, w.initial.y, w.initial.yaw, 2 * wheel_load, scratch);
+    height = w.radius + pose.z;
+    roll = pose.roll;
+    // Spin for pure rolling on the mean rolling radius of the two contacts there.
+    const auto rigid = contact_model.profile->rigidContact(w.initial.y, scratch);
+    rolling_radius = 0.5 * (rigid.r_left + rigid.r_right);
+  } else {
+    const double approach = wheel_load > 0 ? mbs::staticApproach(geometry, contact, wheel_load) : 0.0;
+    height = w.radius - approach / std::cos(std::atan(w.conicity));
+    roll = std::atan(w.conicity * w.initial.y / geometry.contact_half_distance);
+  }
   // On the irregular rails: their mean height and lateral alignment, rolled by the cross level.
   const Eigen::Vector3d local(0.0, w.initial.y + irregularity.value[1],
-                              w.radius - approach / std::cos(cone) - rail_deflection + irregularity.value[0]);
+                              height - rail_deflection + irregularity.value[0]);
   const double cross_level_roll = irregularity.value[2] / (2 * geometry.contact_half_distance);
   const Eigen::Vector3d r = frame.origin + frame.A_inertial_local * local;
   const Eigen::Vector3d v = frame.A_inertial_local * Eigen::Vector3d(s.simulation.speed, w.initial.vy, 0.0);
   mbs::Joint j = mbs::Joint::free(body);
   j.name = w.name;
-  j.initial_position = {
-      r.x(),
-      r.y(),
-      r.z(),
-      frame.heading + w.initial.yaw,
-      frame.cant_angle + cross_level_roll + std::atan(w.conicity * w.initial.y / geometry.contact_half_distance),
-      0.0};
+  j.initial_position = {r.x(), r.y(), r.z(), frame.heading + w.initial.yaw, frame.cant_angle + cross_level_roll + roll,
+                        0.0};
   j.initial_velocity = {v.x(), v.y(),
                         v.z(), frame.curvature * s.simulation.speed + w.initial.yaw_rate,
-                        0.0,   s.simulation.speed / w.radius};
+                        0.0,   s.simulation.speed / rolling_radius};
   return j;
 }
 
@@ -159,14 +170,23 @@ std::shared_ptr<const mbs::System> buildSystem(const model::Scenario& s, IssueLi
     const int body = static_cast<int>(bodies.size());
     bodies.push_back({w.name, w.mass, w.inertia});
     bodyIndex[w.name] = body;
-    wheelsets.push_back({body,
-                         {w.radius, w.conicity, 0.5 * w.contact_distance, s.track.rail_head_radius},
-                         w.position,
-                         s.simulation.speed});
+    mbs::WheelsetContact wheelset;
+    wheelset.body = body;
+    wheelset.geometry = {w.radius, w.conicity, 0.5 * w.contact_distance, s.track.rail_head_radius};
+    wheelset.profile = buildProfileContact(s, i, track.nominal_gauge, issues);
+    wheelset.s0 = w.position;
+    wheelset.speed = s.simulation.speed;
+    wheelsets.push_back(wheelset);
+    if (w.contact.model == "profile" && !wheelset.profile) continue;  // its problems are in `issues`
     const auto irregularity = track.geometry->irregularities.evaluate(w.position);
-    joints.push_back(wheelsetJoint(body, w, s, wheelsets.back().geometry, contact, placement.trackFrame(w.position),
-                                   rail_deflection[i], irregularity));
+    try {
+      joints.push_back(wheelsetJoint(body, w, s, wheelsets.back(), contact, placement.trackFrame(w.position),
+                                     rail_deflection[i], irregularity));
+    } catch (const NumericalError& e) {  // the profiles do not give a resting position
+      issues.add(fmt::format("/vehicle/wheelsets/{}/contact", i), e.what());
+    }
   }
+  if (!issues.empty()) return nullptr;
   for (const auto& b : s.bodies) {
     bodyIndex[b.name] = static_cast<int>(bodies.size());
     bodies.push_back({b.name, b.mass, b.inertia});

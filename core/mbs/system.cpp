@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "core/base/error.h"
+#include "core/mbs/profile_wheel_contact.h"
 
 namespace railflex::mbs {
 
@@ -133,6 +134,10 @@ SystemWorkspace System::makeWorkspace() const {
   ws.frames.resize(wheelsets_.size());
   ws.rails.resize(wheelsets_.size());
   ws.track_force = Eigen::VectorXd::Zero(track_dofs_);
+  ws.profile_contact.resize(wheelsets_.size());
+  for (size_t i = 0; i < wheelsets_.size(); ++i)
+    if (wheelsets_[i].profile)
+      ws.profile_contact[i] = std::make_shared<contact::ContactWorkspace>(*wheelsets_[i].profile);
   return ws;
 }
 
@@ -180,6 +185,14 @@ RailUnderWheel System::railUnderWheel(const TrackFrame& f, const WheelsetContact
   return r;
 }
 
+WheelContactState System::wheelContact(size_t wheelset, Side side, const BodyKinematics& k, const RailUnderWheel& rail,
+                                       SystemWorkspace& ws, Wrench& wrench) const {
+  const auto& w = wheelsets_[wheelset];
+  if (w.profile)
+    return evaluateProfileContact(*w.profile, contact_, side, k, rail, *ws.profile_contact[wheelset], wrench);
+  return evaluateConicalContact(w.geometry, contact_, side, k, rail, wrench);
+}
+
 void System::wheelsetContacts(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot,
                               SystemWorkspace& ws) const {
   const int offset = trackStateOffset();
@@ -201,8 +214,7 @@ void System::wheelsetContacts(double t, const Eigen::Ref<const Eigen::VectorXd>&
       auto& rail = ws.rails[i][r];
       rail = RailPointState{};
       if (track_.dynamics == TrackDynamics::Rigid) {
-        ws.contacts[i][r] = evaluateConicalContact(w.geometry, contact_, side, k,
-                                                   railUnderWheel(f, w, side, s_rate, rail), ws.wrenches[w.body]);
+        ws.contacts[i][r] = wheelContact(i, side, k, railUnderWheel(f, w, side, s_rate, rail), ws, ws.wrenches[w.body]);
         rail.force_local = -ws.contacts[i][r].force_track;
         continue;
       }
@@ -220,8 +232,7 @@ void System::wheelsetContacts(double t, const Eigen::Ref<const Eigen::VectorXd>&
           RailPointState probe = rail;
           probe.vy = vy, probe.vz = vz;
           Wrench scratch;
-          const auto c =
-              evaluateConicalContact(w.geometry, contact_, side, k, railUnderWheel(f, w, side, s_rate, probe), scratch);
+          const auto c = wheelContact(i, side, k, railUnderWheel(f, w, side, s_rate, probe), ws, scratch);
           return Eigen::Vector2d(-c.force_track.y(), -c.force_track.z());
         };
         const Eigen::Vector2d F0 = railForce(0, 0);
@@ -236,8 +247,7 @@ void System::wheelsetContacts(double t, const Eigen::Ref<const Eigen::VectorXd>&
         xdot[offset + dy] = rail.vy;
         xdot[offset + dz] = rail.vz;
       }
-      ws.contacts[i][r] = evaluateConicalContact(w.geometry, contact_, side, k,
-                                                 railUnderWheel(f, w, side, s_rate, rail), ws.wrenches[w.body]);
+      ws.contacts[i][r] = wheelContact(i, side, k, railUnderWheel(f, w, side, s_rate, rail), ws, ws.wrenches[w.body]);
       rail.force_local = -ws.contacts[i][r].force_track;
       addShapeLoad(shape.lateral_dofs, shape.lateral, rail.force_local.y(), ws.track_force);
       addShapeLoad(shape.vertical_dofs, shape.vertical, rail.force_local.z(), ws.track_force);

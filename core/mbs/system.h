@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 
+#include "core/contact/wheelset_contact.h"
 #include "core/mbs/conical_wheel_contact.h"
 #include "core/mbs/force_elements/force_element.h"
 #include "core/mbs/multibody_tree.h"
@@ -24,10 +25,12 @@
 
 namespace railflex::mbs {
 
-// A rigid wheelset body rolling on the track through its two wheel-rail contacts.
+// A rigid wheelset body rolling on the track through its two wheel-rail contacts: conical treads
+// (`geometry`) or, when `profile` is set, real wheel and rail profiles (profile_wheel_contact.h).
 struct WheelsetContact {
   int body = 0;
   ConicalWheelsetGeometry geometry;
+  std::shared_ptr<const contact::WheelsetContact> profile;
   double s0 = 0;     // distance along the track at t = 0 [m]
   double speed = 0;  // nominal forward speed: s0 + speed t is the first guess of the projection [m/s]
 };
@@ -92,6 +95,7 @@ struct SystemWorkspace {
   bool frames_valid = false;                               // frames hold a previous evaluation (projection guess)
   std::vector<std::array<RailPointState, 2>> rails;        // per wheelset: left, right
   Eigen::VectorXd track_force;                             // generalized force on the track DOFs
+  std::vector<std::shared_ptr<contact::ContactWorkspace>> profile_contact;  // per wheelset with profiles
 };
 
 class System {
@@ -121,6 +125,9 @@ class System {
                   SystemWorkspace& ws) const;
 
  private:
+  // The contact of one wheel by the wheelset's contact model; adds its wrench.
+  WheelContactState wheelContact(size_t wheelset, Side side, const BodyKinematics& k, const RailUnderWheel& rail,
+                                 SystemWorkspace& ws, Wrench& wrench) const;
   RailUnderWheel railUnderWheel(const TrackFrame& f, const WheelsetContact& w, Side side, double s_rate,
                                 const RailPointState& rail) const;
   void wheelsetContacts(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot,

@@ -111,6 +111,9 @@ WheelsetSpec wheelsetFromJson(const json& j) {
   w.position = j["position"];
   const auto& ini = j["initial"];
   w.initial = {ini["y"], ini["yaw"], ini["vy"], ini["yaw_rate"]};
+  const auto& c = j["contact"];
+  w.contact = {c["model"],       c["wheel_profile"], c["rail_profile"], c["rail_inclination"],
+               c["flange_back"], c["normal"],        c["tangential"],   c["friction"]};
   return w;
 }
 std::array<double, 6> array6(const json& j) {
@@ -222,7 +225,16 @@ json toJson(const Scenario& s) {
          {"contact_distance", w.contact_distance},
          {"position", w.position},
          {"initial",
-          {{"y", w.initial.y}, {"yaw", w.initial.yaw}, {"vy", w.initial.vy}, {"yaw_rate", w.initial.yaw_rate}}}});
+          {{"y", w.initial.y}, {"yaw", w.initial.yaw}, {"vy", w.initial.vy}, {"yaw_rate", w.initial.yaw_rate}}},
+         {"contact",
+          {{"model", w.contact.model},
+           {"wheel_profile", w.contact.wheel_profile},
+           {"rail_profile", w.contact.rail_profile},
+           {"rail_inclination", w.contact.rail_inclination},
+           {"flange_back", w.contact.flange_back},
+           {"normal", w.contact.normal},
+           {"tangential", w.contact.tangential},
+           {"friction", w.contact.friction}}}});
   }
   json bodies = json::array(), joints = json::array();
   for (const auto& b : s.bodies) bodies.push_back(toJson(b));

@@ -23,6 +23,19 @@ struct WheelsetInitial {
   double yaw_rate = 0;  // [rad/s]
 };
 
+// The wheel-rail contact of a wheelset: conical treads (radius, conicity, contact_distance of the
+// wheelset) or real wheel and rail profiles (multipoint contact, docs/methods/contact.md).
+struct WheelsetContactSpec {
+  std::string model = "conical";          // conical | profile
+  std::string wheel_profile = "S1002";    // S1002 or a profile file (relative to the scenario)
+  std::string rail_profile = "60E1";      // 60E1 / UIC60 or a profile file
+  std::string rail_inclination = "1:40";  // none, 1:40, 1:20, 1:N or radians
+  double flange_back = 1.360;             // distance between the wheels' back faces [m]
+  std::string normal = "kik_piotrowski";  // kik_piotrowski | hertz
+  std::string tangential = "fastsim";     // fastsim | linear
+  double friction = 0.3;                  // coefficient of friction (FASTSIM saturation)
+};
+
 struct WheelsetSpec {
   std::string name;
   std::string type = "rigid";
@@ -33,6 +46,7 @@ struct WheelsetSpec {
   double contact_distance = 1.5;                      // lateral distance of the two contact points, 2 s [m]
   double position = 0;                                // initial distance along the track s [m]
   WheelsetInitial initial;
+  WheelsetContactSpec contact;
 };
 
 // A rigid body of the vehicle other than a wheelset (car body, bogie frame, axle box, ...).

@@ -20,6 +20,37 @@ Spec wheelsetInitialSpec() {
       }});
 }
 
+Spec wheelsetContactSpec() {
+  return std::make_shared<ObjectSpec>(ObjectSpec{
+      "wheel-rail contact",
+      "How the wheels touch the rails. conical: treads of the wheelset's conicity touching at its contact "
+      "distance (the linear model). profile: the real wheel and rail profiles, every contact point of each "
+      "wheel found by contact search (tread and flange), Kik-Piotrowski or Hertz normal contact and FASTSIM "
+      "or linear Kalker creep forces (docs/methods/contact.md); the wheelset's radius is the nominal rolling "
+      "radius at the taping line and its contact_distance only places the rail points of the track model.",
+      {
+          choice("model", {"conical", "profile"}, "Contact model.").defaults("conical"),
+          text("wheel_profile", "Wheel profile: S1002 (generated) or a profile file (.prw, .ban, .txt/.csv in mm).")
+              .defaults("S1002")
+              .files("Wheel profiles (*.prw *.ban *.txt *.csv *.whe);;All files (*)"),
+          text("rail_profile", "Rail profile: 60E1 / UIC60 (generated) or a profile file (.prr, .ban, .txt/.csv).")
+              .defaults("60E1")
+              .files("Rail profiles (*.prr *.ban *.txt *.csv *.rai);;All files (*)"),
+          text("rail_inclination", "Rail inclination toward the track centre: none, 1:40, 1:20, 1:N or radians.")
+              .defaults("1:40"),
+          number("flange_back", "m", "Distance between the inner (back) faces of the two wheels.")
+              .defaults(1.360)
+              .range(1.0, 1.8),
+          choice("normal", {"kik_piotrowski", "hertz"}, "Normal contact: Kik-Piotrowski patches or Hertz ellipses.")
+              .defaults("kik_piotrowski"),
+          choice("tangential", {"fastsim", "linear"}, "Creep forces: FASTSIM or Kalker's linear theory.")
+              .defaults("fastsim"),
+          number("friction", "", "Coefficient of friction (FASTSIM: the creep forces saturate at it).")
+              .defaults(0.3)
+              .range(0.0, 2.0),
+      }});
+}
+
 Spec wheelsetSpec() {
   return std::make_shared<ObjectSpec>(ObjectSpec{
       "wheelset",
@@ -43,6 +74,7 @@ Spec wheelsetSpec() {
               .positive(),
           number("position", "m", "Initial distance along the track.").defaults(0.0),
           object("initial", wheelsetInitialSpec(), "Initial displacement and velocity."),
+          object("contact", wheelsetContactSpec(), "Wheel-rail contact model."),
       }});
 }
 
