@@ -43,8 +43,7 @@ SystemMatrices assemble(const Mesh& mesh, const IsotropicMaterial& material, con
     for (int e = begin; e < end; ++e) {
       const auto& el = mesh.elements[e];
       const auto X = elementCoords(mesh, el);
-      elementStiffness(el.type, X, material, options.formulation, Ke);
-      elementMass(el.type, X, material.rho, options.mass, Me);
+      elementMatrices(el.type, X, material, options, Ke, Me);
       const int n = nodeCount(el.type);
       size_t t = offset[e];
       for (int a = 0; a < 3 * n; ++a) {

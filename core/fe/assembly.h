@@ -13,10 +13,8 @@ namespace railflex::fe {
 
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 
-struct AssemblyOptions {
-  HexFormulation formulation = HexFormulation::Incompatible;
-  MassType mass = MassType::Consistent;
-};
+// Element formulation, mass type and hex8i mass content (see element.h).
+using AssemblyOptions = ElementOptions;
 
 struct SystemMatrices {
   SparseMatrix K;  // full symmetric stiffness (both triangles)

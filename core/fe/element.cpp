@@ -152,33 +152,83 @@ double minJacobian(ElementType type, const ElementCoords& X) {
   return m;
 }
 
+Hex8iBlocks hex8iBlocks(const ElementCoords& X, const IsotropicMaterial& material) {
+  const auto D = material.elasticity();
+  Mat3 J0inv;
+  double detJ0 = 0;
+  centreJacobian(ElementType::Hex8, X, J0inv, detJ0);
+  Hex8iBlocks b;
+  b.Kuu.setZero();
+  b.Kua.setZero();
+  b.Kaa.setZero();
+  Eigen::Matrix<double, 8, 8> m_uu = Eigen::Matrix<double, 8, 8>::Zero();
+  Eigen::Matrix<double, 8, 3> m_ua = Eigen::Matrix<double, 8, 3>::Zero();
+  Eigen::Matrix3d m_aa = Eigen::Matrix3d::Zero();
+  PointData p;
+  Shape N;
+  Deriv dN;
+  for (const auto& ip : integrationPoints(ElementType::Hex8)) {
+    pointData(ElementType::Hex8, X, ip.xi, true, J0inv, detJ0, p);
+    const double w = ip.weight * p.detJ;
+    const Eigen::Matrix<double, 6, 24> DB = D * p.B;
+    b.Kuu.noalias() += w * p.B.transpose() * DB;
+    b.Kua.noalias() += w * DB.transpose() * p.G;
+    b.Kaa.noalias() += w * p.G.transpose() * D * p.G;
+    shape(ElementType::Hex8, ip.xi, N, dN);
+    const Vec3 P = Vec3::Ones() - ip.xi.cwiseProduct(ip.xi);  // bubble values 1 - xi_i^2
+    const double wm = w * material.rho;
+    m_uu.noalias() += wm * N.transpose() * N;
+    m_ua.noalias() += wm * N.transpose() * P.transpose();
+    m_aa.noalias() += wm * P * P.transpose();
+  }
+  // The scalar mass blocks act on each direction alike (node-major DOFs, mode-major internal DOFs).
+  b.Muu.setZero();
+  b.Mua.setZero();
+  b.Maa.setZero();
+  for (int d = 0; d < 3; ++d) {
+    for (int a = 0; a < 8; ++a) {
+      for (int c = 0; c < 8; ++c) b.Muu(3 * a + d, 3 * c + d) = m_uu(a, c);
+      for (int j = 0; j < 3; ++j) b.Mua(3 * a + d, 3 * j + d) = m_ua(a, j);
+    }
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) b.Maa(3 * i + d, 3 * j + d) = m_aa(i, j);
+  }
+  return b;
+}
+
+static void condenseHex8i(const Hex8iBlocks& b, IncompatibleModeMass mass, ElementMatrix& K, ElementMatrix* M) {
+  // Static condensation: the internal amplitudes follow the nodal DOFs as a = T u, T = -Kaa^-1 Kau.
+  const Eigen::LDLT<Eigen::Matrix<double, 9, 9>> ldlt(b.Kaa);
+  const Eigen::Matrix<double, 9, 24> T = -ldlt.solve(b.Kua.transpose());
+  K = b.Kuu;
+  K.noalias() += b.Kua * T;
+  if (M == nullptr) return;
+  *M = b.Muu;
+  if (mass == IncompatibleModeMass::Omitted) return;
+  // Kinetic energy of u + bubbles(T u): exact for the quasi-static bubble response below the bubbles' own
+  // frequencies, which lie far above any band of interest.
+  const Eigen::Matrix<double, 24, 24> MuaT = b.Mua * T;
+  M->noalias() += MuaT + MuaT.transpose();
+  M->noalias() += T.transpose() * b.Maa * T;
+}
+
 void elementStiffness(ElementType type, const ElementCoords& X, const IsotropicMaterial& material,
                       HexFormulation formulation, ElementMatrix& K) {
+  if (usesIncompatibleModes(type, formulation)) {
+    condenseHex8i(hex8iBlocks(X, material), IncompatibleModeMass::Omitted, K, nullptr);
+    return;
+  }
   const int n = nodeCount(type);
   const auto D = material.elasticity();
-  const bool incompatible = usesIncompatibleModes(type, formulation);
   Mat3 J0inv;
   double detJ0 = 0;
   centreJacobian(type, X, J0inv, detJ0);
   K.setZero(3 * n, 3 * n);
-  Eigen::Matrix<double, 24, 9> Kua = Eigen::Matrix<double, 24, 9>::Zero();
-  Eigen::Matrix<double, 9, 9> Kaa = Eigen::Matrix<double, 9, 9>::Zero();
   PointData p;
   for (const auto& ip : integrationPoints(type)) {
-    pointData(type, X, ip.xi, incompatible, J0inv, detJ0, p);
+    pointData(type, X, ip.xi, false, J0inv, detJ0, p);
     const double w = ip.weight * p.detJ;
-    const Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 24> DB = D * p.B;
-    K.noalias() += w * p.B.transpose() * DB;
-    if (incompatible) {
-      Kua.topRows(3 * n).noalias() += w * DB.transpose() * p.G;
-      Kaa.noalias() += w * p.G.transpose() * D * p.G;
-    }
-  }
-  if (incompatible) {
-    // Static condensation of the internal (incompatible) DOFs.
-    const Eigen::LDLT<Eigen::Matrix<double, 9, 9>> ldlt(Kaa);
-    const Eigen::Matrix<double, 9, 24> KaaInvKau = ldlt.solve(Kua.transpose());
-    K.noalias() -= Kua * KaaInvKau;
+    K.noalias() += w * p.B.transpose() * (D * p.B);
   }
 }
 
@@ -202,6 +252,16 @@ void elementMass(ElementType type, const ElementCoords& X, double rho, MassType 
     for (int b = 0; b < n; ++b)
       for (int d = 0; d < 3; ++d) M(3 * a + d, 3 * b + d) = m(a, b);
   }
+}
+
+void elementMatrices(ElementType type, const ElementCoords& X, const IsotropicMaterial& material,
+                     const ElementOptions& options, ElementMatrix& K, ElementMatrix& M) {
+  if (usesIncompatibleModes(type, options.formulation) && options.mass == MassType::Consistent) {
+    condenseHex8i(hex8iBlocks(X, material), options.incompatible_mass, K, &M);
+    return;
+  }
+  elementStiffness(type, X, material, options.formulation, K);
+  elementMass(type, X, material.rho, options.mass, M);
 }
 
 void elementNodalStress(ElementType type, const ElementCoords& X, const IsotropicMaterial& material,

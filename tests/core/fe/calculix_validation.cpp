@@ -2,11 +2,13 @@
 // written as an .inp deck, solved by `ccx` (*FREQUENCY), and its .dat frequencies and .frd mode shapes
 // are read back by the CalculiX importer. C3D8 must agree with RailFlex's hex8 (both with C3D6 wedges
 // on the axis and consistent mass) within 0.5 % (the criterion), and each CalculiX mode must lie
-// in the span of the RailFlex modes of the same frequency. For C3D8I the element stiffness is compared
-// entry by entry (see the note at that test: CalculiX's C3D8I *FREQUENCY results differ from a
-// consistent-mass hex8i model by its own mass treatment, not by the stiffness).
+// in the span of the RailFlex modes of the same frequency. C3D8I against hex8i likewise, on the finer
+// shaft mesh of shaft_validation.cpp: CalculiX keeps the 9 incompatible-mode amplitudes of each C3D8I as
+// DOFs with mass (shape8humass.f), RailFlex condenses them with their kinetic energy at element level
+// (docs/fe.md, "hex8i mass"); the element stiffness is also compared entry by entry.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -24,6 +26,7 @@ namespace railflex::fe {
 namespace {
 
 constexpr int kModes = 16;
+constexpr double kTolerance = 0.005;  // the criterion
 
 void crossCheck(const Mesh& mesh, HexFormulation formulation, const std::string& clamp) {
   if (!test::ccxAvailable()) GTEST_SKIP() << "ccx (calculix-ccx) not installed";
@@ -35,7 +38,9 @@ void crossCheck(const Mesh& mesh, HexFormulation formulation, const std::string&
   o.frequency_modes = kModes;
   o.clamp_set = clamp;
   writeInp(dir / "shaft.inp", mesh, o);
+  const auto t0 = std::chrono::steady_clock::now();
   ASSERT_EQ(test::runCcx(dir, "shaft"), 0) << "ccx failed, see " << (dir / "shaft.log");
+  const double ccx_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   const auto ccx_f = io::readCalculixDatFrequencies(dir / "shaft.dat");
   const auto imported = io::readCalculixInp(dir / "shaft.inp");
@@ -59,20 +64,21 @@ void crossCheck(const Mesh& mesh, HexFormulation formulation, const std::string&
   for (int i = rigid; i < kModes; ++i) {
     const double rel = ours.frequencies_hz[i] / ccx_f[i] - 1;
     worst = std::max(worst, std::abs(rel));
-    EXPECT_NEAR(rel, 0.0, 0.005) << "mode " << i + 1 << ": RailFlex " << ours.frequencies_hz[i] << " Hz, ccx "
-                                 << ccx_f[i] << " Hz";
-    // The CalculiX mode shape lies in the span of our modes within 0.5 % of its frequency.
+    EXPECT_NEAR(rel, 0.0, kTolerance) << "mode " << i + 1 << ": RailFlex " << ours.frequencies_hz[i] << " Hz, ccx "
+                                      << ccx_f[i] << " Hz";
+    // The CalculiX mode shape lies in the span of our modes within kTolerance of its frequency.
     const Eigen::VectorXd phi = frd.modes.col(i);
     const double norm2 = phi.dot(sys.M * phi);
     double captured = 0;
     for (int j = 0; j < ours.modes.cols(); ++j)
-      if (std::abs(ours.frequencies_hz[j] / ccx_f[i] - 1) < 0.005)
+      if (std::abs(ours.frequencies_hz[j] / ccx_f[i] - 1) < kTolerance)
         captured += std::pow(ours.modes.col(j).dot(sys.M * phi), 2);
     EXPECT_NEAR(captured / norm2, 1.0, 1e-3) << "mode " << i + 1;
   }
-  std::printf("%s %s: largest frequency difference to CalculiX %.4f %% over modes %d-%d (%.1f-%.1f Hz)\n",
+  std::printf("%s %s: largest frequency difference to CalculiX %.4f %% over modes %d-%d (%.1f-%.1f Hz), ccx %.1f s\n",
               formulation == HexFormulation::Incompatible ? "hex8i/C3D8I" : "hex8/C3D8",
-              clamp.empty() ? "free" : "clamped", 100 * worst, rigid + 1, kModes, ccx_f[rigid], ccx_f[kModes - 1]);
+              clamp.empty() ? "free" : "clamped", 100 * worst, rigid + 1, kModes, ccx_f[rigid], ccx_f[kModes - 1],
+              ccx_s);
   std::filesystem::remove_all(dir);
 }
 
@@ -85,6 +91,22 @@ TEST(FeCalculixValidation, Hex8MatchesC3D8FreeFree) {
 }
 TEST(FeCalculixValidation, Hex8MatchesC3D8Clamped) {
   crossCheck(shaftMesh(), HexFormulation::Standard, "end0");
+}
+
+// The Timoshenko shaft of shaft_validation.cpp (40 x 4 plane cells), revolved in 15 deg steps to halve
+// the run time (the gap is the same as at 10 deg within 0.01 %, hex8i_mass_long.cpp). Measured: free
+// 0.22 %, clamped 0.37 % over 16 modes (with the trilinear-only mass of before: 0.85 % / 1.22 %). The part left
+// is the incompatible modes' own dynamics, which CalculiX's extra DOFs keep and a condensation cannot;
+// on the coarser 16 x 3, 15 deg mesh above it reaches 1.4 % (bending) and 2.2 % (4th torsion mode),
+// see hex8i_mass_long.cpp and docs/fe.md.
+Mesh timoshenkoShaftMesh() {
+  return revolve(rectanglePlaneMesh(0, 1.0, 0, 0.05, 40, 4), RevolveOptions{15.0 * std::numbers::pi / 180});
+}
+TEST(FeCalculixValidation, Hex8iMatchesC3D8IFreeFree) {
+  crossCheck(timoshenkoShaftMesh(), HexFormulation::Incompatible, "");
+}
+TEST(FeCalculixValidation, Hex8iMatchesC3D8IClamped) {
+  crossCheck(timoshenkoShaftMesh(), HexFormulation::Incompatible, "end0");
 }
 
 // The condensed C3D8I element stiffness of CalculiX, extracted column by column (24 static steps, each

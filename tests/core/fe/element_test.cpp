@@ -1,6 +1,10 @@
-// Unit tests of core/fe/element.* and assembly.*: patch test, rigid-body modes, mass totals.
+// Unit tests of core/fe/element.* and assembly.*: patch test, rigid-body modes, mass totals, hex8i mass.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <vector>
+
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include "core/fe/assembly.h"
@@ -70,6 +74,78 @@ TEST(FeElement, ConsistentAndLumpedMassGiveTheBodyMass) {
     EXPECT_NEAR(ex.dot(s.M * ex), rho * volume, 1e-9 * rho * volume);
   }
   EXPECT_NEAR(lumpedNodalMasses(mesh, rho).sum(), rho * volume, 1e-9 * rho * volume);
+}
+
+ElementCoords distortedHex() {
+  ElementCoords X(8, 3);
+  X << 0, 0, 0, 1.1, 0.1, 0, 1.2, 0.9, 0.1, -0.1, 1.0, 0, 0.1, 0, 1.0, 1.0, 0.2, 1.2, 1.1, 1.1, 0.9, 0, 0.9, 1.1;
+  return X;
+}
+
+// The incompatible modes carry no rigid motion (their amplitudes vanish for a strain-free field), so the
+// hex8i mass with them keeps the exact rigid-body mass and inertia of the trilinear mass.
+TEST(FeElement, Hex8iMassWithIncompatibleModesKeepsRigidBodyInertia) {
+  const auto X = distortedHex();
+  const IsotropicMaterial mat{2e11, 0.3, 7850};
+  ElementMatrix K, M, Mc;
+  elementMatrices(ElementType::Hex8, X, mat, {}, K, M);
+  elementMass(ElementType::Hex8, X, mat.rho, MassType::Consistent, Mc);
+  EXPECT_LT((M - M.transpose()).norm(), 1e-12 * M.norm());
+  EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M).eigenvalues().minCoeff(), 0.0);
+  EXPECT_GT((M - Mc).norm(), 1e-3 * Mc.norm());  // the bubbles do add kinetic energy to strained fields
+  Eigen::Matrix<double, 24, 6> rigid = Eigen::Matrix<double, 24, 6>::Zero();
+  for (int a = 0; a < 8; ++a) {
+    const Eigen::Vector3d x = X.row(a).transpose();
+    for (int d = 0; d < 3; ++d) {
+      rigid(3 * a + d, d) = 1;
+      const Eigen::Vector3d rot = Eigen::Vector3d::Unit(d).cross(x);
+      rigid.block<3, 1>(3 * a, 3 + d) = rot;
+    }
+  }
+  const Eigen::Matrix<double, 6, 6> I = rigid.transpose() * M * rigid, Ic = rigid.transpose() * Mc * rigid;
+  EXPECT_LT((I - Ic).norm(), 1e-10 * Ic.norm());
+  ElementMatrix K_std;
+  elementStiffness(ElementType::Hex8, X, mat, HexFormulation::Incompatible, K_std);
+  EXPECT_LT((K - K_std).norm(), 1e-12 * K.norm());
+  // Omitted: the trilinear mass of before.
+  ElementOptions omitted;
+  omitted.incompatible_mass = IncompatibleModeMass::Omitted;
+  elementMatrices(ElementType::Hex8, X, mat, omitted, K, M);
+  EXPECT_EQ((M - Mc).norm(), 0.0);
+}
+
+// Eigenvalues of K x = lambda M x, ascending, for a possibly singular M (CalculiX's 2x2x2 mass of the
+// incompatible modes is: 11 shape functions at 8 points), through M x = mu (K + s M) x, lambda = 1/mu - s.
+Eigen::VectorXd pencilEigenvalues(const Eigen::MatrixXd& K, const Eigen::MatrixXd& M) {
+  const double s = K.norm() / M.norm();
+  const Eigen::VectorXd mu = Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd>(M, K + s * M).eigenvalues();
+  std::vector<double> lambda;
+  for (double m : mu)
+    if (m > 1e-12 * mu.maxCoeff()) lambda.push_back(1 / m - s);
+  std::sort(lambda.begin(), lambda.end());
+  return Eigen::Map<Eigen::VectorXd>(lambda.data(), static_cast<Eigen::Index>(lambda.size()));
+}
+
+// The condensation is a Rayleigh-Ritz reduction of the element with its incompatible modes as DOFs: each
+// eigenvalue of the condensed free element lies at or above the corresponding one of the full element,
+// and the lowest elastic ones (far below the modes' own frequencies in a fine mesh) nearly agree.
+TEST(FeElement, CondensedHex8iBoundsTheElementWithIncompatibleDofs) {
+  const auto X = distortedHex();
+  const IsotropicMaterial mat{2e11, 0.3, 7850};
+  const auto b = hex8iBlocks(X, mat);
+  Eigen::MatrixXd K(33, 33), M(33, 33);
+  K << b.Kuu, b.Kua, b.Kua.transpose(), b.Kaa;
+  M << b.Muu, b.Mua, b.Mua.transpose(), b.Maa;
+  const Eigen::VectorXd full = pencilEigenvalues(K, M);
+  ElementMatrix Kc, Mc;
+  elementMatrices(ElementType::Hex8, X, mat, {}, Kc, Mc);
+  const Eigen::VectorXd cond = pencilEigenvalues(Kc, Mc);
+  ASSERT_EQ(cond.size(), 24);
+  ASSERT_GE(full.size(), 24);
+  const double scale = cond[23];
+  for (int i = 0; i < 24; ++i) EXPECT_GE(cond[i], full[i] - 1e-9 * scale) << i;
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(cond[i], 0.0, 1e-7 * scale);  // rigid modes
+  EXPECT_NEAR(cond[6] / full[6], 1.0, 0.2);
 }
 
 TEST(FeEigen, FreeBodyHasSixRigidModes) {

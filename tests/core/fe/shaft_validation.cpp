@@ -87,12 +87,15 @@ void checkShaft(BeamSupport support, double bending_tol, double torsion_tol, dou
   EXPECT_NEAR(a1 / axial, 1.0, axial_tol);
 }
 
-// Measured (40 x 4 plane cells, 10 deg): free-free bending +0.29 % / +0.66 %, torsion +0.03 %, axial -0.02 %.
+// Measured (40 x 4 plane cells, 10 deg; hex8i mass with the incompatible modes, see docs/fe.md): free-free
+// bending +0.23 % / +0.46 %, torsion +0.03 %, axial -0.04 % (trilinear-only mass: +0.29 % / +0.66 %,
+// +0.03 %, -0.02 %).
 TEST(FeShaftValidation, FreeFreeShaftMatchesTimoshenkoAndRodTheory) {
   checkShaft(BeamSupport::FreeFree, 0.01, 0.002, 0.005);
 }
 
-// Measured: bending +0.71 % / +0.87 %, torsion +0.01 %, axial +0.33 %. The solid clamp also holds the
+// Measured: bending +0.72 % / +0.80 %, torsion +0.01 %, axial +0.32 % (trilinear-only mass: +0.71 % /
+// +0.87 %, +0.01 %, +0.33 %). The solid clamp also holds the
 // Poisson contraction of the end face, which beam theory lets free: the FE model is slightly stiffer.
 TEST(FeShaftValidation, ClampedFreeShaftMatchesTimoshenkoAndRodTheory) {
   checkShaft(BeamSupport::ClampedFree, 0.01, 0.002, 0.005);
