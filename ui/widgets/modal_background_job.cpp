@@ -1,41 +1,124 @@
 #include "ui/widgets/modal_background_job.h"
 
 #include <algorithm>
+#include <atomic>
 #include <exception>
-#include <memory>
+#include <mutex>
 
+#include <QCoreApplication>
 #include <QThread>
 
 namespace railflex::widgets {
 
+void ModalJobControl::checkCancelled() const {
+  if (cancelRequested()) throw ModalJobCancelled{};
+}
+
+struct ModalBackgroundJob::Control final : ModalJobControl {
+  std::atomic<bool> cancel{false};
+  std::mutex mutex;
+  ModalBackgroundJob* owner = nullptr;  // null once cancelled or detached: nothing more reaches the job
+  int generation = 0;
+
+  void report(int percent, const QString& step) override {
+    const std::lock_guard lock(mutex);
+    if (owner == nullptr) return;
+    // Queued to the job's (GUI) thread; Qt drops the call if the job is gone by then.
+    QMetaObject::invokeMethod(
+        owner,
+        [job = owner, g = generation, percent, step] {
+          if (g == job->generation_ && job->running_) emit job->progress(percent, step);
+        },
+        Qt::QueuedConnection);
+  }
+  bool cancelRequested() const override { return cancel.load(); }
+  void detach() {
+    cancel = true;
+    const std::lock_guard lock(mutex);
+    owner = nullptr;
+  }
+};
+
+namespace {
+
+// Threads of destroyed jobs: joined and deleted when they come back, the rest at program exit.
+struct DetachedThreads {
+  std::vector<QThread*> threads;
+  ~DetachedThreads() {
+    for (QThread* t : threads) {
+      t->wait();
+      delete t;
+    }
+  }
+};
+
+DetachedThreads& detachedThreads() {
+  static DetachedThreads d;
+  return d;
+}
+
+// Joins and deletes a detached thread once (a second call, from a late queued signal, finds it gone).
+void joinDetached(QThread* thread) {
+  auto& all = detachedThreads().threads;
+  const auto it = std::find(all.begin(), all.end(), thread);
+  if (it == all.end()) return;
+  all.erase(it);
+  thread->wait();  // returns at once: the thread is past its work
+  delete thread;
+}
+
+}  // namespace
+
 ModalBackgroundJob::ModalBackgroundJob(QObject* parent) : QObject(parent) {}
 
 ModalBackgroundJob::~ModalBackgroundJob() {
-  for (QThread* t : threads_) {
-    t->wait();
-    delete t;
+  for (auto& r : threads_) {
+    r.control->detach();
+    QThread* thread = r.thread;
+    disconnect(thread, nullptr, this, nullptr);
+    detachedThreads().threads.push_back(thread);
+    QObject::connect(thread, &QThread::finished, QCoreApplication::instance(), [thread] { joinDetached(thread); });
+    // A thread that finished before the connection was made (its signal went to this job) is joined now.
+    if (thread->isFinished()) joinDetached(thread);
   }
 }
 
+int ModalBackgroundJob::detachedThreadCount() {
+  return static_cast<int>(detachedThreads().threads.size());
+}
+
 void ModalBackgroundJob::start(std::function<Delivery()> work) {
+  start([work = std::move(work)](ModalJobControl&) { return work(); });
+}
+
+void ModalBackgroundJob::start(std::function<Delivery(ModalJobControl&)> work) {
+  for (auto& r : threads_) r.control->detach();  // a newer start supersedes work still running
   const int generation = ++generation_;
   running_ = true;
+  auto control = std::make_shared<Control>();
+  control->owner = this;
+  control->generation = generation;
   auto delivery = std::make_shared<Delivery>();
   auto error = std::make_shared<QString>();
-  QThread* thread = QThread::create([work = std::move(work), delivery, error] {
+  auto was_cancelled = std::make_shared<bool>(false);
+  QThread* thread = QThread::create([work = std::move(work), control, delivery, error, was_cancelled] {
     try {
-      *delivery = work();
+      *delivery = work(*control);
+    } catch (const ModalJobCancelled&) {
+      *was_cancelled = true;
     } catch (const std::exception& e) {
       *error = QString::fromStdString(e.what());
     } catch (...) {
       *error = QStringLiteral("unknown error");
     }
   });
-  threads_.push_back(thread);
-  connect(thread, &QThread::finished, this, [this, thread, generation, delivery, error] {
-    threads_.erase(std::remove(threads_.begin(), threads_.end(), thread), threads_.end());
+  threads_.push_back({thread, control});
+  connect(thread, &QThread::finished, this, [this, thread, generation, delivery, error, was_cancelled] {
+    threads_.erase(
+        std::remove_if(threads_.begin(), threads_.end(), [thread](const Running& r) { return r.thread == thread; }),
+        threads_.end());
     thread->deleteLater();
-    if (generation != generation_) return;  // cancelled, or superseded by a newer start
+    if (generation != generation_ || *was_cancelled) return;  // cancelled, or superseded by a newer start
     running_ = false;
     if (!error->isEmpty()) {
       emit failed(*error);
@@ -49,6 +132,7 @@ void ModalBackgroundJob::start(std::function<Delivery()> work) {
 
 void ModalBackgroundJob::cancel() {
   if (!running_) return;
+  for (auto& r : threads_) r.control->detach();
   ++generation_;
   running_ = false;
   emit cancelled();

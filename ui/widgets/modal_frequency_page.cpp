@@ -132,7 +132,6 @@ void ModalFrequencyPage::compute() {
   snapshot.system = session_.system;
   auto timer = std::make_shared<QElapsedTimer>();
   timer->start();
-  setBusy(true);
   status_->setText(
       tr("Solving K φ = ω² M φ for %1 modes (%2 DOFs) on a worker thread...").arg(modes).arg(session_.statistics.dofs));
   job_->start([this, snapshot, clamp, modes, revision, timer]() -> ModalBackgroundJob::Delivery {
@@ -149,6 +148,7 @@ void ModalFrequencyPage::compute() {
                            .arg(timer->elapsed() / 1000.0, 0, 'f', 2));
     };
   });
+  setBusy(true);  // after start: isComplete() now sees the running job
 }
 
 void ModalFrequencyPage::cancel() {

@@ -1,5 +1,7 @@
 #include "ui/widgets/modal_import_wizard.h"
 
+#include <algorithm>
+
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -11,12 +13,14 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QStyle>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
 #include "core/base/error.h"
+#include "ui/widgets/modal_background_job.h"
 #include "ui/widgets/modal_frequency_page.h"
 #include "ui/widgets/modal_reduction_page.h"
 #include "ui/widgets/modal_shape_page.h"
@@ -42,10 +46,15 @@ QDoubleSpinBox* spin(double lo, double hi, double value, int decimals, const QSt
 
 // ---------------------------------------------------------------------------------------------- files
 
-ModalFilesPage::ModalFilesPage(ModalSession& session, QWidget* parent) : QWizardPage(parent), session_(session) {
+ModalFilesPage::ModalFilesPage(ModalSession& session, QWidget* parent)
+    : QWizardPage(parent), session_(session), job_(new ModalBackgroundJob(this)) {
   setTitle(tr("Choose files"));
   setSubTitle(tr("The mesh of an FE tool and, optionally, its stiffness and mass matrices and its mode shapes."));
-  auto* layout = new QVBoxLayout(this);
+  auto* outer = new QVBoxLayout(this);
+  inputs_box_ = new QWidget;
+  auto* layout = new QVBoxLayout(inputs_box_);
+  layout->setContentsMargins(0, 0, 0, 0);
+  outer->addWidget(inputs_box_);
 
   auto* files = new QGroupBox(tr("Files"));
   auto* form = new QFormLayout(files);
@@ -99,14 +108,51 @@ ModalFilesPage::ModalFilesPage(ModalSession& session, QWidget* parent) : QWizard
   lower->addWidget(elements);
   layout->addLayout(lower);
 
+  auto* busy = new QHBoxLayout;
+  progress_ = new QProgressBar;
+  progress_->setRange(0, 100);
+  progress_->setValue(0);
+  progress_->setMaximumWidth(220);
+  progress_->hide();
+  status_ = new QLabel;
+  cancel_ = new QPushButton(tr("Cancel import"));
+  cancel_->hide();
+  busy->addWidget(progress_);
+  busy->addWidget(status_, 1);
+  busy->addWidget(cancel_);
+  outer->addLayout(busy);
   error_ = new QLabel;
   error_->setWordWrap(true);
   error_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   error_->setStyleSheet("QLabel { color: #a01010; background: #fdeaea; border: 1px solid #e0a0a0; padding: 6px; }");
   error_->hide();
-  layout->addWidget(error_);
-  layout->addStretch();
+  outer->addWidget(error_);
+  outer->addStretch();
   registerField("mesh*", mesh_);
+
+  connect(cancel_, &QPushButton::clicked, this, &ModalFilesPage::cancelImport);
+  connect(job_, &ModalBackgroundJob::progress, this, [this](int percent, const QString& step) {
+    progress_->setValue(std::clamp(percent, 0, 100));
+    status_->setText(tr("Importing: %1...").arg(step));
+  });
+  connect(job_, &ModalBackgroundJob::finished, this, [this] {
+    setBusy(false);
+    emit imported();
+    accept_next_ = true;
+    if (wizard() && wizard()->currentPage() == this) wizard()->next();
+    accept_next_ = false;
+  });
+  connect(job_, &ModalBackgroundJob::failed, this, [this](const QString& message) {
+    setBusy(false);
+    status_->clear();
+    showError(message);
+  });
+  connect(job_, &ModalBackgroundJob::cancelled, this, [this] {
+    setBusy(false);
+    status_->setText(
+        tr("Import cancelled (a step that had begun finishes in the background; its result is "
+           "discarded)."));
+  });
 }
 
 QLineEdit* ModalFilesPage::fileRow(QFormLayout* form, const QString& label, const QString& filter, bool save) {
@@ -155,29 +201,68 @@ ModalImportInputs ModalFilesPage::inputs() const {
   return in;
 }
 
-bool ModalFilesPage::importFiles() {
+void ModalFilesPage::startImport() {
+  if (job_->isRunning()) return;
   error_->hide();
   error_->clear();
-  try {
-    const auto in = inputs();
-    if (in.request.mesh.empty()) throw InputError("", "mesh", "choose a mesh file");
-    ModalSession next = importSession(in);
-    next.revision = session_.revision + 1;
-    session_ = std::move(next);
-    return true;
-  } catch (const std::exception& e) {
-    error_->setText(tr("<b>The files could not be imported.</b><br>%1").arg(toQ(e.what()).toHtmlEscaped()));
-    error_->show();
-    return false;
+  const auto in = inputs();
+  if (in.request.mesh.empty()) {
+    showError(toQ(InputError("", "mesh", "choose a mesh file").what()));
+    return;
   }
+  job_->start([this, in](ModalJobControl& control) -> ModalBackgroundJob::Delivery {
+    auto next = std::make_shared<ModalSession>(importSession(in, [&control](int percent, const std::string& step) {
+      control.checkCancelled();
+      control.report(percent, QString::fromStdString(step));
+    }));
+    return [this, next] {
+      next->revision = session_.revision + 1;
+      session_ = std::move(*next);
+      status_->setText(
+          tr("Imported %1 nodes, %2 elements.").arg(session_.statistics.nodes).arg(session_.statistics.elements));
+    };
+  });
+  setBusy(true);  // after start: isComplete() now sees the running job
+  status_->setText(tr("Importing %1 on a worker thread...").arg(toQ(in.request.mesh.filename().string())));
+}
+
+void ModalFilesPage::cancelImport() {
+  job_->cancel();
+}
+
+bool ModalFilesPage::isImporting() const {
+  return job_->isRunning();
 }
 
 QString ModalFilesPage::errorText() const {
   return error_->isVisible() ? error_->text() : QString();
 }
 
+QString ModalFilesPage::statusText() const {
+  return status_->text();
+}
+
+void ModalFilesPage::showError(const QString& message) {
+  error_->setText(tr("<b>The files could not be imported.</b><br>%1").arg(message.toHtmlEscaped()));
+  error_->show();
+}
+
 bool ModalFilesPage::validatePage() {
-  return importFiles();
+  if (accept_next_) return true;
+  startImport();
+  return false;  // the wizard moves on when the import delivers
+}
+
+bool ModalFilesPage::isComplete() const {
+  return QWizardPage::isComplete() && !job_->isRunning();
+}
+
+void ModalFilesPage::setBusy(bool busy) {
+  inputs_box_->setEnabled(!busy);
+  progress_->setVisible(busy);
+  progress_->setValue(0);
+  cancel_->setVisible(busy);
+  emit completeChanged();
 }
 
 // ----------------------------------------------------------------------------------------- statistics
@@ -276,5 +361,12 @@ ModalImportWizard::ModalImportWizard(QWidget* parent) : QWizard(parent) {
 }
 
 ModalImportWizard::~ModalImportWizard() = default;
+
+void ModalImportWizard::done(int result) {
+  files_->cancelImport();
+  frequency_->cancel();
+  reduction_->cancel();
+  QWizard::done(result);
+}
 
 }  // namespace railflex::widgets

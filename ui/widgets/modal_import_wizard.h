@@ -2,7 +2,8 @@
 // Tools > Import Modal Model...: a non-modal wizard that brings a mesh (and optionally matrices and mode
 // shapes) from an FE tool into RailFlex: choose the files, see what was read, compare the tool's
 // frequencies with RailFlex's own, look at the mode shapes, reduce by Craig-Bampton and save the
-// reduced body as .rfmodal. The long steps run on worker threads (ModalBackgroundJob).
+// reduced body as .rfmodal. The long steps (import, eigen-solution, reduction) run on worker threads
+// (ModalBackgroundJob) with a progress indication and Cancel; closing the wizard cancels them.
 #include <QWizard>
 #include <QWizardPage>
 
@@ -14,34 +15,53 @@ class QFormLayout;
 class QLabel;
 class QLineEdit;
 class QListWidget;
+class QProgressBar;
+class QPushButton;
 class QTableWidget;
 
 namespace railflex::widgets {
 
+class ModalBackgroundJob;
 class ModalFrequencyPage;
 class ModalShapePage;
 class ModalReductionPage;
 
-// Step 1: mesh / matrix / mode files, format, material and RailFlex's element; imports on Next.
+// Step 1: mesh / matrix / mode files, format, material and RailFlex's element. Next starts the import on a
+// worker thread (the page shows its steps, Next is disabled, Cancel stops it); when it is done the wizard
+// moves on, on failure the page shows the error.
 class ModalFilesPage : public QWizardPage {
   Q_OBJECT
  public:
   ModalFilesPage(ModalSession& session, QWidget* parent = nullptr);
   void setInputs(const ModalImportInputs& inputs);
   ModalImportInputs inputs() const;
-  // Imports the chosen files into the session; on failure shows the error in the page and returns false.
-  bool importFiles();
+  // Starts importing the chosen files into the session (no-op while an import runs).
+  void startImport();
+  void cancelImport();
+  bool isImporting() const;
   QString errorText() const;
+  QString statusText() const;
   bool validatePage() override;
+  bool isComplete() const override;
+
+ signals:
+  void imported();
 
  private:
   QLineEdit* fileRow(QFormLayout* form, const QString& label, const QString& filter, bool save = false);
+  void setBusy(bool busy);
+  void showError(const QString& message);
 
   ModalSession& session_;
+  ModalBackgroundJob* job_;
+  QWidget* inputs_box_;
   QLineEdit *mesh_, *stiffness_, *mass_, *dof_map_, *shapes_;
   QComboBox *format_, *element_, *mass_type_;
   QDoubleSpinBox *E_, *nu_, *rho_;
-  QLabel* error_;
+  QProgressBar* progress_;
+  QPushButton* cancel_;
+  QLabel *status_, *error_;
+  bool accept_next_ = false;  // the import just delivered: the next validatePage() lets the wizard move on
 };
 
 // Step 2: what was read.
@@ -66,6 +86,8 @@ class ModalImportWizard : public QWizard {
   enum PageId { FilesPage, StatisticsPage, FrequencyPage, ShapePage, ReductionPage };
   explicit ModalImportWizard(QWidget* parent = nullptr);
   ~ModalImportWizard() override;
+  // Closing (Cancel, Finish, the window's close button) cancels the work still running.
+  void done(int result) override;
 
   const ModalSession& session() const { return session_; }
   ModalFilesPage* filesPage() const { return files_; }

@@ -117,6 +117,8 @@ ModalReductionPage::ModalReductionPage(ModalSession& session, QWidget* parent)
     fillTable();
     emit reduced();
   });
+  connect(job_, &ModalBackgroundJob::progress, this,
+          [this](int, const QString& step) { status_->setText(tr("Reducing on a worker thread: %1...").arg(step)); });
   connect(job_, &ModalBackgroundJob::failed, this, [this](const QString& message) {
     setBusy(false);
     status_->setText(tr("<span style='color:#a01010'>Reduction failed: %1</span>").arg(message.toHtmlEscaped()));
@@ -183,53 +185,61 @@ QString ModalReductionPage::statusText() const {
 
 void ModalReductionPage::reduce() {
   if (!session_.model || job_->isRunning()) return;
-  auto in = std::make_shared<fe::ReductionInputs>();
-  const auto& model = *session_.model;
-  in->mesh = model.mesh;
-  in->material = session_.material;
-  in->assembly = session_.inputs.assembly;
-  for (const auto& name : interfaceSets()) in->cb.interface_sets.push_back(name.toStdString());
-  in->cb.fixed_interface_modes = count_->value();
-  in->cb.fmax = by_fmax_->isChecked() ? fmax_->value() : 0.0;
-  in->cb.damping_ratio = damping_->value() / 100;
-  in->cb.compare_full_model = compare_->isChecked();
-  if (model.hasStiffness() || model.hasMass()) in->matrices = *session_.system;
-  std::string hashes;
-  for (const auto& f : model.files) hashes += fe::hashFile(f) + ";";
-  in->source_hash = fe::hashText(hashes);
-  in->source = session_.inputs.request.mesh.string();
+  // Only settings and shared pointers here: copying the mesh and matrices and hashing the source files
+  // happen on the worker thread.
+  fe::ReductionInputs settings;
+  settings.material = session_.material;
+  settings.assembly = session_.inputs.assembly;
+  for (const auto& name : interfaceSets()) settings.cb.interface_sets.push_back(name.toStdString());
+  settings.cb.fixed_interface_modes = count_->value();
+  settings.cb.fmax = by_fmax_->isChecked() ? fmax_->value() : 0.0;
+  settings.cb.damping_ratio = damping_->value() / 100;
+  settings.cb.compare_full_model = compare_->isChecked();
+  settings.source = session_.inputs.request.mesh.string();
+  const auto model = session_.model;
+  const auto system = session_.system;
   const int revision = session_.revision;
   auto timer = std::make_shared<QElapsedTimer>();
   timer->start();
-  setBusy(true);
   status_->setText(tr("Reducing %1 DOFs with %2 interface set(s) on a worker thread...")
                        .arg(session_.statistics.dofs)
-                       .arg(in->cb.interface_sets.size()));
-  job_->start([this, in, revision, timer]() -> ModalBackgroundJob::Delivery {
-    auto body = std::make_shared<const fe::ModalBody>(fe::reduce(*in));
-    return [this, body, revision, timer] {
-      if (revision != session_.revision) return;
-      body_ = body;
-      // The reduction's checks travel in the provenance (core/fe/model_input.cpp).
-      const auto p = nlohmann::json::parse(body->provenance, nullptr, false);
-      full_model_hz_.resize(0);
-      orthonormality_error_ = -1;
-      if (p.is_object()) {
-        if (p.contains("full_model_hz")) {
-          const auto f = p["full_model_hz"].get<std::vector<double>>();
-          full_model_hz_ = Eigen::Map<const Eigen::VectorXd>(f.data(), static_cast<Eigen::Index>(f.size()));
-        }
-        orthonormality_error_ = p.value("orthonormality_error", -1.0);
-      }
-      summary_ = tr("%1 modes (orthogonalized Craig-Bampton set, rigid-body modes removed), "
-                    "max |HᵀMH − I| = %2, mass %3 kg, reduced in %4 s.")
-                     .arg(body->frequencies_hz.size())
-                     .arg(orthonormality_error_, 0, 'g', 2)
-                     .arg(body->mass, 0, 'g', 6)
-                     .arg(timer->elapsed() / 1000.0, 0, 'f', 2);
-      status_->setText(summary_);
-    };
-  });
+                       .arg(settings.cb.interface_sets.size()));
+  job_->start(
+      [this, settings, model, system, revision, timer](ModalJobControl& control) -> ModalBackgroundJob::Delivery {
+        control.report(-1, tr("hashing the source files"));
+        auto in = std::make_shared<fe::ReductionInputs>(settings);
+        in->mesh = model->mesh;
+        if (model->hasStiffness() || model->hasMass()) in->matrices = *system;
+        std::string hashes;
+        for (const auto& f : model->files) hashes += fe::hashFile(f) + ";";
+        in->source_hash = fe::hashText(hashes);
+        control.checkCancelled();
+        control.report(-1, tr("Craig-Bampton reduction"));
+        auto body = std::make_shared<const fe::ModalBody>(fe::reduce(*in));
+        return [this, body, revision, timer] {
+          if (revision != session_.revision) return;
+          body_ = body;
+          // The reduction's checks travel in the provenance (core/fe/model_input.cpp).
+          const auto p = nlohmann::json::parse(body->provenance, nullptr, false);
+          full_model_hz_.resize(0);
+          orthonormality_error_ = -1;
+          if (p.is_object()) {
+            if (p.contains("full_model_hz")) {
+              const auto f = p["full_model_hz"].get<std::vector<double>>();
+              full_model_hz_ = Eigen::Map<const Eigen::VectorXd>(f.data(), static_cast<Eigen::Index>(f.size()));
+            }
+            orthonormality_error_ = p.value("orthonormality_error", -1.0);
+          }
+          summary_ = tr("%1 modes (orthogonalized Craig-Bampton set, rigid-body modes removed), "
+                        "max |HᵀMH − I| = %2, mass %3 kg, reduced in %4 s.")
+                         .arg(body->frequencies_hz.size())
+                         .arg(orthonormality_error_, 0, 'g', 2)
+                         .arg(body->mass, 0, 'g', 6)
+                         .arg(timer->elapsed() / 1000.0, 0, 'f', 2);
+          status_->setText(summary_);
+        };
+      });
+  setBusy(true);  // after start: isComplete() now sees the running job
 }
 
 void ModalReductionPage::cancel() {

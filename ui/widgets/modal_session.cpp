@@ -6,13 +6,22 @@
 
 namespace railflex::widgets {
 
-ModalSession importSession(const ModalImportInputs& inputs) {
+ModalSession importSession(const ModalImportInputs& inputs, const ImportStepCallback& step) {
+  const auto tell = [&step](int percent, const char* what) {
+    if (step) step(percent, what);
+  };
   ModalSession s;
   s.inputs = inputs;
+  // Rough shares of the whole for a mesh without matrices (assembly and checks dominate).
+  tell(0, "reading the files");
   auto model = std::make_shared<fe::io::ImportedModel>(fe::io::importModel(inputs.request));
   s.material = model->material ? *model->material : inputs.material;
+  tell(30,
+       model->hasStiffness() && model->hasMass() ? "taking the imported matrices" : "assembling RailFlex's matrices");
   s.system = std::make_shared<fe::SystemMatrices>(fe::io::analysisMatrices(*model, s.material, inputs.assembly));
+  tell(60, "checking the import (mass normalization, Rayleigh quotients)");
   s.check = fe::io::checkImport(*model, s.system->K, s.system->M);
+  tell(90, "statistics and mass properties");
 
   auto& st = s.statistics;
   const auto& mesh = model->mesh;
@@ -33,6 +42,7 @@ ModalSession importSession(const ModalImportInputs& inputs) {
     if (std::find(st.warnings.begin(), st.warnings.end(), w) == st.warnings.end()) st.warnings.push_back(w);
   massProperties(s.system->M, mesh, st.mass, st.centre_of_mass);
   s.model = std::move(model);
+  tell(100, "done");
   return s;
 }
 

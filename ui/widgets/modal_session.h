@@ -2,6 +2,7 @@
 // What the modal import wizard works on: the files and material the user chose, the imported model, the
 // matrices to analyse (imported ones, RailFlex's own where a matrix is missing), the import checks and
 // the statistics shown on the statistics page, RailFlex's own eigen-solution. No Qt.
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -45,8 +46,12 @@ struct ModalSession {
   int revision = 0;                              // counts imports, so that pages know when to refresh
 };
 
+// Told of each step of the import as it begins, with the percentage of the whole done; may throw to stop
+// the import between steps (the wizard's cancel).
+using ImportStepCallback = std::function<void(int percent, const std::string& step)>;
+
 // Imports the files and checks them; throws InputError (file, line) or NumericalError.
-ModalSession importSession(const ModalImportInputs& inputs);
+ModalSession importSession(const ModalImportInputs& inputs, const ImportStepCallback& step = {});
 
 // Total mass and centre of mass of a mass matrix over the mesh DOFs, from rigid translations:
 // m = t_d^T M t_d, m c_d = t_d^T M x_d (t_d: unit translation along d, x_d: coordinate d at those DOFs).

@@ -4,25 +4,38 @@
 // the bar's mass rho * V = 7850 kg/m^3 * 1.0 * 0.1 * 0.1 m^3 = 78.5 kg and its centre (0.5, 0.05, 0.05) m;
 // CalculiX's own frequencies in the .frd, which RailFlex's plain hex8 (the C3D8 element, consistent mass)
 // must reproduce to the .frd's printed digits (tests/core/fe/import_matrices_test.cpp found < 2e-6);
-// the saved .rfmodal read back with fe::readRfmodal. Screenshots in build/screenshots/.
+// the saved .rfmodal read back with fe::readRfmodal. The import, eigen-solution and reduction run on worker
+// threads: the tests wait for them as a user would, and check that the GUI thread stays free, that
+// Cancel discards the work and that closing the wizard during it does not wait for it. Screenshots in
+// build/screenshots/.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 
+#include <QAbstractButton>
 #include <QAction>
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QLabel>
 #include <QListWidget>
 #include <QMenuBar>
+#include <QPointer>
 #include <QTableWidget>
 #include <QTest>
+#include <QTimer>
 
+#include "core/fe/mesh_export.h"
+#include "core/fe/plane_mesh.h"
+#include "core/fe/revolve.h"
 #include "core/fe/rfmodal.h"
 #include "ui/gui_test_support.h"
 #include "ui/scene/modal_mode_view.h"
 #include "ui/widgets/main_window.h"
+#include "ui/widgets/modal_background_job.h"
 #include "ui/widgets/modal_frequency_page.h"
 #include "ui/widgets/modal_import_wizard.h"
 #include "ui/widgets/modal_reduction_page.h"
@@ -54,12 +67,18 @@ void save(QWidget& window, const char* name) {
   ASSERT_TRUE(shot.save(QString::fromStdString((testing::screenshotFolder() / name).string())));
 }
 
-// Opens the wizard on the bar and moves to the frequency page with its eigen-solution done.
+// Next on the files page: starts the import on a worker thread and waits for it to end.
+void nextFromFiles(ModalImportWizard& wizard) {
+  wizard.next();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !wizard.filesPage()->isImporting(); }, 60000));
+}
+
+// Opens the wizard on the bar and moves to the statistics page.
 void importBar(ModalImportWizard& wizard) {
   wizard.filesPage()->setInputs(calculixBar());
   wizard.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&wizard));
-  wizard.next();
+  nextFromFiles(wizard);
   ASSERT_EQ(wizard.currentId(), ModalImportWizard::StatisticsPage) << wizard.filesPage()->errorText().toStdString();
 }
 
@@ -100,6 +119,7 @@ TEST(ModalImportWizard, CalculixBarThroughAllPages) {
   auto* freq = wizard.frequencyPage();
   EXPECT_TRUE(freq->isComputing());
   EXPECT_FALSE(freq->isComplete());  // Next is disabled while the solver runs
+  EXPECT_FALSE(wizard.button(QWizard::NextButton)->isEnabled());
   ASSERT_TRUE(QTest::qWaitFor([&] { return !freq->isComputing(); }, 60000));
   ASSERT_NE(wizard.session().eigen, nullptr) << freq->statusText().toStdString();
   EXPECT_EQ(wizard.session().eigen->rigid_modes, 6);
@@ -145,6 +165,7 @@ TEST(ModalImportWizard, CalculixBarThroughAllPages) {
   red->setModeCount(20);
   red->reduce();
   EXPECT_TRUE(red->isReducing());
+  EXPECT_FALSE(wizard.button(QWizard::FinishButton)->isEnabled());
   ASSERT_TRUE(QTest::qWaitFor([&] { return !red->isReducing(); }, 60000));
   ASSERT_NE(red->body(), nullptr) << red->statusText().toStdString();
   // 12 interface DOFs + 20 fixed-interface modes, 6 rigid-body modes removed.
@@ -190,7 +211,7 @@ TEST(ModalImportWizard, NastranBarTakesTheFilesMaterial) {
   wizard.filesPage()->setInputs(in);
   wizard.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&wizard));
-  wizard.next();
+  nextFromFiles(wizard);
   ASSERT_EQ(wizard.currentId(), ModalImportWizard::StatisticsPage) << wizard.filesPage()->errorText().toStdString();
   const auto& st = wizard.session().statistics;
   EXPECT_EQ(st.material_source, "file");
@@ -218,7 +239,7 @@ TEST(ModalImportWizard, MissingMassMatrixIsWarned) {
   wizard.filesPage()->setInputs(in);
   wizard.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&wizard));
-  wizard.next();
+  nextFromFiles(wizard);
   ASSERT_EQ(wizard.currentId(), ModalImportWizard::StatisticsPage) << wizard.filesPage()->errorText().toStdString();
   EXPECT_TRUE(wizard.session().statistics.stiffness_imported);
   EXPECT_FALSE(wizard.session().statistics.mass_imported);
@@ -245,7 +266,7 @@ TEST(ModalImportWizard, BadFileShowsErrorWithLine) {
   wizard.filesPage()->setInputs(in);
   wizard.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&wizard));
-  wizard.next();
+  nextFromFiles(wizard);
   EXPECT_EQ(wizard.currentId(), ModalImportWizard::FilesPage);  // stays on the page
   const QString error = wizard.filesPage()->errorText();
   EXPECT_TRUE(error.contains("broken.inp")) << error.toStdString();
@@ -255,7 +276,7 @@ TEST(ModalImportWizard, BadFileShowsErrorWithLine) {
   // A missing file too.
   in.request.mesh = dir / "no_such_file.inp";
   wizard.filesPage()->setInputs(in);
-  wizard.next();
+  nextFromFiles(wizard);
   EXPECT_EQ(wizard.currentId(), ModalImportWizard::FilesPage);
   EXPECT_TRUE(wizard.filesPage()->errorText().contains("no_such_file.inp"));
   wizard.close();
@@ -281,6 +302,122 @@ TEST(ModalImportWizard, CancelDiscardsTheResult) {
   ASSERT_TRUE(QTest::qWaitFor([&] { return !freq->isComputing(); }, 60000));
   EXPECT_NE(wizard.session().eigen, nullptr);
   wizard.close();
+}
+
+// A revolved steel shaft (40 x 4 cells, 10 deg: 5,945 nodes, 17,835 DOFs) written as a CalculiX deck, large
+// enough that its import (hex8i assembly) and eigen-solution take a noticeable time.
+std::filesystem::path shaftDeck() {
+  const auto dir = std::filesystem::path(RAILFLEX_BINARY_DIR) / "modal_wizard_test";
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "shaft.inp";
+  fe::writeInp(
+      file,
+      fe::revolve(fe::rectanglePlaneMesh(0, 1.0, 0, 0.05, 40, 4), fe::RevolveOptions{10 * std::numbers::pi / 180}),
+      fe::InpOptions{});
+  return file;
+}
+
+widgets::ModalImportInputs shaftInputs() {
+  auto in = calculixBar();
+  in.request.mesh = shaftDeck();
+  in.request.shapes.clear();
+  in.assembly.formulation = fe::HexFormulation::Incompatible;
+  return in;
+}
+
+// Next returns at once and the GUI thread keeps serving events while the worker imports; the page shows
+// the import as busy (Next disabled, inputs locked, Cancel offered) and the wizard moves on by itself.
+TEST(ModalImportWizard, ImportRunsOnAWorkerThread) {
+  testing::guiApplication();
+  ModalImportWizard wizard;
+  wizard.filesPage()->setInputs(shaftInputs());
+  wizard.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&wizard));
+  int ticks = 0;
+  QTimer timer;
+  QObject::connect(&timer, &QTimer::timeout, [&] { ++ticks; });
+  timer.start(5);
+  QElapsedTimer clock;
+  clock.start();
+  wizard.next();
+  EXPECT_LT(clock.elapsed(), 500);  // the import alone takes longer (measured about 0.5-1 s)
+  ASSERT_TRUE(wizard.filesPage()->isImporting());
+  EXPECT_FALSE(wizard.filesPage()->isComplete());
+  EXPECT_FALSE(wizard.button(QWizard::NextButton)->isEnabled());
+  EXPECT_EQ(wizard.currentId(), ModalImportWizard::FilesPage);
+  EXPECT_TRUE(wizard.filesPage()->statusText().contains("Importing")) << wizard.filesPage()->statusText().toStdString();
+  save(wizard, "modal_wizard_importing.png");
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !wizard.filesPage()->isImporting(); }, 60000));
+  const auto import_ms = clock.elapsed();
+  timer.stop();
+  std::printf("import of %d DOFs on the worker: %lld ms, %d timer events served meanwhile\n",
+              wizard.session().statistics.dofs, static_cast<long long>(import_ms), ticks);
+  EXPECT_GT(ticks, 0);
+  EXPECT_EQ(wizard.currentId(), ModalImportWizard::StatisticsPage) << wizard.filesPage()->errorText().toStdString();
+  EXPECT_EQ(wizard.session().statistics.nodes, 41 * (4 * 36) + 41);
+  EXPECT_TRUE(wizard.button(QWizard::BackButton)->isEnabled());
+  wizard.close();
+}
+
+TEST(ModalImportWizard, CancelledImportLeavesTheSessionAlone) {
+  testing::guiApplication();
+  ModalImportWizard wizard;
+  wizard.filesPage()->setInputs(shaftInputs());
+  wizard.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&wizard));
+  wizard.next();
+  ASSERT_TRUE(wizard.filesPage()->isImporting());
+  wizard.filesPage()->cancelImport();
+  EXPECT_FALSE(wizard.filesPage()->isImporting());
+  EXPECT_TRUE(wizard.filesPage()->isComplete());
+  EXPECT_TRUE(wizard.filesPage()->statusText().contains("cancelled")) << wizard.filesPage()->statusText().toStdString();
+  QTest::qWait(3000);  // the worker comes back (or stops at its next step) and its result is dropped
+  EXPECT_EQ(wizard.currentId(), ModalImportWizard::FilesPage);
+  EXPECT_EQ(wizard.session().model, nullptr);
+  EXPECT_EQ(wizard.session().revision, 0);
+  // Importing again works.
+  nextFromFiles(wizard);
+  EXPECT_EQ(wizard.currentId(), ModalImportWizard::StatisticsPage);
+  EXPECT_EQ(wizard.session().revision, 1);
+  wizard.close();
+}
+
+// Closing the wizard (deleted on close, as the main window opens it) while the import or the eigen-solution
+// runs returns at once; the worker finishes in the background and is joined then.
+TEST(ModalImportWizard, ClosingDuringWorkDoesNotWaitForIt) {
+  testing::guiApplication();
+  // Workers that earlier tests detached (a cancelled import still reading) come back first.
+  ASSERT_TRUE(QTest::qWaitFor([] { return widgets::ModalBackgroundJob::detachedThreadCount() == 0; }, 120000));
+  for (const bool during_import : {true, false}) {
+    QPointer<ModalImportWizard> wizard = new ModalImportWizard;
+    wizard->setAttribute(Qt::WA_DeleteOnClose);
+    wizard->filesPage()->setInputs(shaftInputs());
+    wizard->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(wizard));
+    wizard->next();
+    if (!during_import) {
+      ASSERT_TRUE(QTest::qWaitFor([&] { return !wizard->filesPage()->isImporting(); }, 60000));
+      wizard->next();  // to the frequency page: its eigen-solution starts
+      ASSERT_EQ(wizard->currentId(), ModalImportWizard::FrequencyPage);
+      ASSERT_TRUE(wizard->frequencyPage()->isComputing());
+    }
+    QElapsedTimer clock;
+    clock.start();
+    wizard->close();
+    QApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);
+    const auto close_ms = clock.elapsed();
+    EXPECT_TRUE(wizard.isNull());
+    // The eigen-solver cannot be interrupted: its worker is still running. The import stops at its next step
+    // and may be done already.
+    if (during_import)
+      EXPECT_LE(widgets::ModalBackgroundJob::detachedThreadCount(), 1);
+    else
+      EXPECT_EQ(widgets::ModalBackgroundJob::detachedThreadCount(), 1);
+    EXPECT_LT(close_ms, 300) << (during_import ? "during the import" : "during the eigen-solution");
+    ASSERT_TRUE(QTest::qWaitFor([] { return widgets::ModalBackgroundJob::detachedThreadCount() == 0; }, 120000));
+    std::printf("closed %s in %lld ms; the worker was joined after it came back\n",
+                during_import ? "during the import" : "during the eigen-solution", static_cast<long long>(close_ms));
+  }
 }
 
 TEST(ModalImportWizard, MainWindowToolsMenuOpensIt) {
