@@ -148,6 +148,25 @@ TEST(FeElement, CondensedHex8iBoundsTheElementWithIncompatibleDofs) {
   EXPECT_NEAR(cond[6] / full[6], 1.0, 0.2);
 }
 
+// The consistent wedge mass integrates rho u.u exactly for the element's linear fields, so a rigid rotation
+// gets the prism's exact moment of inertia: triangle (0,0), (a,0), (0,b) extruded by L along z,
+// I_zz = rho L (a^3 b + a b^3) / 12 (second moments of the triangle about its right-angle corner).
+// CalculiX's C3D6 integrates with one point in the triangle (e_c3d.f: mint3d = 2), which gives
+// rho L a b (a^2 + b^2) / 18, 2/3 of it (the wedge's own rotary inertia is lost); that is the 11 % the
+// matrices differ by on the axis ring (import_ccx_validation.cpp), and it is CalculiX's, not ours.
+TEST(FeElement, WedgeMassGivesThePrismsExactRotaryInertia) {
+  const double a = 0.3, b = 0.2, L = 0.5, rho = 7850;
+  ElementCoords X(6, 3);
+  X << 0, 0, 0, a, 0, 0, 0, b, 0, 0, 0, L, a, 0, L, 0, b, L;
+  ElementMatrix M;
+  elementMass(ElementType::Wedge6, X, rho, MassType::Consistent, M);
+  ElementVector spin(18);  // rigid rotation about z at unit rate: u = (-y, x, 0)
+  for (int k = 0; k < 6; ++k) spin.segment<3>(3 * k) << -X(k, 1), X(k, 0), 0;
+  const double I_exact = rho * L * (a * a * a * b + a * b * b * b) / 12;
+  EXPECT_NEAR(spin.dot(M * spin), I_exact, 1e-12 * I_exact);
+  EXPECT_NEAR(ElementVector::Ones(18).dot(M * ElementVector::Ones(18)) / 3, rho * L * a * b / 2, 1e-9);
+}
+
 TEST(FeEigen, FreeBodyHasSixRigidModes) {
   const auto mesh = boxMesh(1.0, 0.1, 0.12, 10, 2, 2);
   const auto s = assemble(mesh, IsotropicMaterial{}, {});

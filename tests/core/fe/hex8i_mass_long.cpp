@@ -4,12 +4,15 @@
 // their own mass (the model CalculiX solves, Guido Dhondt, CalculiX CrunchiX manual 2.20, C3D8I).
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <fstream>
 #include <numbers>
 
 #include "ccx_runner.h"
 #include "core/fe/assembly.h"
 #include "core/fe/eigen_solver.h"
 #include "core/fe/import/calculix.h"
+#include "core/fe/import/import_model.h"
 #include "core/fe/mesh_export.h"
 #include "core/fe/plane_mesh.h"
 #include "core/fe/revolve.h"
@@ -125,6 +128,60 @@ TEST(FeHex8iMassStudy, CalculixShaft) {
 TEST(FeHex8iMassStudy, TimoshenkoShaft) {
   study(timoshenkoShaft(), "", "40x4 10deg");
   study(timoshenkoShaft(), "end0", "40x4 10deg");
+}
+
+}  // namespace
+}  // namespace railflex::fe
+
+namespace railflex::fe {
+namespace {
+
+// Which integration the C3D6 mass of ccx uses: the mass matrix ccx writes (SOLVER=MATRIXSTORAGE, C3D8 +
+// C3D6 shaft) against RailFlex's exact wedge mass, and against the same mass with CalculiX's one-point
+// triangle rule (e_c3d.f, mint3d = 2), built from ours for these right prisms (constant Jacobian): the
+// triangle factor (1 + delta_ij) / 12 replaced by 1 / 9.
+TEST(FeHex8iMassStudy, CalculixWedgeMassIsOnePointInTheTriangle) {
+  if (!test::ccxAvailable()) GTEST_SKIP() << "ccx not installed";
+  const auto mesh = revolve(rectanglePlaneMesh(0, 1.0, 0, 0.05, 20, 3), RevolveOptions{15.0 * std::numbers::pi / 180});
+  const auto dir = test::freshTempDir("ccx_wedge_mass");
+  InpOptions o;
+  o.formulation = HexFormulation::Standard;
+  o.with_material = true;
+  o.material = {2.1e11, 0.3, 7850};
+  { std::ofstream(dir / "m.inp") << inpText(mesh, o) + "*STEP\n*FREQUENCY, SOLVER=MATRIXSTORAGE\n*END STEP\n"; }
+  ASSERT_EQ(test::runCcx(dir, "m"), 0);
+  io::ImportRequest req;
+  req.mesh = dir / "m.inp";
+  req.stiffness = dir / "m.sti";
+  req.mass = dir / "m.mas";
+  const auto m = io::importModel(req);
+  std::filesystem::remove_all(dir);
+  ElementOptions eo{HexFormulation::Standard, MassType::Consistent, IncompatibleModeMass::Omitted};
+  const auto own = assemble(mesh, o.material, eo);
+  std::vector<Eigen::Triplet<double>> t;
+  ElementMatrix Me;
+  for (const auto& el : mesh.elements) {
+    elementMass(el.type, elementCoords(mesh, el), o.material.rho, MassType::Consistent, Me);
+    const int n = nodeCount(el.type);
+    for (int a = 0; a < 3 * n; ++a)
+      for (int b = 0; b < 3 * n; ++b) {
+        double v = Me(a, b);
+        if (el.type == ElementType::Wedge6) {
+          const int i = (a / 3) % 3, j = (b / 3) % 3;
+          v *= (1.0 / 9) / ((i == j ? 2.0 : 1.0) / 12);
+        }
+        t.emplace_back(3 * el.nodes[a / 3] + a % 3, 3 * el.nodes[b / 3] + b % 3, v);
+      }
+  }
+  SparseMatrix one_point(mesh.dofCount(), mesh.dofCount());
+  one_point.setFromTriplets(t.begin(), t.end());
+  const double exact = (Eigen::MatrixXd(m.M) - Eigen::MatrixXd(own.M)).norm() / own.M.norm();
+  const double onept = (Eigen::MatrixXd(m.M) - Eigen::MatrixXd(one_point)).norm() / own.M.norm();
+  std::printf(
+      "ccx .mas vs RailFlex mass, relative Frobenius difference: exact wedge mass %.3g, one-point "
+      "triangle rule %.3g\n",
+      exact, onept);
+  EXPECT_LT(onept, 1e-5);
 }
 
 }  // namespace

@@ -5,9 +5,11 @@
 // with *FREQUENCY. References: CalculiX's own frequencies (the eigen-solution of the imported K, M must
 // reproduce them to the 7 printed digits); RailFlex's own hex8/wedge6 model of the mesh, whose
 // frequencies must agree within the 0.5 %. The element matrices agree to round-off for the
-// bricks (tests/data/fe fixtures, import_matrices_test.cpp); CalculiX's C3D6 wedges integrate
-// differently (measured here: K differs by 0.18 %, M by 11 % in Frobenius norm, all of it on the wedge
-// ring around the axis; the total mass is the same), so the matrices are compared by their mass only.
+// bricks (tests/data/fe fixtures, import_matrices_test.cpp); CalculiX's C3D6 wedges integrate with one
+// point in the triangle (K differs by 0.18 %, M by 11 % in Frobenius norm, all of it on the wedge ring
+// around the axis; the total mass is the same; M equals the one-point rule to 2e-13, hex8i_mass_long.cpp,
+// and RailFlex's exact rule is the right one, element_test.cpp), so the matrices are compared by their
+// mass only.
 #include <gtest/gtest.h>
 
 #include <iostream>
