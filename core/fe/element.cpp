@@ -205,8 +205,8 @@ static void condenseHex8i(const Hex8iBlocks& b, IncompatibleModeMass mass, Eleme
   if (M == nullptr) return;
   *M = b.Muu;
   if (mass == IncompatibleModeMass::Omitted) return;
-  // Kinetic energy of u + bubbles(T u): exact for the quasi-static bubble response below the bubbles' own
-  // frequencies, which lie far above any band of interest.
+  // Kinetic energy of u + bubbles(T u): exact while the bubbles respond quasi-statically, well below their
+  // own frequencies; coarse meshes bring these into the band (docs/fe.md, "hex8i mass").
   const Eigen::Matrix<double, 24, 24> MuaT = b.Mua * T;
   M->noalias() += MuaT + MuaT.transpose();
   M->noalias() += T.transpose() * b.Maa * T;

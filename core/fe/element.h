@@ -53,6 +53,7 @@ struct Hex8iBlocks {
   Eigen::Matrix<double, 9, 9> Kaa, Maa;
 };
 Hex8iBlocks hex8iBlocks(const ElementCoords& X, const IsotropicMaterial& material);
+
 // Smallest Jacobian determinant over the integration points (<= 0: inverted or degenerate element).
 double minJacobian(ElementType type, const ElementCoords& X);
 // Stress at the element nodes for element displacements u (Gauss-point stresses extrapolated).
