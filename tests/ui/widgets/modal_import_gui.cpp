@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <string>
 
 #include <QAbstractButton>
 #include <QAction>
@@ -309,7 +310,12 @@ TEST(ModalImportWizard, CancelDiscardsTheResult) {
 std::filesystem::path shaftDeck() {
   const auto dir = std::filesystem::path(RAILFLEX_BINARY_DIR) / "modal_wizard_test";
   std::filesystem::create_directories(dir);
-  const auto file = dir / "shaft.inp";
+  // One file per process (ctest may run the cases in parallel), written once: a cancelled import of an
+  // earlier case may still be reading it.
+  const auto file = dir / ("shaft_" + std::to_string(QCoreApplication::applicationPid()) + ".inp");
+  static bool written = false;
+  if (written) return file;
+  written = true;
   fe::writeInp(
       file,
       fe::revolve(fe::rectanglePlaneMesh(0, 1.0, 0, 0.05, 40, 4), fe::RevolveOptions{10 * std::numbers::pi / 180}),
@@ -340,7 +346,7 @@ TEST(ModalImportWizard, ImportRunsOnAWorkerThread) {
   QElapsedTimer clock;
   clock.start();
   wizard.next();
-  EXPECT_LT(clock.elapsed(), 500);  // the import alone takes longer (measured about 0.5-1 s)
+  EXPECT_LT(clock.elapsed(), 300);  // the import alone takes longer (measured 0.4-1 s)
   ASSERT_TRUE(wizard.filesPage()->isImporting());
   EXPECT_FALSE(wizard.filesPage()->isComplete());
   EXPECT_FALSE(wizard.button(QWizard::NextButton)->isEnabled());
