@@ -186,3 +186,28 @@ TEST(FeHex8iMassStudy, CalculixWedgeMassIsOnePointInTheTriangle) {
 
 }  // namespace
 }  // namespace railflex::fe
+
+namespace railflex::fe {
+namespace {
+
+// Assembly time of a wheelset-size mesh (40 x 8 cells revolved in 2 deg steps: 59,081 nodes) with the
+// three hex8i mass variants; printed, not asserted.
+TEST(FeHex8iMassStudy, AssemblyTime) {
+  const auto mesh = revolve(rectanglePlaneMesh(0, 1.0, 0, 0.1, 40, 8), RevolveOptions{2.0 * std::numbers::pi / 180});
+  const IsotropicMaterial mat{2.1e11, 0.3, 7850};
+  for (const auto& [name, o] :
+       {std::pair{"lumped",
+                  ElementOptions{HexFormulation::Incompatible, MassType::Lumped, IncompatibleModeMass::Condensed}},
+        std::pair{"consistent, trilinear",
+                  ElementOptions{HexFormulation::Incompatible, MassType::Consistent, IncompatibleModeMass::Omitted}},
+        std::pair{"consistent, condensed", ElementOptions{}}}) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto s = assemble(mesh, mat, o);
+    const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("assembly of %d nodes / %d elements, %s mass: %.2f s (nnz K %ld)\n", mesh.nodeCount(),
+                mesh.elementCount(), name, sec, static_cast<long>(s.K.nonZeros()));
+  }
+}
+
+}  // namespace
+}  // namespace railflex::fe
