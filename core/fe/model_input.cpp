@@ -29,6 +29,10 @@ std::string reductionHash(const ReductionInputs& in) {
   j["rho"] = in.material.rho;
   j["element"] = in.assembly.formulation == HexFormulation::Incompatible ? "hex8i" : "hex8";
   j["mass"] = in.assembly.mass == MassType::Lumped ? "lumped" : "consistent";
+  // hex8i's consistent mass includes its incompatible modes since this key was added: reductions made
+  // before (no key) do not match and are redone.
+  j["incompatible_mode_mass"] =
+      in.assembly.incompatible_mass == IncompatibleModeMass::Condensed ? "condensed" : "omitted";
   j["interface"] = in.cb.interface_sets;
   j["modes"] = in.cb.fixed_interface_modes;
   j["fmax"] = in.cb.fmax;
