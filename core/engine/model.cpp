@@ -107,7 +107,13 @@ std::shared_ptr<const Model> Model::finalize(const model::Scenario& scenario) {
 }
 
 void Model::evaluateChannels(double t, const Eigen::VectorXd& x, Eigen::VectorXd& out) const {
+  evaluateChannels(t, x, out, nullptr);
+}
+
+void Model::evaluateChannels(double t, const Eigen::VectorXd& x, Eigen::VectorXd& out,
+                             const std::shared_ptr<mbs::ElasticTrackRun>& elastic_run) const {
   mbs::SystemWorkspace ws = system_->makeWorkspace();
+  ws.elastic_run = elastic_run;
   Eigen::VectorXd xdot(x.size());
   system_->derivative(t, x, xdot, ws);
   int k = 0;

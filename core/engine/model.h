@@ -33,6 +33,10 @@ class Model {
 
   // Values of every channel (in channels() order) at state x; `out` must have channels().size().
   void evaluateChannels(double t, const Eigen::VectorXd& x, Eigen::VectorXd& out) const;
+  // The same with the run's elastic track state (the rails as the run has them; without it the elastic
+  // track is at its initial static deflection).
+  void evaluateChannels(double t, const Eigen::VectorXd& x, Eigen::VectorXd& out,
+                        const std::shared_ptr<mbs::ElasticTrackRun>& elastic_run) const;
 
  private:
   Model() = default;

@@ -7,6 +7,7 @@
 #include "core/base/error.h"
 #include "core/base/version.h"
 #include "core/engine/model.h"
+#include "core/mbs/system.h"
 
 namespace railflex::engine {
 
@@ -63,10 +64,16 @@ struct Recorder::Impl {
   std::vector<hid_t> datasets;  // time first, then channels
   std::vector<hid_t> stats;
   hid_t status = -1, message = -1, wall = -1;
+  std::vector<hid_t> track_stats;  // steps, solves, shifts, seconds
+  hid_t deformation_time = -1, deformation_origin = -1, deformation_q = -1;
+  hsize_t track_dofs = 0;
 
   ~Impl() {
     for (hid_t d : datasets) H5Dclose(d);
     for (hid_t d : stats) H5Dclose(d);
+    for (hid_t d : track_stats) H5Dclose(d);
+    for (hid_t d : {deformation_time, deformation_origin, deformation_q})
+      if (d >= 0) H5Dclose(d);
     for (hid_t d : {status, message, wall})
       if (d >= 0) H5Dclose(d);
     if (lcpl >= 0) H5Pclose(lcpl);
@@ -93,6 +100,85 @@ struct Recorder::Impl {
     textAttribute(d, "unit", unit);
     textAttribute(d, "description", description);
     return d;
+  }
+
+  // A growing matrix of rows of `columns` values (one row per sample).
+  hid_t extendibleRows(const std::string& path, hsize_t columns, const std::string& unit,
+                       const std::string& description) {
+    const hsize_t dims[2] = {0, columns}, maxdims[2] = {H5S_UNLIMITED, columns}, chunk[2] = {1, columns};
+    hid_t space = H5Screate_simple(2, dims, maxdims);
+    hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_chunk(dcpl, 2, chunk);
+    H5Pset_deflate(dcpl, 4);
+    hid_t d = H5Dcreate2(fid, path.c_str(), H5T_IEEE_F64LE, space, lcpl, dcpl, H5P_DEFAULT);
+    H5Pclose(dcpl), H5Sclose(space);
+    if (d < 0) throw SystemError(fmt::format("{}: cannot create dataset {}", file.string(), path));
+    textAttribute(d, "unit", unit);
+    textAttribute(d, "description", description);
+    return d;
+  }
+
+  void fixedArray(const std::string& path, const std::vector<double>& values, const std::string& description) {
+    const hsize_t dims[1] = {values.size()};
+    hid_t space = H5Screate_simple(1, dims, nullptr);
+    hid_t d = H5Dcreate2(fid, path.c_str(), H5T_IEEE_F64LE, space, lcpl, H5P_DEFAULT, H5P_DEFAULT);
+    H5Sclose(space);
+    if (d < 0) throw SystemError(fmt::format("{}: cannot create dataset {}", file.string(), path));
+    if (!values.empty())
+      check(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), "write", file);
+    textAttribute(d, "description", description);
+    H5Dclose(d);
+  }
+
+  void appendRow(hid_t d, hsize_t row, hsize_t columns, const double* values) {
+    const hsize_t size[2] = {row + 1, columns}, offset[2] = {row, 0}, count[2] = {1, columns};
+    check(H5Dset_extent(d, size), "dataset extension", file);
+    hid_t filespace = H5Dget_space(d);
+    const int rank = H5Sget_simple_extent_ndims(filespace);
+    hid_t memspace = H5Screate_simple(rank, count, nullptr);
+    H5Sselect_hyperslab(filespace, H5S_SELECT_SET, offset, nullptr, count, nullptr);
+    const herr_t written = H5Dwrite(d, H5T_NATIVE_DOUBLE, memspace, filespace, H5P_DEFAULT, values);
+    H5Sclose(memspace), H5Sclose(filespace);
+    if (written < 0) throw SystemError(fmt::format("{}: cannot write results (disk full?)", file.string()));
+  }
+
+  // The elastic track's datasets (docs/results.md, "Track deformation").
+  void createTrackDatasets(const mbs::TrackSetup& track) {
+    for (const char* name : {"steps", "solves", "shifts", "seconds"})
+      track_stats.push_back(scalar(std::string("/track_solver/") + name, std::string(name) == "seconds" ? "s" : ""));
+    if (!(track.elastic_settings.deformation_interval > 0)) return;
+    const auto& t = *track.elastic;
+    track_dofs = static_cast<hsize_t>(t.dofs());
+    deformation_time = extendible("/track_deformation/time", "s", "time of the deformation sample (a track step)");
+    deformation_origin =
+        extendible("/track_deformation/origin", "m", "route s of the section start x = 0 at the sample");
+    deformation_q = extendibleRows("/track_deformation/q", track_dofs, "m, rad",
+                                   "elastic track DOFs per sample (rows), numbered as the index datasets say");
+    std::vector<double> node_x, sleeper_x;
+    for (int i = 0; i < t.railNodes(); ++i) node_x.push_back(i * t.spec().element_length);
+    for (int j = 0; j < t.spec().sleepers; ++j) sleeper_x.push_back(j * t.spec().sleeper_spacing);
+    fixedArray("/track_deformation/node_x", node_x, "section x of the rail nodes [m]");
+    fixedArray("/track_deformation/sleeper_x", sleeper_x, "section x of the sleepers [m]");
+    const char* rails[] = {"left", "right"};
+    const std::pair<const char*, track::RailDof> rail_dofs[] = {{"v", track::kRailV},
+                                                                {"beta_v", track::kRailBetaV},
+                                                                {"w", track::kRailW},
+                                                                {"beta_w", track::kRailBetaW},
+                                                                {"theta_x", track::kRailRoll}};
+    for (int r = 0; r < 2; ++r)
+      for (const auto& [name, dof] : rail_dofs) {
+        std::vector<double> index;
+        for (int i = 0; i < t.railNodes(); ++i) index.push_back(t.railDof(r, i, dof));
+        fixedArray(fmt::format("/track_deformation/index/rail_{}_{}", rails[r], name), index,
+                   "column of q per rail node (-1: constrained, zero)");
+      }
+    const std::pair<const char*, track::SleeperDof> sleeper_dofs[] = {
+        {"z", track::kSleeperZ}, {"y", track::kSleeperY}, {"roll", track::kSleeperRoll}};
+    for (const auto& [name, dof] : sleeper_dofs) {
+      std::vector<double> index;
+      for (int j = 0; j < t.spec().sleepers; ++j) index.push_back(t.sleeperDof(j, dof));
+      fixedArray(fmt::format("/track_deformation/index/sleeper_{}", name), index, "column of q per sleeper");
+    }
   }
 
   hid_t fixedText(const std::string& path, size_t length, const std::string& value) {
@@ -156,6 +242,7 @@ Recorder::Recorder(const std::filesystem::path& file, const Model& model, double
   H5Dclose(impl_->fixedText("/run/scenario", scenario.size(), scenario));
   impl_->wall = impl_->scalar("/run/wall_seconds", "s");
   for (const auto& s : kStats) impl_->stats.push_back(impl_->scalar(std::string("/solver/") + s.name, s.unit));
+  if (model.system().hasElasticTrack()) impl_->createTrackDatasets(model.system().track());
 
   check(H5Fstart_swmr_write(impl_->fid), "start of SWMR writing", file);
   buffer_.reserve(kBufferSamples * (1 + model.channels().size()));
@@ -202,6 +289,21 @@ void Recorder::writeBuffer() {
   written_ += static_cast<long>(buffered_);
   buffered_ = 0;
   buffer_.clear();
+}
+
+void Recorder::appendDeformation(const mbs::TrackDeformationSample& sample) {
+  if (impl_->deformation_q < 0 || static_cast<hsize_t>(sample.q.size()) != impl_->track_dofs) return;
+  const auto row = static_cast<hsize_t>(deformation_written_);
+  impl_->appendRow(impl_->deformation_time, row, 0, &sample.t);
+  impl_->appendRow(impl_->deformation_origin, row, 0, &sample.origin);
+  impl_->appendRow(impl_->deformation_q, row, impl_->track_dofs, sample.q.data());
+  ++deformation_written_;
+}
+
+void Recorder::recordTrackStats(const mbs::ElasticTrackStats& stats) {
+  if (impl_->track_stats.empty()) return;
+  const double values[] = {double(stats.steps), double(stats.solves), double(stats.shifts), stats.seconds};
+  for (size_t i = 0; i < impl_->track_stats.size(); ++i) impl_->writeScalar(impl_->track_stats[i], values[i]);
 }
 
 void Recorder::writeStats(const solver::SolverStats& stats) {

@@ -7,6 +7,9 @@
 //                 process that is gone was killed: it holds everything up to its last flush)
 //   /run/message, /run/program_version, /run/scenario (the scenario JSON it ran), /run/wall_seconds
 //   /solver/<statistic>           integrator statistics, updated at every flush
+//   /track_solver/<statistic>     elastic track: steps, solves, shifts, seconds (docs/track.md 9.5)
+//   /track_deformation/...        elastic track: the DOF vector q per deformation sample with time and
+//                                 section origin, and the index maps of rail nodes and sleepers (docs/results.md)
 // The file is opened in HDF5's single-writer / multiple-reader mode, so it stays readable after a
 // crash and while the run goes on.
 #include <chrono>
@@ -18,6 +21,11 @@
 #include <Eigen/Core>
 
 #include "core/solver/solver_stats.h"
+
+namespace railflex::mbs {
+struct TrackDeformationSample;
+struct ElasticTrackStats;
+}  // namespace railflex::mbs
 
 namespace railflex::engine {
 
@@ -37,6 +45,10 @@ class Recorder {
   void finish(const std::string& status, const std::string& message, const solver::SolverStats& stats,
               double wall_seconds);
   long samples() const { return written_ + static_cast<long>(buffered_); }
+  // Elastic track: one deformation sample (written at once; they are few), the track's statistics.
+  void appendDeformation(const mbs::TrackDeformationSample& sample);
+  void recordTrackStats(const mbs::ElasticTrackStats& stats);
+  long deformationSamples() const { return deformation_written_; }
 
  private:
   void writeBuffer();
@@ -48,6 +60,7 @@ class Recorder {
   std::vector<double> buffer_;  // row-major: samples x (1 + channels)
   size_t buffered_ = 0;
   long written_ = 0;
+  long deformation_written_ = 0;
   double flush_interval_;
   std::chrono::steady_clock::time_point last_flush_;
   std::chrono::steady_clock::time_point started_;

@@ -36,8 +36,17 @@ RunOutcome runModel(const Model& model, const std::filesystem::path& result_file
   progress.start_time = model.startTime();
   progress.end_time = model.endTime();
 
+  const auto elasticRun = [&] { return state.workspace ? state.workspace->elastic_run : nullptr; };
   auto emit = [&] {
-    model.evaluateChannels(state.t, state.x, values);
+    if (const auto run = elasticRun()) {
+      for (auto& samples = run->deformationSamples(); !samples.empty(); samples.pop_front()) {
+        const auto& sample = samples.front();
+        recorder.appendDeformation(sample);
+        observer.onTrackDeformation(sample.t, sample.origin, sample.q);
+      }
+      recorder.recordTrackStats(run->stats());
+    }
+    model.evaluateChannels(state.t, state.x, values, elasticRun());
     recorder.append(state.t, values, state.stats);
     observer.onSample(state.t, std::span<const double>(values.data(), static_cast<size_t>(values.size())));
     progress.time = state.t;

@@ -5,6 +5,8 @@
 #include <span>
 #include <string>
 
+#include <Eigen/Core>
+
 #include "core/base/monitor.h"
 #include "core/engine/model.h"
 
@@ -17,6 +19,9 @@ const char* toString(RunStatus status);
 class RunObserver : public Monitor {
  public:
   virtual void onSample(double t, std::span<const double> values) { (void)t, (void)values; }
+  // Elastic track: each deformation sample (docs/results.md), on the engine thread before the channel sample
+  // it precedes: the track DOFs q (track::ElasticTrack numbering) with the section starting at route s = origin.
+  virtual void onTrackDeformation(double t, double origin, const Eigen::VectorXd& q) { (void)t, (void)origin, (void)q; }
 };
 
 struct RunOutcome {

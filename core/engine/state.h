@@ -20,7 +20,8 @@ struct State {
   // Integrator history (multistep memory). Not copied by value: a snapshot for display copies
   // t and x only; advance() creates it on first use.
   std::shared_ptr<solver::Integrator> integrator;
-  // Scratch of the force evaluations, allocated once with the integrator.
+  // Scratch of the force evaluations, allocated once with the integrator; with the elastic track it also
+  // holds the track's state (workspace->elastic_run), created by initialState.
   std::shared_ptr<mbs::SystemWorkspace> workspace;
 };
 

@@ -6,9 +6,11 @@
 #include <sstream>
 
 #include <fmt/format.h>
+#include <Eigen/SparseCholesky>
 
 #include "core/mbs/force_elements/force_element_schema.h"
 #include "core/model/subsystems.h"
+#include "core/track/elastic_track.h"
 #include "core/track/lumped_track.h"
 #include "core/track/track_schema.h"
 
@@ -54,6 +56,68 @@ mbs::Joint wheelsetJoint(int body, const model::WheelsetSpec& w, const model::Sc
   return j;
 }
 
+// The elastic track (docs/track.md 9.5): the FE section placed with the vehicle in its middle, so that it
+// extends the same margin behind the last and ahead of the first wheelset, and its DOFs at the static
+// deflection under the wheelsets' own weight.
+void buildElasticTrack(const model::Scenario& s, const track::TrackDescription& d, IssueList& issues,
+                       mbs::TrackSetup& setup, std::vector<double>& rail_deflection) {
+  const auto& spec = d.model.elastic;
+  const std::string at = "/track/model/elastic";
+  std::shared_ptr<const track::ElasticTrack> elastic;
+  try {
+    elastic = std::make_shared<const track::ElasticTrack>(spec, d.route.rail_distance);
+  } catch (const std::invalid_argument& e) {
+    issues.add(at, e.what());
+    return;
+  }
+  if (s.wheelsets.empty()) {
+    issues.add("/vehicle/wheelsets", "the elastic track needs at least one wheelset on it");
+    return;
+  }
+  double s_min = s.wheelsets.front().position, s_max = s_min;
+  for (const auto& w : s.wheelsets) s_min = std::min(s_min, w.position), s_max = std::max(s_max, w.position);
+  // The static deflection decays within ~3/beta (3-4 m on ballasted track): keep >= 4 m and 2 bays beyond
+  // the wheels; the section shifts forward by whole bays when the front margin is used up.
+  const double spacing = spec.sleeper_spacing;
+  const double margin = 0.5 * (elastic->length() - (s_max - s_min));
+  const double needed = std::max(4.0, 2 * spacing);
+  if (margin < needed) {
+    const int sleepers = static_cast<int>(std::ceil((s_max - s_min + 2 * needed) / spacing)) + 1;
+    issues.add(at + "/sleepers",
+               fmt::format("the section of {} sleepers ({:.2f} m) is too short for the wheelsets ({:.2f} m from first "
+                           "to last): it must extend {:.1f} m beyond them at both ends, at least {} sleepers",
+                           spec.sleepers, elastic->length(), s_max - s_min, needed, sleepers));
+    return;
+  }
+  const double h = spec.time_step;
+  const double end = s.simulation.end_time;
+  if (end / h > 5e7)
+    issues.add(at + "/time_step", fmt::format("{} s gives more than 5e7 steps to the end time {} s", h, end));
+  setup.dynamics = mbs::TrackDynamics::Elastic;
+  setup.elastic = elastic;
+  setup.model = elastic;
+  auto& settings = setup.elastic_settings;
+  settings.step = h;
+  settings.section_origin = s_min - margin;
+  settings.moving_section = spec.moving_section;
+  settings.front_margin = margin - 0.5 * spacing;
+  settings.deformation_interval = spec.deformation_output_rate > 0 ? 1.0 / spec.deformation_output_rate : 0.0;
+  // Static deflection under each wheel's load W = m g / 2 at its position: K q = N^T W.
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(elastic->dofs());
+  for (const auto& w : s.wheelsets)
+    for (int rail : {track::kLeftRail, track::kRightRail})
+      elastic->addPointLoad(elastic->shapeAt(rail, w.position - settings.section_origin), 0.0,
+                            -0.5 * w.mass * s.simulation.gravity, 0.0, f);
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> statics(elastic->stiffness());
+  setup.initial_q = statics.solve(f);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(elastic->dofs());
+  for (size_t i = 0; i < s.wheelsets.size(); ++i) {
+    const double x = s.wheelsets[i].position - settings.section_origin;
+    rail_deflection[i] = -0.5 * (track::railMotion(elastic->shapeAt(track::kLeftRail, x), setup.initial_q, zero).z +
+                                 track::railMotion(elastic->shapeAt(track::kRightRail, x), setup.initial_q, zero).z);
+  }
+}
+
 // The track of the scenario: geometry and, for the lumped models, the track model with its DOFs at the
 // static deflection under the wheelsets' own weight.
 mbs::TrackSetup buildTrack(const model::Scenario& s, IssueList& issues, std::vector<double>& rail_deflection) {
@@ -74,9 +138,7 @@ mbs::TrackSetup buildTrack(const model::Scenario& s, IssueList& issues, std::vec
     case track::TrackModelType::Rigid:
       return setup;
     case track::TrackModelType::Elastic:
-      issues.add("/track/model/type",
-                 "track model \"elastic\" is not yet coupled to the engine; use \"rigid\", \"massless\" or "
-                 "\"inertial\" (the elastic track runs standalone: railflex receptance, docs/track.md section 9)");
+      buildElasticTrack(s, d, issues, setup, rail_deflection);
       return setup;
     case track::TrackModelType::Massless: {
       const auto& m = d.model.massless;

@@ -49,7 +49,9 @@ System::System(MultibodyTree tree, std::vector<WheelsetContact> wheelsets, std::
     offset += e.element->stateSize();
   }
   element_states_ = offset - 2 * tree_.coordinateCount();
-  if (track_.dynamics != TrackDynamics::Rigid) {
+  if (track_.dynamics == TrackDynamics::Elastic) {
+    if (!track_.elastic) throw InputError("", "/track/model/elastic", "an elastic track needs its track model");
+  } else if (track_.dynamics != TrackDynamics::Rigid) {
     if (!track_.model) throw InputError("", "/track/model", "a massless or inertial track needs its track model");
     track_dofs_ = track_.model->dofs();
     track_states_ = track_.dynamics == TrackDynamics::Inertial ? 2 * track_dofs_ : track_dofs_;
@@ -183,6 +185,10 @@ void System::wheelsetContacts(double t, const Eigen::Ref<const Eigen::VectorXd>&
   const bool inertial = track_.dynamics == TrackDynamics::Inertial;
   const auto v_track = x.segment(inertial ? offset + track_dofs_ : offset, inertial ? track_dofs_ : 0);
   if (track_dofs_) ws.track_force.setZero();
+  if (track_.dynamics == TrackDynamics::Elastic) {
+    elasticTrackContacts(t, ws);
+    return;
+  }
   for (size_t i = 0; i < wheelsets_.size(); ++i) {
     const auto& w = wheelsets_[i];
     const auto& k = ws.tree.bodies[w.body];

@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 
 #include "core/mbs/conical_wheel_contact.h"
+#include "core/mbs/elastic_track_coupling.h"
 #include "core/mbs/force_elements/force_element.h"
 #include "core/mbs/multibody_tree.h"
 #include "core/track/track_geometry.h"
@@ -44,15 +45,18 @@ struct ForceElementSlot {
 // Massless: rail DOFs q with C q' + K q = f (first order; the rail velocity is solved together with the
 // contact force, which is affine in it). Inertial: M q'' + C q' + K q = f. DOFs and matrices come from
 // track::LumpedTrack; the rail displacements are relative to the rail's rest position under its own
-// weight (no gravity acts on the rail DOFs).
-enum class TrackDynamics { Rigid, Massless, Inertial };
+// weight (no gravity acts on the rail DOFs). Elastic: track::ElasticTrack stepped outside the ODE state by
+// an ElasticTrackRun (elastic_track_coupling.h) in lockstep with the vehicle integrator.
+enum class TrackDynamics { Rigid, Massless, Inertial, Elastic };
 
 struct TrackSetup {
   std::shared_ptr<const track::TrackGeometry> geometry;  // null: straight along the inertial x axis
   double nominal_gauge = 1.435;                          // gauge the wheels' contact distance is set for [m]
   TrackDynamics dynamics = TrackDynamics::Rigid;
-  std::shared_ptr<const track::TrackModel> model;  // massless / inertial
-  Eigen::VectorXd initial_q;                       // initial rail displacements (model DOFs)
+  std::shared_ptr<const track::TrackModel> model;      // massless / inertial
+  Eigen::VectorXd initial_q;                           // initial rail displacements (model DOFs)
+  std::shared_ptr<const track::ElasticTrack> elastic;  // elastic (model is the same object)
+  ElasticTrackSettings elastic_settings;
 };
 
 // The local track frame at one s (extrapolated straight beyond the route's ends).
@@ -89,6 +93,9 @@ struct SystemWorkspace {
   bool frames_valid = false;                               // frames hold a previous evaluation (projection guess)
   std::vector<std::array<RailPointState, 2>> rails;        // per wheelset: left, right
   Eigen::VectorXd track_force;                             // generalized force on the track DOFs
+  // Elastic track: the run's track state (null: the rails at the static deflection, e.g. for a snapshot).
+  std::shared_ptr<ElasticTrackRun> elastic_run;
+  ElasticContactScratch elastic_scratch;
 };
 
 class System {
@@ -117,11 +124,21 @@ class System {
   void derivative(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot,
                   SystemWorkspace& ws) const;
 
+  // Elastic track (elastic_track_coupling.cpp): the per-run track state, at rest at the static deflection.
+  bool hasElasticTrack() const { return track_.dynamics == TrackDynamics::Elastic; }
+  std::shared_ptr<ElasticTrackRun> makeElasticTrackRun() const;
+  // Route s of every contact point (c = 2 i + side) at t + h from the evaluation in ws (at t).
+  void elasticContactPositions(const SystemWorkspace& ws, double h, std::vector<double>& s_contact) const;
+  // The contact forces on the rails (F[2c] = y, F[2c+1] = z) of the evaluation in ws.
+  void elasticContactForces(const SystemWorkspace& ws, Eigen::VectorXd& F) const;
+
  private:
   RailUnderWheel railUnderWheel(const TrackFrame& f, const WheelsetContact& w, Side side, double s_rate,
                                 const RailPointState& rail) const;
   void wheelsetContacts(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot,
                         SystemWorkspace& ws) const;
+  // Contacts on the elastic track: all wheels at once through the rail flexibility (elastic_track_coupling.cpp).
+  void elasticTrackContacts(double t, SystemWorkspace& ws) const;
 
   MultibodyTree tree_;
   std::vector<WheelsetContact> wheelsets_;

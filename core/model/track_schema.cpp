@@ -157,7 +157,16 @@ Spec elasticSpec() {
        integer("sleepers", "Number of sleepers in the finite section.").defaults(80).atLeast(3),
        choice("ends", {"clamped", "pinned", "free"}, "Boundary condition of the rails at the section ends.")
            .defaults("clamped"),
-       boolean("moving_section", "The finite section moves with the vehicle (docs/track.md).").defaults(true)}});
+       boolean("moving_section", "The finite section moves with the vehicle (docs/track.md).").defaults(true),
+       number("time_step", "s",
+              "Fixed step of the track and, in lockstep, of the vehicle integrator in a run (docs/track.md 9.5).")
+           .defaults(1.0e-4)
+           .positive()
+           .atMost(1.0e-3),
+       number("deformation_output_rate", "Hz",
+              "Rate of the track deformation samples in the result file (/track_deformation); 0: none.")
+           .defaults(100.0)
+           .nonNegative()}});
 }
 
 Spec modelSpec() {

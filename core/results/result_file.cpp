@@ -96,6 +96,63 @@ double ResultFile::solverStatistic(const std::string& name) const {
   return v.empty() ? 0 : v[0];
 }
 
+bool ResultFile::hasTrackDeformation() const {
+  return H5Lexists(id(fid_), "track_deformation", H5P_DEFAULT) > 0 &&
+         H5Lexists(id(fid_), "/track_deformation/q", H5P_DEFAULT) > 0;
+}
+
+long ResultFile::trackDeformationSamples() const {
+  return hasTrackDeformation() ? static_cast<long>(read("/track_deformation/time").size()) : 0;
+}
+
+std::vector<double> ResultFile::trackDeformationTimes() const {
+  return hasTrackDeformation() ? read("/track_deformation/time") : std::vector<double>{};
+}
+
+TrackDeformationFrame ResultFile::readTrackDeformation(long sample) const {
+  const auto times = trackDeformationTimes();
+  if (sample < 0 || sample >= static_cast<long>(times.size()))
+    throw InputError(file_.string(), "/track_deformation",
+                     fmt::format("no deformation sample {} (the file has {})", sample, times.size()));
+  TrackDeformationFrame frame;
+  frame.t = times[static_cast<size_t>(sample)];
+  frame.origin = read("/track_deformation/origin")[static_cast<size_t>(sample)];
+  hid_t d = H5Dopen2(id(fid_), "/track_deformation/q", H5P_DEFAULT);
+  H5Drefresh(d);
+  hid_t space = H5Dget_space(d);
+  hsize_t dims[2] = {0, 0};
+  H5Sget_simple_extent_dims(space, dims, nullptr);
+  frame.q.resize(dims[1]);
+  const hsize_t offset[2] = {static_cast<hsize_t>(sample), 0}, count[2] = {1, dims[1]};
+  H5Sselect_hyperslab(space, H5S_SELECT_SET, offset, nullptr, count, nullptr);
+  hid_t mem = H5Screate_simple(2, count, nullptr);
+  const herr_t status = H5Dread(d, H5T_NATIVE_DOUBLE, mem, space, H5P_DEFAULT, frame.q.data());
+  H5Sclose(mem), H5Sclose(space), H5Dclose(d);
+  if (status < 0 || sample >= static_cast<long>(dims[0]))
+    throw InputError(file_.string(), "/track_deformation/q", fmt::format("cannot read sample {}", sample));
+  return frame;
+}
+
+TrackDeformationLayout ResultFile::trackDeformationLayout() const {
+  TrackDeformationLayout layout;
+  if (!hasTrackDeformation()) return layout;
+  const auto ints = [&](const std::string& name) {
+    const auto v = read("/track_deformation/index/" + name);
+    return std::vector<int>(v.begin(), v.end());
+  };
+  layout.node_x = read("/track_deformation/node_x");
+  layout.sleeper_x = read("/track_deformation/sleeper_x");
+  const char* rails[] = {"left", "right"};
+  for (int r = 0; r < 2; ++r) {
+    layout.rail_w[r] = ints(fmt::format("rail_{}_w", rails[r]));
+    layout.rail_v[r] = ints(fmt::format("rail_{}_v", rails[r]));
+  }
+  layout.sleeper_z = ints("sleeper_z");
+  layout.sleeper_y = ints("sleeper_y");
+  layout.sleeper_roll = ints("sleeper_roll");
+  return layout;
+}
+
 void exportCsv(const ResultFile& results, const std::vector<std::string>& paths, const std::filesystem::path& csv) {
   std::vector<std::string> selected = paths;
   if (selected.empty())

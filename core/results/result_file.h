@@ -21,6 +21,22 @@ struct RunInfo {
   double wall_seconds = 0;
 };
 
+// One sample of the elastic track's deformation (/track_deformation, docs/results.md): the DOF vector q
+// of track::ElasticTrack (its numbering; build the track from the run's scenario, /run/scenario) at time t
+// with the section starting at route s = origin.
+struct TrackDeformationFrame {
+  double t = 0;       // [s]
+  double origin = 0;  // [m]
+  std::vector<double> q;
+};
+
+// Where the rail nodes' and sleepers' displacements are in q (-1: a constrained DOF, zero).
+struct TrackDeformationLayout {
+  std::vector<double> node_x, sleeper_x;  // section x [m]
+  std::vector<int> rail_w[2], rail_v[2];  // per rail (0 left, 1 right) and node: vertical w, lateral v
+  std::vector<int> sleeper_z, sleeper_y, sleeper_roll;
+};
+
 class ResultFile {
  public:
   // Opens for reading (also while a run is writing it); throws InputError if not a result file.
@@ -33,6 +49,13 @@ class ResultFile {
   std::vector<double> read(const std::string& path) const;  // "/time" or a channel path
   RunInfo runInfo() const;
   double solverStatistic(const std::string& name) const;  // "/solver/<name>"
+
+  // Elastic track deformation (absent for other track models or a deformation_output_rate of 0).
+  bool hasTrackDeformation() const;
+  long trackDeformationSamples() const;
+  std::vector<double> trackDeformationTimes() const;
+  TrackDeformationFrame readTrackDeformation(long sample) const;  // throws InputError if out of range
+  TrackDeformationLayout trackDeformationLayout() const;
 
  private:
   std::filesystem::path file_;

@@ -122,7 +122,9 @@ struct ElasticTrackSpec {
   double element_length = 0.15;  // rail element length; sleeper_spacing / element_length must be an integer [m]
   int sleepers = 80;             // sleepers in the finite section
   EndCondition ends = EndCondition::Clamped;
-  bool moving_section = true;  // the section follows the vehicle (docs/track.md)
+  bool moving_section = true;            // the section follows the vehicle (docs/track.md)
+  double time_step = 1e-4;               // fixed step of a coupled run [s]
+  double deformation_output_rate = 100;  // deformation samples in a run's result file [Hz]; 0: none
 };
 
 enum class TrackModelType { Rigid, Massless, Inertial, Elastic };

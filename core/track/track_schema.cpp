@@ -138,6 +138,8 @@ void readElastic(const json& j, const std::string& at, IssueList& issues, Elasti
   const std::string ends = j["ends"];
   e.ends = ends == "free" ? EndCondition::Free : ends == "pinned" ? EndCondition::Pinned : EndCondition::Clamped;
   e.moving_section = j["moving_section"];
+  e.time_step = j["time_step"];
+  e.deformation_output_rate = j["deformation_output_rate"];
   const double ratio = e.sleeper_spacing / e.element_length;
   if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio)
     issues.add(at + "/element_length",

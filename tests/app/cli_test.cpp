@@ -175,17 +175,17 @@ TEST(Cli, TrackOfAScenarioInTrackGeometryValidateAndRun) {
   r = runCli("track-geometry " + exampleScenario().string() + " --json --ds 50");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("\"length\": 100"), std::string::npos);
-  // A track model the engine does not couple: exit 2 with the pointer and the reason.
+  // A track model the engine cannot run as given: exit 2 with the pointer and the reason.
   const auto dir = scratchDir();
   std::ifstream in(exampleScenario());
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const auto pos = text.find("\"track\": {");
   ASSERT_NE(pos, std::string::npos);
-  text.insert(pos + 10, "\"model\": {\"type\": \"elastic\"}, ");
+  text.insert(pos + 10, "\"model\": {\"type\": \"elastic\", \"elastic\": {\"sleepers\": 5}}, ");
   const auto file = writeScenario(dir, text);
   r = runCli("validate " + file.string());
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("/track/model/type: track model \"elastic\" is not yet coupled to the engine"),
+  EXPECT_NE(r.output.find("/track/model/elastic/sleepers: the section of 5 sleepers (2.40 m) is too short"),
             std::string::npos)
       << r.output;
   r = runCli("run " + file.string() + " --out " + (dir / "out").string());

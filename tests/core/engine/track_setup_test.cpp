@@ -35,9 +35,10 @@ std::vector<Issue> finalizeIssues(const json& doc) {
 }
 }  // namespace
 
-TEST(TrackSetup, ElasticTrackIsRejectedClearly) {
-  const auto issues = finalizeIssues(scenario({{"model", {{"type", "elastic"}}}}));
-  EXPECT_TRUE(has(issues, "/track/model/type", "not yet coupled to the engine")) << issues.size();
+TEST(TrackSetup, ElasticTrackTooShortForTheVehicleIsRejectedClearly) {
+  const auto issues = finalizeIssues(scenario({{"model", {{"type", "elastic"}, {"elastic", {{"sleepers", 8}}}}}}));
+  EXPECT_TRUE(has(issues, "/track/model/elastic/sleepers", "too short for the wheelsets")) << issues.size();
+  EXPECT_TRUE(finalizeIssues(scenario({{"model", {{"type", "elastic"}}}})).empty());
 }
 
 TEST(TrackSetup, MasslessRailNeedsDamping) {
