@@ -110,6 +110,23 @@ void buildElasticTrack(const model::Scenario& s, const track::TrackDescription& 
                             -0.5 * w.mass * s.simulation.gravity, 0.0, f);
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> statics(elastic->stiffness());
   setup.initial_q = statics.solve(f);
+  // Nonlinear pads: K q = f + f_pad(q) (f_pad the table's difference to the linear pads) by fixed-point
+  // iteration on the tangent K; it contracts while the table's slopes stay near the tangent.
+  if (spec.pad.table_deflection.size() >= 2) {
+    Eigen::VectorXd load(f.size());
+    bool converged = false;
+    for (int iteration = 0; iteration < 200 && !converged; ++iteration) {
+      load = f;
+      elastic->addPadNonlinearity(setup.initial_q, load);
+      const Eigen::VectorXd next = statics.solve(load);
+      converged = (next - setup.initial_q).lpNorm<Eigen::Infinity>() <= 1e-12 * next.lpNorm<Eigen::Infinity>();
+      setup.initial_q = next;
+    }
+    if (!converged)
+      issues.add(at + "/pad/table_force",
+                 "the static deflection under the wheelsets does not converge with this pad table (its slopes differ "
+                 "too much from the slope at the preload)");
+  }
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(elastic->dofs());
   for (size_t i = 0; i < s.wheelsets.size(); ++i) {
     const double x = s.wheelsets[i].position - settings.section_origin;

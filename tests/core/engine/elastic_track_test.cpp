@@ -46,6 +46,10 @@ TEST(ElasticTrackEngine, BadInputNamesTheField) {
       has(check(scenario({{"element_length", 0.25}})), "/track/model/elastic/element_length", "whole multiple"));
   EXPECT_TRUE(
       has(check(scenario({{"deformation_output_rate", -1}})), "/track/model/elastic/deformation_output_rate", ">= 0"));
+  // A pad table far from its linearization at the preload: the static state is not found, said so.
+  const json stiffening = {
+      {"table_deflection", {0.0, 2e-5, 1e-3}}, {"table_force", {0.0, 2000.0, 3e6}}, {"preload", 1000.0}};
+  EXPECT_TRUE(has(check(scenario({{"pad", stiffening}})), "/track/model/elastic/pad/table_force", "does not converge"));
   EXPECT_TRUE(has(check(scenario({{"pad", {{"vertical_stiffness", -1}}}})),
                   "/track/model/elastic/pad/vertical_stiffness", "> 0"));
 }

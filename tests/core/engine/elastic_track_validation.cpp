@@ -215,3 +215,40 @@ TEST(ElasticTrackEngine, MovingSectionGivesTheForcesOfALongFixedSection) {
               worst, 100 * worst / W);
   EXPECT_LT(worst, 5e-3 * W);
 }
+
+// Source: static equilibrium of the rail (the wheel load is carried by the pads: sum of the pad forces of
+// one rail = W, up to the little the clamped ends take 8.7 m away) with a nonlinear pad table (stiffening,
+// 100 then 200 MN/m; the matrices at the slope at the preload 2.5 kN, 200 MN/m, the seats away from the
+// wheel on the softer first segment). The engine's initial state is that
+// equilibrium and the run starts at rest: the rail deflection under a wheel at 0.5 m/s stays within 0.5 %
+// over 20 ms. Reference values: W = 7357.5 N; tolerance 0.5 % of W (measured: see the printout).
+TEST(ElasticTrackEngine, NonlinearPadTableGivesTheStaticEquilibrium) {
+  const json pad = {
+      {"table_deflection", {0.0, 2e-5, 1e-3}}, {"table_force", {0.0, 2000.0, 198000.0}}, {"preload", 2500.0}};
+  const json elastic = {{"sleepers", 30}, {"moving_section", false}, {"pad", pad}};
+  const double W = 0.5 * 1500 * kGravity;
+  const auto model =
+      engine::Model::finalize(model::scenarioFromJson(elasticScenario(1500, 0.5, elastic, 0.02), "case.json"));
+  const auto& t = *model->system().track().elastic;
+  const Eigen::VectorXd& q = model->system().track().initial_q;
+  double carried = 0, linear = 0, largest = 0;
+  for (int j = 0; j < t.spec().sleepers; ++j) {
+    const int node = j * t.elementsPerBay();
+    const double compression =
+        -(q[t.railDof(track::kLeftRail, node, track::kRailW)] - q[t.sleeperDof(j, track::kSleeperZ)] -
+          t.railY(track::kLeftRail) * q[t.sleeperDof(j, track::kSleeperRoll)]);
+    carried += t.padTableForce(compression);
+    linear += t.padTangentStiffness() * compression;
+    largest = std::max(largest, compression);
+  }
+  const auto series = run(elasticScenario(1500, 0.5, elastic, 0.02), 0.02, 1e-3);
+  double drift = 0;
+  for (double z : series.z_left) drift = std::max(drift, std::abs(z - series.z_left.front()));
+  std::printf(
+      "nonlinear pads: the pads carry %.1f N of W = %.1f N (linear pads at the tangent would give %.1f N), "
+      "largest compression %.3g m (table knee 2e-5 m); drift of the rail under the wheel %.3g m of %.3g m\n",
+      carried, W, linear, largest, drift, series.z_left.front());
+  EXPECT_GT(largest, 2e-5);  // the table's second segment is in use
+  EXPECT_NEAR(carried, W, 5e-3 * W);
+  EXPECT_LT(drift, 5e-3 * std::abs(series.z_left.front()));
+}
