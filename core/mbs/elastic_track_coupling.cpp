@@ -9,11 +9,6 @@
 
 namespace railflex::mbs {
 
-namespace {
-double secondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 Eigen::Vector2d shapeTimes(const track::RailPointShape& p, const Eigen::Ref<const Eigen::VectorXd>& q) {
   Eigen::Vector2d r = Eigen::Vector2d::Zero();
   for (int a = 0; a < 4; ++a) {
@@ -21,6 +16,31 @@ Eigen::Vector2d shapeTimes(const track::RailPointShape& p, const Eigen::Ref<cons
     if (p.vertical_dofs[a] >= 0) r.y() += p.vertical[a] * q[p.vertical_dofs[a]];
   }
   return r;
+}
+
+track::RailPointShape slopeShape(const track::ElasticTrack& track, int rail, double x) {
+  // The element's shape functions are cubic in x: a difference of 1e-6 of the element length is exact to
+  // ~1e-6 relative; taken on the side of x that lies in the same element.
+  const double eps = 1e-6 * track.spec().element_length;
+  track::RailPointShape a = track.shapeAt(rail, x), b = track.shapeAt(rail, x + eps);
+  double step = eps;
+  if (b.vertical_dofs != a.vertical_dofs || x + eps > track.length()) {
+    b = a;
+    a = track.shapeAt(rail, x - eps);
+    if (a.vertical_dofs != b.vertical_dofs) return {};  // x on a node at both ends: no slope
+  }
+  track::RailPointShape d = b;
+  for (int k = 0; k < 4; ++k) {
+    d.lateral[k] = (b.lateral[k] - a.lateral[k]) / step;
+    d.vertical[k] = (b.vertical[k] - a.vertical[k]) / step;
+  }
+  d.roll = {0, 0};
+  return d;
+}
+
+namespace {
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 // The section's front margin: the setting, but inside the section.
@@ -42,15 +62,20 @@ ElasticTrackRun::ElasticTrackRun(std::shared_ptr<const track::ElasticTrack> trac
   for (auto* v : {&v_, &a_, &q_free_, &f_, &rhs_, &unit_, &column_}) v->setZero(n);
   X_.setZero(n, 2 * contacts);
   G_.setZero(2 * contacts, 2 * contacts);
+  H_.setZero(2 * contacts, 2 * contacts);
   F_n_.setZero(2 * contacts);
   points_.resize(static_cast<size_t>(contacts));
   sampleDeformation(0.0);
 }
 
-Eigen::Vector4d ElasticTrackRun::railAt(int rail, double s) const {
-  const auto shape = track_->shapeAt(rail, s - section_.origin());
+Eigen::Matrix<double, 6, 1> ElasticTrackRun::railAt(int rail, double s) const {
+  const double x = s - section_.origin();
+  const auto shape = track_->shapeAt(rail, x);
   const Eigen::Vector2d u = shapeTimes(shape, q_), v = shapeTimes(shape, v_);
-  return {u.x(), u.y(), v.x(), v.y()};
+  const Eigen::Vector2d slope = shapeTimes(slopeShape(*track_, rail, x), q_);
+  Eigen::Matrix<double, 6, 1> r;
+  r << u.x(), u.y(), v.x(), v.y(), slope.x(), slope.y();
+  return r;
 }
 
 void ElasticTrackRun::beginStep(double t_n, const std::vector<double>& s_contact) {
@@ -75,6 +100,9 @@ void ElasticTrackRun::beginStep(double t_n, const std::vector<double>& s_contact
     p.u_n = shapeTimes(p.shape, q_);
     p.v_n = shapeTimes(p.shape, v_);
     p.u_free = shapeTimes(p.shape, q_free_);
+    p.slope_shape = slopeShape(*track_, c % 2, x);
+    p.slope_n = shapeTimes(p.slope_shape, q_);
+    p.slope_free = shapeTimes(p.slope_shape, q_free_);
     // The right wheel of a wheelset sits at the left wheel's x: its columns are the mirror images of the
     // left wheel's (S commutes with the mirror map; lateral loads are odd under it, vertical ones even).
     const auto& left = points_[static_cast<size_t>(c - (c % 2))];
@@ -98,9 +126,12 @@ void ElasticTrackRun::beginStep(double t_n, const std::vector<double>& s_contact
   }
   for (int c = 0; c < contacts_; ++c)
     for (int d = 0; d < 2 * contacts_; ++d) {
-      const Eigen::Vector2d g = shapeTimes(points_[static_cast<size_t>(c)].shape, X_.col(d));
+      const auto& p = points_[static_cast<size_t>(c)];
+      const Eigen::Vector2d g = shapeTimes(p.shape, X_.col(d)), slope = shapeTimes(p.slope_shape, X_.col(d));
       G_(2 * c, d) = g.x();
       G_(2 * c + 1, d) = g.y();
+      H_(2 * c, d) = slope.x();
+      H_(2 * c + 1, d) = slope.y();
     }
   for (int i = 0; i < G_.rows(); ++i)  // symmetric up to round-off
     for (int j = 0; j < i; ++j) G_(i, j) = G_(j, i) = 0.5 * (G_(i, j) + G_(j, i));

@@ -41,7 +41,16 @@ struct ElasticContactPoint {
   Eigen::Vector2d u_n = Eigen::Vector2d::Zero();     // N q_n
   Eigen::Vector2d v_n = Eigen::Vector2d::Zero();     // N q'_n
   Eigen::Vector2d u_free = Eigen::Vector2d::Zero();  // N q*  (predicted, no contact load)
+  // Slope of the rail displacement along x under the point (the moving contact's gap rate gets V times it).
+  track::RailPointShape slope_shape;                     // dN/dx
+  Eigen::Vector2d slope_n = Eigen::Vector2d::Zero();     // dN/dx q_n
+  Eigen::Vector2d slope_free = Eigen::Vector2d::Zero();  // dN/dx q*
 };
+
+// The shape of d(rail displacement)/dx at section x (forward difference inside x's element).
+track::RailPointShape slopeShape(const track::ElasticTrack& track, int rail, double x);
+// (y, z) of a shape applied to q.
+Eigen::Vector2d shapeTimes(const track::RailPointShape& p, const Eigen::Ref<const Eigen::VectorXd>& q);
 
 struct TrackDeformationSample {
   double t = 0;       // [s]
@@ -80,12 +89,14 @@ class ElasticTrackRun {
   void finishStep(const Eigen::VectorXd& F);
 
   const std::vector<ElasticContactPoint>& points() const { return points_; }
-  const Eigen::MatrixXd& flexibility() const { return G_; }  // [m/N]
+  const Eigen::MatrixXd& flexibility() const { return G_; }       // [m/N]
+  const Eigen::MatrixXd& slopeFlexibility() const { return H_; }  // dN/dx S^-1 N^T [1/N]
   const Eigen::VectorXd& forcesAtStart() const { return F_n_; }
   // The forces at the start of the first step (the static contact forces of the initial state).
   void setInitialForces(const Eigen::VectorXd& F) { F_n_ = F; }
-  // Rail (y, z) under a route position from the current q (no step open, e.g. at t = 0).
-  Eigen::Vector4d railAt(int rail, double s) const;  // y, z, vy, vz
+  // The rail under a route position from the current q (no step open, e.g. at t = 0):
+  // y, z, vy, vz, dy/dx, dz/dx.
+  Eigen::Matrix<double, 6, 1> railAt(int rail, double s) const;
 
   // Deformation samples taken since the last call (in time order).
   std::deque<TrackDeformationSample>& deformationSamples() { return samples_; }
@@ -100,7 +111,7 @@ class ElasticTrackRun {
   track::MovingSection section_;
   track::MirrorSymmetry mirror_;
   Eigen::VectorXd q_, v_, a_, q_free_, f_, rhs_, unit_, column_;
-  Eigen::MatrixXd X_, G_;
+  Eigen::MatrixXd X_, G_, H_;
   Eigen::VectorXd F_n_;
   std::vector<ElasticContactPoint> points_;
   bool open_ = false;
@@ -112,7 +123,7 @@ class ElasticTrackRun {
 
 // Scratch of the contact solve, one per SystemWorkspace (sized on first use).
 struct ElasticContactScratch {
-  Eigen::VectorXd F, a, b, u, v, phi, residual, delta;
+  Eigen::VectorXd F, a, b, u, v, slope_a, slope, phi, residual, delta;
   Eigen::MatrixXd D, J;  // D: 2m x 2 blocks dPhi_c/du_c; J = I - D G
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   int iterations = 0;          // of the last solve
@@ -123,9 +134,11 @@ struct ElasticContactScratch {
 //   u = (1 - tau) u_n + tau u* + G F - (1 - tau) G F_n,  tau = (t - t_n)/h in [0, 1]  (u = u* + G F at t_{n+1}),
 //   u' = (1 - tau) u'_n + tau ((2/h)(u* + G F - u_n) - u'_n)                          (Newmark, gamma = 1/2),
 // by Newton's method on (I - D G) dF = -(F - Phi), D the 2 x 2 blocks dPhi_c/du_c (finite differences, the
-// velocity following u through u'). `phi(c, u_c, v_c)` returns the force of the wheel on rail point c
-// (track axes y, z). Afterwards s.u, s.v hold the rail motion and s.F the forces. Returns false if Newton
-// did not converge (the last iterate is left in s).
+// velocity following u through u'). The slope of the rail under the contacts, du/dx = (1 - tau) du_n/dx +
+// tau du*/dx + H F - (1 - tau) H F_n, enters the contact's gap rate only (its weak dependence on F is left
+// out of the Newton matrix). `phi(c, u_c, v_c, slope_c)` returns the force of the wheel on rail point c
+// (track axes y, z). Afterwards s.u, s.v, s.slope hold the rail motion and s.F the forces. Returns false if
+// Newton did not converge (the last iterate is left in s).
 template <class ContactForce>
 bool solveElasticContacts(const ElasticTrackRun& run, double t, ElasticContactScratch& s, ContactForce&& phi) {
   const int m = run.contacts(), n = 2 * m;
@@ -136,7 +149,7 @@ bool solveElasticContacts(const ElasticTrackRun& run, double t, ElasticContactSc
   const double kappa = tau * 2.0 / h;
   if (s.F.size() != n) {
     s.F = run.forcesAtStart();
-    for (auto* v : {&s.a, &s.b, &s.u, &s.v, &s.phi, &s.residual, &s.delta}) v->setZero(n);
+    for (auto* v : {&s.a, &s.b, &s.u, &s.v, &s.slope_a, &s.slope, &s.phi, &s.residual, &s.delta}) v->setZero(n);
     s.D.setZero(n, 2);
     s.J.setZero(n, n);
     s.lu = Eigen::PartialPivLU<Eigen::MatrixXd>(n);
@@ -145,7 +158,11 @@ bool solveElasticContacts(const ElasticTrackRun& run, double t, ElasticContactSc
     const auto& p = points[c];
     s.a.segment<2>(2 * c) = (1 - tau) * p.u_n + tau * p.u_free;
     s.b.segment<2>(2 * c) = (1 - tau) * p.v_n + tau * ((2.0 / h) * (p.u_free - p.u_n) - p.v_n);
+    s.slope_a.segment<2>(2 * c) = (1 - tau) * p.slope_n + tau * p.slope_free;
   }
+  const auto& H = run.slopeFlexibility();
+  s.delta.noalias() = H * run.forcesAtStart();
+  s.slope_a -= (1 - tau) * s.delta;
   s.delta.noalias() = G * run.forcesAtStart();
   s.a -= (1 - tau) * s.delta;
   constexpr double kProbe = 1e-9;  // [m], against a static approach of ~5e-5 m
@@ -154,8 +171,11 @@ bool solveElasticContacts(const ElasticTrackRun& run, double t, ElasticContactSc
     s.delta.noalias() = G * s.F;  // G F
     s.u = s.a + s.delta;
     s.v = s.b + kappa * s.delta;
+    s.slope.noalias() = H * s.F;
+    s.slope += s.slope_a;
     for (int c = 0; c < m; ++c)
-      s.phi.segment<2>(2 * c) = phi(c, Eigen::Vector2d(s.u.segment<2>(2 * c)), Eigen::Vector2d(s.v.segment<2>(2 * c)));
+      s.phi.segment<2>(2 * c) = phi(c, Eigen::Vector2d(s.u.segment<2>(2 * c)), Eigen::Vector2d(s.v.segment<2>(2 * c)),
+                                    Eigen::Vector2d(s.slope.segment<2>(2 * c)));
     s.residual = s.F - s.phi;
     scale = std::max(1.0, s.phi.cwiseAbs().maxCoeff());
     if (s.residual.cwiseAbs().maxCoeff() <= 1e-11 * scale) return true;
@@ -163,7 +183,8 @@ bool solveElasticContacts(const ElasticTrackRun& run, double t, ElasticContactSc
       for (int k = 0; k < 2; ++k) {
         Eigen::Vector2d u = s.u.segment<2>(2 * c), v = s.v.segment<2>(2 * c);
         u[k] += kProbe, v[k] += kappa * kProbe;
-        s.D.block<2, 1>(2 * c, k) = (phi(c, u, v) - s.phi.segment<2>(2 * c)) / kProbe;
+        s.D.block<2, 1>(2 * c, k) =
+            (phi(c, u, v, Eigen::Vector2d(s.slope.segment<2>(2 * c))) - s.phi.segment<2>(2 * c)) / kProbe;
       }
     // J = I - D G, block row by block row (no temporaries).
     for (int c = 0; c < m; ++c) s.J.middleRows<2>(2 * c).noalias() = s.D.middleRows<2>(2 * c) * G.middleRows<2>(2 * c);

@@ -171,7 +171,7 @@ RailUnderWheel System::railUnderWheel(const TrackFrame& f, const WheelsetContact
   // Rate of the crown point P(s) = o(s) + A(s) u(s) as the contact runs along s: dA/ds = A [Omega]x with
   // Omega = (cant angle', curvature sin(cant), curvature cos(cant)) in local axes (gradient changes neglected).
   const Vector3d u(0, sigma * w.geometry.contact_half_distance + r.y, r.z);
-  const Vector3d du(0, 0.5 * sigma * f.dgauge + dy_irr, dz_irr);
+  const Vector3d du(0, 0.5 * sigma * f.dgauge + dy_irr + rail.dy_ds, dz_irr + rail.dz_ds);
   const Vector3d omega(f.dcant_angle, f.curvature * std::sin(f.cant_angle), f.curvature * std::cos(f.cant_angle));
   const Vector3d dP = A.col(0) * std::sqrt(1 + f.gradient * f.gradient) + A * (omega.cross(u) + du);
   r.v_point = r.v_material + s_rate * dP;

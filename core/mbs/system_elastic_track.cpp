@@ -48,12 +48,13 @@ void System::elasticTrackContacts(double t, SystemWorkspace& ws) const {
   }
   ws.frames_valid = true;
   // Force of wheel c (= 2 i + side) on its rail for the rail motion (u, v) under it, track axes (y, z).
-  auto railForce = [&](int c, const Eigen::Vector2d& u, const Eigen::Vector2d& v) {
+  auto railForce = [&](int c, const Eigen::Vector2d& u, const Eigen::Vector2d& v, const Eigen::Vector2d& slope) {
     const size_t i = static_cast<size_t>(c / 2);
     const Side side = static_cast<Side>(c % 2);
     const auto& w = wheelsets_[i];
     RailPointState rail;
     rail.y = u.x(), rail.z = u.y(), rail.vy = v.x(), rail.vz = v.y();
+    rail.dy_ds = slope.x(), rail.dz_ds = slope.y();
     Wrench unused;
     const auto contact = evaluateConicalContact(w.geometry, contact_, side, ws.tree.bodies[w.body],
                                                 railUnderWheel(ws.frames[i], w, side, scratch.s_rate[i], rail), unused);
@@ -76,9 +77,10 @@ void System::elasticTrackContacts(double t, SystemWorkspace& ws) const {
       if (coupled) {
         rail.y = scratch.u[2 * c], rail.z = scratch.u[2 * c + 1];
         rail.vy = scratch.v[2 * c], rail.vz = scratch.v[2 * c + 1];
+        rail.dy_ds = scratch.slope[2 * c], rail.dz_ds = scratch.slope[2 * c + 1];
       } else {
         // Between steps or without a run: the rails as the track state (or the static deflection) has them.
-        Eigen::Vector4d m = Eigen::Vector4d::Zero();
+        Eigen::Matrix<double, 6, 1> m = Eigen::Matrix<double, 6, 1>::Zero();
         if (run) {
           m = run->railAt(r, ws.frames[i].s);
         } else {
@@ -86,10 +88,11 @@ void System::elasticTrackContacts(double t, SystemWorkspace& ws) const {
           if (x >= 0 && x <= track_.elastic->length()) {
             const auto motion = track::railMotion(track_.elastic->shapeAt(r, x), track_.initial_q,
                                                   Eigen::VectorXd::Zero(track_.initial_q.size()));
-            m = {motion.y, motion.z, 0, 0};
+            const Eigen::Vector2d slope = shapeTimes(slopeShape(*track_.elastic, r, x), track_.initial_q);
+            m << motion.y, motion.z, 0, 0, slope.x(), slope.y();
           }
         }
-        rail.y = m[0], rail.z = m[1], rail.vy = m[2], rail.vz = m[3];
+        rail.y = m[0], rail.z = m[1], rail.vy = m[2], rail.vz = m[3], rail.dy_ds = m[4], rail.dz_ds = m[5];
       }
       ws.contacts[i][r] =
           evaluateConicalContact(w.geometry, contact_, side, ws.tree.bodies[w.body],
