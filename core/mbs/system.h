@@ -79,8 +79,8 @@ struct TrackRelative {
 
 // The rail state under one wheel (output channels): displacement by the track model, force on the rail.
 struct RailPointState {
-  double y = 0, z = 0;                                    // rail displacement by the track model, local axes [m]
-  double vy = 0, vz = 0;                                  // [m/s]
+  double y = 0, z = 0;          // rail displacement by the track model, local axes [m]
+  double vy = 0, vz = 0;        // [m/s]
   double dy_ds = 0, dz_ds = 0;  // slope of the displacement along the track under the moving contact [-]
   Eigen::Vector3d force_local = Eigen::Vector3d::Zero();  // force of the wheel on the rail, local axes [N]
 };
