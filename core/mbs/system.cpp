@@ -50,7 +50,9 @@ System::System(MultibodyTree tree, std::vector<WheelsetContact> wheelsets, std::
     offset += e.element->stateSize();
   }
   element_states_ = offset - 2 * tree_.coordinateCount();
-  if (track_.dynamics != TrackDynamics::Rigid) {
+  if (track_.dynamics == TrackDynamics::Elastic) {
+    if (!track_.elastic) throw InputError("", "/track/model/elastic", "an elastic track needs its track model");
+  } else if (track_.dynamics != TrackDynamics::Rigid) {
     if (!track_.model) throw InputError("", "/track/model", "a massless or inertial track needs its track model");
     track_dofs_ = track_.model->dofs();
     track_states_ = track_.dynamics == TrackDynamics::Inertial ? 2 * track_dofs_ : track_dofs_;
@@ -178,7 +180,7 @@ RailUnderWheel System::railUnderWheel(const TrackFrame& f, const WheelsetContact
   // Rate of the crown point P(s) = o(s) + A(s) u(s) as the contact runs along s: dA/ds = A [Omega]x with
   // Omega = (cant angle', curvature sin(cant), curvature cos(cant)) in local axes (gradient changes neglected).
   const Vector3d u(0, sigma * w.geometry.contact_half_distance + r.y, r.z);
-  const Vector3d du(0, 0.5 * sigma * f.dgauge + dy_irr, dz_irr);
+  const Vector3d du(0, 0.5 * sigma * f.dgauge + dy_irr + rail.dy_ds, dz_irr + rail.dz_ds);
   const Vector3d omega(f.dcant_angle, f.curvature * std::sin(f.cant_angle), f.curvature * std::cos(f.cant_angle));
   const Vector3d dP = A.col(0) * std::sqrt(1 + f.gradient * f.gradient) + A * (omega.cross(u) + du);
   r.v_point = r.v_material + s_rate * dP;
@@ -200,6 +202,10 @@ void System::wheelsetContacts(double t, const Eigen::Ref<const Eigen::VectorXd>&
   const bool inertial = track_.dynamics == TrackDynamics::Inertial;
   const auto v_track = x.segment(inertial ? offset + track_dofs_ : offset, inertial ? track_dofs_ : 0);
   if (track_dofs_) ws.track_force.setZero();
+  if (track_.dynamics == TrackDynamics::Elastic) {
+    elasticTrackContacts(t, ws);
+    return;
+  }
   for (size_t i = 0; i < wheelsets_.size(); ++i) {
     const auto& w = wheelsets_[i];
     const auto& k = ws.tree.bodies[w.body];
