@@ -1,6 +1,7 @@
 #include "core/engine/model.h"
 
 #include <cmath>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -64,6 +65,66 @@ constexpr int kContactChannelCount = sizeof(kContactChannels) / sizeof(kContactC
 constexpr int kRailChannelCount = sizeof(kRailChannels) / sizeof(kRailChannels[0]);
 constexpr const char* kSideNames[] = {"left", "right"};
 
+constexpr ChannelDef kPoseChannels[] = {
+    {"dy", "m", "elastic lateral shift of the wheel profile at the contact section"},
+    {"dz", "m", "elastic vertical shift of the wheel profile at the contact section"},
+    {"droll", "rad", "elastic roll of the wheel profile at the contact section"},
+};
+constexpr const char* kAxisNames[] = {"ux", "uy", "uz"};
+
+// Channels of an elastic wheelset (docs/results.md): modal coordinates, the profile pose per wheel, the
+// elastic displacement of each interface (journals) and control node, von Mises stress where available.
+void addElasticChannels(const mbs::System& sys, size_t i, std::vector<Channel>& channels) {
+  const auto& w = sys.wheelsets()[i];
+  const int e = sys.tree().elasticIndex(w.body);
+  if (e < 0) return;
+  const auto& name = sys.tree().bodies()[w.body].name;
+  const auto& eb = sys.tree().elasticBodies()[static_cast<size_t>(e)];
+  for (int m = 0; m < eb.model->modes(); ++m)
+    channels.push_back({fmt::format("/{}/elastic/modes/w{}", name, m + 1), "m kg^0.5",
+                        fmt::format("modal coordinate of mode {} ({:.1f} Hz)", m + 1,
+                                    eb.model->data().omega[m] / (2 * std::numbers::pi))});
+  for (const char* side : kSideNames)
+    for (const auto& c : kPoseChannels)
+      channels.push_back({fmt::format("/{}/elastic/{}/{}", name, side, c.name), c.unit,
+                          fmt::format("{} wheel: {}", side, c.description)});
+  for (const auto& f : eb.interfaces)
+    for (const char* axis : kAxisNames)
+      channels.push_back({fmt::format("/{}/elastic/{}/{}", name, f.name, axis), "m",
+                          fmt::format("elastic displacement of interface {} along body {}", f.name, axis + 1)});
+  for (const auto& c : w.control_nodes) {
+    for (const char* axis : kAxisNames)
+      channels.push_back(
+          {fmt::format("/{}/elastic/{}/{}", name, c.name, axis), "m",
+           fmt::format("elastic displacement of control node {} (node {}) along body {}", c.name, c.node, axis + 1)});
+    if (c.stress.cols() > 0)
+      channels.push_back({fmt::format("/{}/elastic/{}/von_mises", name, c.name), "Pa",
+                          fmt::format("von Mises stress at control node {} (node {})", c.name, c.node)});
+  }
+}
+
+void evaluateElasticChannels(const mbs::System& sys, size_t i, const mbs::SystemWorkspace& ws, Eigen::VectorXd& out,
+                             int& k) {
+  const auto& w = sys.wheelsets()[i];
+  const int e = sys.tree().elasticIndex(w.body);
+  if (e < 0) return;
+  const auto& eb = sys.tree().elasticBodies()[static_cast<size_t>(e)];
+  const int nm = eb.model->modes();
+  const auto q = ws.tree.elastic[static_cast<size_t>(e)].q.tail(nm);
+  for (int m = 0; m < nm; ++m) out[k++] = q[m];
+  for (const auto& pose : ws.wheel_poses[i])
+    for (int c = 0; c < 3; ++c) out[k++] = pose.pose[c];
+  for (const auto& f : eb.interfaces) {
+    const Eigen::Vector3d u = f.H_t * q;
+    for (int c = 0; c < 3; ++c) out[k++] = u[c];
+  }
+  for (const auto& c : w.control_nodes) {
+    const Eigen::Vector3d u = eb.model->data().H.middleRows(3 * c.node, 3) * q;
+    for (int d = 0; d < 3; ++d) out[k++] = u[d];
+    if (c.stress.cols() > 0) out[k++] = mbs::vonMises(c.stress * q);
+  }
+}
+
 }  // namespace
 
 std::shared_ptr<const Model> Model::load(const std::filesystem::path& file) {
@@ -94,6 +155,7 @@ std::shared_ptr<const Model> Model::finalize(const model::Scenario& scenario) {
       for (const auto& c : kRailChannels)
         m->channels_.push_back({fmt::format("/{}/rail/{}/{}", name, side, c.name), c.unit,
                                 fmt::format("{} rail: {}", side, c.description)});
+    addElasticChannels(sys, static_cast<size_t>(&ws - sys.wheelsets().data()), m->channels_);
   }
   for (int b = static_cast<int>(sys.wheelsets().size()); b < sys.tree().bodyCount(); ++b)
     for (const auto& c : kBodyChannels)
@@ -129,6 +191,7 @@ void Model::evaluateChannels(double t, const Eigen::VectorXd& x, Eigen::VectorXd
       const double rail_values[kRailChannelCount] = {r.y, r.z, r.force_local.y(), r.force_local.z()};
       for (double v : rail_values) out[k++] = v;
     }
+    evaluateElasticChannels(*system_, i, ws, out, k);
   }
   for (int b = static_cast<int>(system_->wheelsets().size()); b < system_->tree().bodyCount(); ++b) {
     const auto& body = ws.tree.bodies[b];

@@ -3,10 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
+#include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
 
+#include "core/fe/rfmodal.h"
+#include "core/mbs/elastic_interface.h"
 #include "core/mbs/force_elements/force_element_schema.h"
 #include "core/model/subsystems.h"
 #include "core/track/lumped_track.h"
@@ -109,6 +113,86 @@ mbs::TrackSetup buildTrack(const model::Scenario& s, IssueList& issues, std::vec
   return setup;
 }
 
+// An elastic wheelset: its reduced body from the .rfmodal (path relative to the scenario), the first
+// modes within max_modes / fmax, the damping override, its interfaces (the file's interface sets, fitted
+// rigidly), the rim structure for the contact and the control nodes. Problems go to `issues` at `pointer`.
+struct ElasticWheelsetBuild {
+  mbs::ElasticTreeBody tree_body;
+  std::shared_ptr<const mbs::ElasticWheelsetRims> rims;
+  std::vector<mbs::ElasticControlNode> control_nodes;
+  double mass = 0;
+  Eigen::Vector3d inertia = Eigen::Vector3d::Zero();
+};
+
+std::optional<ElasticWheelsetBuild> buildElasticWheelset(const model::WheelsetSpec& w, const model::Scenario& s,
+                                                         const std::string& pointer, IssueList& issues) {
+  const auto& spec = w.elastic;
+  if (spec.modal.empty()) {
+    issues.add(pointer + "/elastic/modal", "an elastic wheelset needs its .rfmodal file (railflex reduce)");
+    return std::nullopt;
+  }
+  const std::filesystem::path file = s.file.parent_path() / spec.modal;
+  auto fail = [&](const std::string& message) {
+    issues.add(pointer + "/elastic/modal", fmt::format("{}: {}", file.string(), message));
+    return std::nullopt;
+  };
+  if (!std::filesystem::exists(file)) return fail("file not found (write it with railflex reduce)");
+  fe::ModalBody modal;
+  try {
+    modal = fe::readRfmodal(file);
+  } catch (const InputError& e) {
+    std::string what;
+    for (const auto& issue : e.issues()) what += (what.empty() ? "" : "; ") + issue.location + ": " + issue.message;
+    return fail(what.empty() ? e.what() : what);
+  } catch (const std::exception& e) {
+    return fail(e.what());
+  }
+  int modes = static_cast<int>(modal.H.cols());
+  if (spec.max_modes >= 0) modes = std::min(modes, spec.max_modes);
+  if (spec.fmax > 0)
+    for (int i = 0; i < modes; ++i)
+      if (modal.frequencies_hz[i] > spec.fmax) {
+        modes = i;
+        break;
+      }
+  mbs::ElasticBodyData data;
+  data.rho_body = modal.mesh.nodes;
+  data.node_mass = modal.lumped_mass;
+  data.H = modal.H.leftCols(modes);
+  data.omega = 2 * std::numbers::pi * modal.frequencies_hz.head(modes);
+  data.damping_ratio = spec.damping_ratio >= 0 ? Eigen::VectorXd::Constant(modes, spec.damping_ratio)
+                                               : Eigen::VectorXd(modal.damping_ratio.head(modes));
+  ElasticWheelsetBuild b;
+  try {
+    auto model = std::make_shared<const mbs::ElasticBodyModel>(std::move(data));
+    b.rims = std::make_shared<const mbs::ElasticWheelsetRims>(modal.mesh, model->data());
+    b.tree_body.model = model;
+    for (const auto& name : modal.interface_sets)
+      if (const auto* set = fe::findNodeSet(modal.mesh, name))
+        b.tree_body.interfaces.push_back(mbs::fitInterface(model->data(), *set, name));
+    for (const auto& c : spec.control_nodes) {
+      mbs::ElasticControlNode n;
+      n.name = c.name;
+      n.node = mbs::nearestNode(model->data(), c.point);
+      if (!modal.stress_modes.empty() && static_cast<int>(modal.stress_modes.size()) >= modes) {
+        n.stress.resize(6, modes);
+        for (int i = 0; i < modes; ++i)
+          n.stress.col(i) = modal.stress_modes[static_cast<size_t>(i)].row(n.node).transpose();
+      }
+      b.control_nodes.push_back(std::move(n));
+    }
+  } catch (const InputError& e) {
+    std::string what;
+    for (const auto& issue : e.issues()) what += (what.empty() ? "" : "; ") + issue.location + ": " + issue.message;
+    return fail("not a usable elastic wheelset: " + what);
+  }
+  b.mass = b.tree_body.model->invariants().mass;
+  // Inertia about the frame origin, principal axes taken as the body axes (for placement and output).
+  const Eigen::Matrix3d& I7 = b.tree_body.model->invariants().I7;
+  b.inertia = (I7.trace() * Eigen::Matrix3d::Identity() - I7).diagonal();
+  return b;
+}
+
 mbs::Joint scenarioJoint(const model::JointSpec& spec, int child, int parent, double speed) {
   mbs::Joint j = mbs::Joint::fixed(child, parent);
   j.name = spec.name;
@@ -154,19 +238,31 @@ std::shared_ptr<const mbs::System> buildSystem(const model::Scenario& s, IssueLi
   geometry_only.geometry = track.geometry;
   geometry_only.nominal_gauge = track.nominal_gauge;
   const mbs::System placement(mbs::MultibodyTree({}, {}), {}, {}, contact, s.simulation.gravity, geometry_only);
+  std::vector<mbs::ElasticTreeBody> elastic;
   for (size_t i = 0; i < s.wheelsets.size(); ++i) {
-    const auto& w = s.wheelsets[i];
+    model::WheelsetSpec w = s.wheelsets[i];
     const int body = static_cast<int>(bodies.size());
+    mbs::WheelsetContact contact_spec{
+        body,       {w.radius, w.conicity, 0.5 * w.contact_distance, s.track.rail_head_radius},
+        w.position, s.simulation.speed,
+        nullptr,    {}};
+    if (w.type == "elastic") {
+      auto built = buildElasticWheelset(w, s, fmt::format("/vehicle/wheelsets/{}", i), issues);
+      if (!built) continue;
+      w.mass = built->mass, w.inertia = built->inertia;
+      built->tree_body.body = body;
+      elastic.push_back(std::move(built->tree_body));
+      contact_spec.rims = built->rims;
+      contact_spec.control_nodes = std::move(built->control_nodes);
+    }
     bodies.push_back({w.name, w.mass, w.inertia});
     bodyIndex[w.name] = body;
-    wheelsets.push_back({body,
-                         {w.radius, w.conicity, 0.5 * w.contact_distance, s.track.rail_head_radius},
-                         w.position,
-                         s.simulation.speed});
+    wheelsets.push_back(std::move(contact_spec));
     const auto irregularity = track.geometry->irregularities.evaluate(w.position);
     joints.push_back(wheelsetJoint(body, w, s, wheelsets.back().geometry, contact, placement.trackFrame(w.position),
                                    rail_deflection[i], irregularity));
   }
+  if (!issues.empty()) return nullptr;
   for (const auto& b : s.bodies) {
     bodyIndex[b.name] = static_cast<int>(bodies.size());
     bodies.push_back({b.name, b.mass, b.inertia});
@@ -217,8 +313,9 @@ std::shared_ptr<const mbs::System> buildSystem(const model::Scenario& s, IssueLi
   }
   if (!issues.empty()) return nullptr;
   try {
-    return std::make_shared<mbs::System>(mbs::MultibodyTree(std::move(bodies), std::move(joints)), std::move(wheelsets),
-                                         std::move(elements), contact, s.simulation.gravity, std::move(track));
+    return std::make_shared<mbs::System>(mbs::MultibodyTree(std::move(bodies), std::move(joints), std::move(elastic)),
+                                         std::move(wheelsets), std::move(elements), contact, s.simulation.gravity,
+                                         std::move(track));
   } catch (const InputError& e) {
     for (const auto& issue : e.issues()) issues.add("/vehicle/joints (" + issue.location + ")", issue.message);
     return nullptr;

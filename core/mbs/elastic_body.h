@@ -91,6 +91,11 @@ class ElasticBodyModel {
   // Generalized force of a force f (track axes) at node k, added to Q (O(nm)).
   void addNodalForce(const Eigen::Ref<const Eigen::VectorXd>& q, int node, const Eigen::Vector3d& f_track,
                      Eigen::Ref<Eigen::VectorXd> Q) const;
+  // The same with A = A_track_body and G = angularVelocityMatrix(angles) already at hand; w = q.tail(modes()).
+  void addNodalForce(const Eigen::Matrix3d& A, const Eigen::Matrix3d& G, const Eigen::Ref<const Eigen::VectorXd>& w,
+                     int node, const Eigen::Vector3d& f_track, Eigen::Ref<Eigen::VectorXd> Q) const {
+    applyNodalForce(A, G, w, node, f_track, Q);
+  }
 
   // Energies for output and checks: kinetic 1/2 qdot^T M qdot needs M; strain energy 1/2 w^T K w.
   double strainEnergy(const Eigen::Ref<const Eigen::VectorXd>& q) const;

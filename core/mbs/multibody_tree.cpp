@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
+#include <Eigen/LU>
 
 #include "core/base/error.h"
+#include "core/mbs/elastic_interface.h"
 
 namespace railflex::mbs {
 
@@ -18,6 +21,23 @@ const Vector3d& axisOf(int motion) {
                                                Vector3d::UnitZ(), Vector3d::UnitX(), Vector3d::UnitY()};
   return axes[motion];
 }
+// Left Jacobian of SO(3): for R = exp(skew(theta)), dR/dt R^T = skew(J_l(theta) dtheta/dt).
+Matrix3d leftJacobianSO3(const Vector3d& theta) {
+  const double phi = theta.norm();
+  Matrix3d K;
+  K << 0, -theta.z(), theta.y(), theta.z(), 0, -theta.x(), -theta.y(), theta.x(), 0;
+  if (phi < 1e-6) return Matrix3d::Identity() + 0.5 * K + K * K / 6.0;
+  return Matrix3d::Identity() + (1 - std::cos(phi)) / (phi * phi) * K +
+         (phi - std::sin(phi)) / (phi * phi * phi) * K * K;
+}
+
+// dJ_l/dt for the rate theta_dot, by a central difference along it (step 1e-5 rad: error ~1e-10 relative).
+Matrix3d leftJacobianRate(const Vector3d& theta, const Vector3d& theta_dot) {
+  const double speed = theta_dot.norm();
+  if (speed == 0) return Matrix3d::Zero();
+  const double h = 1e-5 / speed;
+  return (leftJacobianSO3(theta + h * theta_dot) - leftJacobianSO3(theta - h * theta_dot)) / (2 * h);
+}
 }  // namespace
 
 Vector3d anglesFromRotation(const Matrix3d& A) {
@@ -29,8 +49,9 @@ Vector3d anglesFromRotation(const Matrix3d& A) {
   return {yaw, roll, pitch};
 }
 
-MultibodyTree::MultibodyTree(std::vector<RigidBodyParams> bodies, std::vector<Joint> joints)
-    : bodies_(std::move(bodies)) {
+MultibodyTree::MultibodyTree(std::vector<RigidBodyParams> bodies, std::vector<Joint> joints,
+                             std::vector<ElasticTreeBody> elastic)
+    : bodies_(std::move(bodies)), elastic_(std::move(elastic)) {
   const int n = static_cast<int>(bodies_.size());
   std::vector<int> jointOf(n, -1);
   for (size_t j = 0; j < joints.size(); ++j) {
@@ -68,14 +89,60 @@ MultibodyTree::MultibodyTree(std::vector<RigidBodyParams> bodies, std::vector<Jo
     for (int m = 0; m < kJointMotions; ++m)
       index_[b][m] = joints_.back().kind[m] == MotionKind::Free ? coordinates_++ : -1;
   }
+  // Elastic bodies: root bodies on free joints with identity frames; modal coordinates after the joints'.
+  elastic_of_.assign(n, -1);
+  for (size_t e = 0; e < elastic_.size(); ++e) {
+    auto& eb = elastic_[e];
+    if (eb.body < 0 || eb.body >= n || !eb.model)
+      throw InputError("", fmt::format("elastic body {}", e), "refers to no body of the tree or has no model");
+    if (elastic_of_[eb.body] >= 0) throw InputError("", bodies_[eb.body].name, "the body has two elastic models");
+    const Joint& j = joints[jointOf[eb.body]];
+    bool free_root = j.parent < 0 && j.p_parent.isZero(0) && j.p_child.isZero(0) && j.A_parent_joint.isIdentity(0) &&
+                     j.A_child_joint.isIdentity(0);
+    for (int m = 0; m < kJointMotions; ++m) free_root = free_root && j.kind[m] == MotionKind::Free;
+    if (!free_root)
+      throw InputError("", j.name,
+                       "an elastic body must be a root body on a free joint to the ground with identity frames");
+    elastic_of_[eb.body] = static_cast<int>(e);
+    modal_offset_.push_back(coordinates_);
+    coordinates_ += eb.model->modes();
+  }
   // A body's Jacobian columns are zero except for the coordinates of the joints between it and the
-  // ground; the dynamics sums only over those.
+  // ground (and the modal coordinates of elastic bodies on that path); the dynamics sums only over those.
   active_.assign(n, {});
-  for (const auto& j : joints_) {
-    if (j.parent >= 0) active_[j.child] = active_[j.parent];
+  attach_interface_.assign(joints_.size(), -1);
+  for (size_t ji = 0; ji < joints_.size(); ++ji) {
+    const auto& j = joints_[ji];
+    if (j.parent >= 0) {
+      active_[j.child] = active_[j.parent];
+      if (const int e = elastic_of_[j.parent]; e >= 0) {
+        auto& eb = elastic_[e];
+        for (int i = 0; i < eb.model->modes(); ++i) active_[j.child].push_back(modal_offset_[e] + i);
+        attach_interface_[ji] = attachmentInterface(eb, j.p_parent);
+      }
+    }
     for (int m = 0; m < kJointMotions; ++m)
       if (index_[j.child][m] >= 0) active_[j.child].push_back(index_[j.child][m]);
   }
+}
+
+int MultibodyTree::attachmentInterface(ElasticTreeBody& eb, const Vector3d& p_body) {
+  int best = -1;
+  double d2 = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < eb.interfaces.size(); ++i)
+    if (const double d = (eb.interfaces[i].point_body - p_body).squaredNorm(); d < d2)
+      d2 = d, best = static_cast<int>(i);
+  if (best >= 0) return best;
+  // No interfaces given: the nearest node, translation only.
+  const auto& data = eb.model->data();
+  const int k = nearestNode(data, p_body);
+  ElasticInterface f;
+  f.name = fmt::format("node {}", k);
+  f.point_body = data.rho_body[static_cast<size_t>(k)];
+  f.H_t = data.H.middleRows(3 * k, 3);
+  f.H_r.setZero(3, data.H.cols());
+  eb.interfaces.push_back(std::move(f));
+  return static_cast<int>(eb.interfaces.size()) - 1;
 }
 
 TreeWorkspace MultibodyTree::makeWorkspace() const {
@@ -89,6 +156,19 @@ TreeWorkspace MultibodyTree::makeWorkspace() const {
   ws.M.resize(coordinates_, coordinates_);
   ws.rhs.resize(coordinates_);
   ws.ldlt = Eigen::LDLT<Eigen::MatrixXd>(coordinates_);
+  ws.elastic.reserve(elastic_.size());
+  for (size_t e = 0; e < elastic_.size(); ++e) {
+    const auto& eb = elastic_[e];
+    auto& ew = ws.elastic.emplace_back(*eb.model);
+    const int dofs = eb.model->dofs();
+    for (int m = 0; m < kJointMotions; ++m) ew.coordinates.push_back(index_[eb.body][m]);
+    for (int i = 0; i < eb.model->modes(); ++i) ew.coordinates.push_back(modal_offset_[e] + i);
+    ew.q.setZero(dofs);
+    ew.qdot.setZero(dofs);
+    ew.M.setZero(dofs, dofs);
+    ew.Q.setZero(dofs);
+    ew.Q_applied.setZero(dofs);
+  }
   return ws;
 }
 
@@ -103,26 +183,64 @@ void MultibodyTree::initialState(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen
 
 void MultibodyTree::kinematics(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
                                const Eigen::Ref<const Eigen::VectorXd>& qdot, TreeWorkspace& ws) const {
-  for (const auto& j : joints_) {
+  for (size_t ji = 0; ji < joints_.size(); ++ji) {
+    const auto& j = joints_[ji];
     const int b = j.child, p = j.parent;
-    // Parent frame (ground: identity at rest).
-    Vector3d r_p = Vector3d::Zero(), v_p = Vector3d::Zero(), w_p = Vector3d::Zero();
-    Vector3d a_p = Vector3d::Zero(), alpha_p = Vector3d::Zero();
-    Matrix3d A_p = Matrix3d::Identity();
     auto& Jv = ws.Jv[b];
     auto& Jw = ws.Jw[b];
+    // The joint frame on the parent: origin o, axes B, its velocity, angular velocity, bias accelerations
+    // (at qddot = 0) and Jacobians (Jv, Jw of o and of the frame; the lever arm to the child follows below).
+    Vector3d o = j.p_parent, v_o = Vector3d::Zero(), w_o = Vector3d::Zero();
+    Vector3d a_o = Vector3d::Zero(), alpha_o = Vector3d::Zero();
+    Matrix3d B = j.A_parent_joint;
     if (p >= 0) {
       const auto& kp = ws.bodies[p];
-      r_p = kp.r_track, v_p = kp.v_track, w_p = kp.omega_track, A_p = kp.A_track_body;
-      a_p = ws.bias_v[p], alpha_p = ws.bias_w[p];
-      Jw = ws.Jw[p];
-      Jv = ws.Jv[p];  // lever-arm term added below, once r_b is known
+      const Matrix3d& A_p = kp.A_track_body;
+      Vector3d p_body = j.p_parent;
+      Matrix3d A_attach = A_p;
+      const int iface = attach_interface_[ji];
+      if (iface >= 0) {  // elastic parent: the interface moves and turns with the modal coordinates
+        const int e = elastic_of_[p];
+        const auto& f = elastic_[e].interfaces[static_cast<size_t>(iface)];
+        const int nm = elastic_[e].model->modes();
+        const auto w = q.segment(modal_offset_[e], nm);
+        const auto wd = qdot.segment(modal_offset_[e], nm);
+        Vector3d u, theta, u_dot, theta_dot;
+        u.noalias() = f.H_t * w;
+        theta.noalias() = f.H_r * w;
+        u_dot.noalias() = f.H_t * wd;
+        theta_dot.noalias() = f.H_r * wd;
+        p_body += u;
+        // The interface turns by R = exp(skew(theta)); its angular velocity (parent axes) is J_l(theta)
+        // theta_dot with the left Jacobian J_l of SO(3), whose rate enters the bias acceleration.
+        if (theta.squaredNorm() > 0)
+          A_attach = A_p * Eigen::AngleAxisd(theta.norm(), theta.normalized()).toRotationMatrix();
+        const Matrix3d Jl = leftJacobianSO3(theta);
+        const Vector3d u_rate = A_p * u_dot, theta_rate = A_p * (Jl * theta_dot);
+        v_o += u_rate;
+        w_o += theta_rate;
+        a_o += 2.0 * kp.omega_track.cross(u_rate);  // Coriolis of the interface's elastic velocity
+        alpha_o += kp.omega_track.cross(theta_rate) + A_p * (leftJacobianRate(theta, theta_dot) * theta_dot);
+        Jv = ws.Jv[p];
+        Jw = ws.Jw[p];
+        Jv.middleCols(modal_offset_[e], nm).noalias() = A_p * f.H_t;
+        Jw.middleCols(modal_offset_[e], nm).noalias() = (A_p * Jl) * f.H_r;
+      } else {
+        Jv = ws.Jv[p];
+        Jw = ws.Jw[p];
+      }
+      const Vector3d lever = A_p * p_body;
+      o = kp.r_track + lever;
+      B = A_attach * j.A_parent_joint;
+      v_o += kp.v_track + kp.omega_track.cross(lever);
+      w_o += kp.omega_track;
+      a_o += ws.bias_v[p] + ws.bias_w[p].cross(lever) + kp.omega_track.cross(kp.omega_track.cross(lever));
+      alpha_o += ws.bias_w[p];
+      for (int c : active_[p]) Jv.col(c) += Vector3d(ws.Jw[p].col(c)).cross(lever);
     } else {
       Jv.setZero();
       Jw.setZero();
     }
-    const Matrix3d B = A_p * j.A_parent_joint;  // joint frame on the parent
-    const Vector3d o = r_p + A_p * j.p_parent;
 
     // Values, rates and accelerations of the six elementary motions.
     double val[kJointMotions], rate[kJointMotions], acc[kJointMotions];
@@ -148,7 +266,7 @@ void MultibodyTree::kinematics(double t, const Eigen::Ref<const Eigen::VectorXd>
     const Vector3d o_t = o + B * tr;  // centre of the rotations
     // Rotations z, x, y: world axis of each and the frame's angular velocity before it.
     Matrix3d R = B;
-    Vector3d w_frame = w_p, alpha_frame = alpha_p;
+    Vector3d w_frame = w_o, alpha_frame = alpha_o;
     Vector3d rot_axis[3];
     const int rot_motions[3] = {kRz, kRx, kRy};
     Vector3d axis_dot_bias[3];
@@ -168,27 +286,28 @@ void MultibodyTree::kinematics(double t, const Eigen::Ref<const Eigen::VectorXd>
     k.omega_body = k.A_track_body.transpose() * w_frame;
     k.angles = anglesFromRotation(k.A_track_body);
 
-    const Vector3d lever_p = k.r_track - r_p;    // from parent centre of mass
+    const Vector3d lever_o = k.r_track - o;      // from the joint frame origin on the parent
     const Vector3d lever_rot = k.r_track - o_t;  // from the rotation centre
-    // Velocity: v = v_p + w_p x (r - r_p) + B tdot + sum e_k x (r - o_t) qdot_k.
-    Vector3d v = v_p + w_p.cross(lever_p) + tr_rate;
+    // Velocity: v = v_o + w_o x (r - o) + B tdot + sum e_k x (r - o_t) qdot_k.
+    Vector3d v = v_o + w_o.cross(lever_o) + tr_rate;
     for (int i = 0; i < 3; ++i) v += rot_axis[i].cross(lever_rot) * rate[rot_motions[i]];
     k.v_track = v;
 
     // Jacobian columns: inherited ones get the lever arm; own free motions add theirs.
-    if (p >= 0)
-      for (int c : active_[p]) Jv.col(c) += Vector3d(Jw.col(c)).cross(lever_p);
+    if (p >= 0) {
+      for (int c : active_[b]) Jv.col(c) += Vector3d(Jw.col(c)).cross(lever_o);  // own columns are still zero
+    }
     for (int m = kTx; m <= kTz; ++m)
-      if (const int c = index_[b][m]; c >= 0) Jv.col(c) += B.col(m);
+      if (const int c = index_[b][m]; c >= 0) Jv.col(c) = B.col(m);
     for (int i = 0; i < 3; ++i)
       if (const int c = index_[b][rot_motions[i]]; c >= 0) {
-        Jw.col(c) += rot_axis[i];
-        Jv.col(c) += rot_axis[i].cross(lever_rot);
+        Jw.col(c) = rot_axis[i];
+        Jv.col(c) = rot_axis[i].cross(lever_rot);
       }
 
     // Bias accelerations (all free qddot = 0; prescribed accelerations included).
-    const Vector3d v_ot = v_p + w_p.cross(o_t - r_p) + tr_rate;
-    Vector3d a = a_p + alpha_p.cross(lever_p) + w_p.cross(v - v_p) + w_p.cross(tr_rate) + tr_acc;
+    const Vector3d v_ot = v_o + w_o.cross(o_t - o) + tr_rate;
+    Vector3d a = a_o + alpha_o.cross(lever_o) + w_o.cross(v - v_o) + w_o.cross(tr_rate) + tr_acc;
     for (int i = 0; i < 3; ++i) {
       const int m = rot_motions[i];
       a += (axis_dot_bias[i].cross(lever_rot) + rot_axis[i].cross(v - v_ot)) * rate[m] +
@@ -197,13 +316,26 @@ void MultibodyTree::kinematics(double t, const Eigen::Ref<const Eigen::VectorXd>
     ws.bias_v[b] = a;
     ws.bias_w[b] = alpha_frame;
   }
+  // Elastic bodies: their model coordinates (root free joints: the joint coordinates themselves).
+  for (size_t e = 0; e < elastic_.size(); ++e) {
+    auto& ew = ws.elastic[e];
+    for (size_t i = 0; i < ew.coordinates.size(); ++i) {
+      ew.q[static_cast<Eigen::Index>(i)] = q[ew.coordinates[i]];
+      ew.qdot[static_cast<Eigen::Index>(i)] = qdot[ew.coordinates[i]];
+    }
+    ew.A = ws.bodies[elastic_[e].body].A_track_body;
+    ew.G = angularVelocityMatrix(ew.q.segment<3>(3));
+    ew.Q_applied.setZero();
+  }
 }
 
 void MultibodyTree::accelerations(const std::vector<Wrench>& wrenches, TreeWorkspace& ws,
                                   Eigen::Ref<Eigen::VectorXd> qddot) const {
   ws.M.setZero();
   ws.rhs.setZero();
+  for (size_t e = 0; e < elastic_.size(); ++e) addElasticBody(static_cast<int>(e), wrenches[elastic_[e].body], ws);
   for (int b = 0; b < bodyCount(); ++b) {
+    if (elastic_of_[b] >= 0) continue;
     const auto& body = bodies_[b];
     const auto& k = ws.bodies[b];
     const Matrix3d J_track = k.A_track_body * body.inertia.asDiagonal() * k.A_track_body.transpose();
@@ -229,9 +361,29 @@ void MultibodyTree::accelerations(const std::vector<Wrench>& wrenches, TreeWorks
   qddot = ws.ldlt.solve(ws.rhs);
 }
 
+void MultibodyTree::addElasticBody(int e, const Wrench& wrench, TreeWorkspace& ws) const {
+  const auto& eb = elastic_[e];
+  auto& ew = ws.elastic[e];
+  ElasticBodyLoads loads;
+  loads.gravity_track = ws.gravity_track;
+  eb.model->evaluate(ew.q, ew.qdot, loads, ew.body, ew.M, ew.Q);
+  // The wrench acts at the frame origin (the body's r_track); its moment turns the frame only.
+  ew.Q.head<3>() += wrench.force;
+  ew.Q.segment<3>(3) += ew.G.transpose() * (ew.A.transpose() * wrench.moment);
+  ew.Q += ew.Q_applied;
+  const int n = eb.model->dofs();
+  for (int i = 0; i < n; ++i) {
+    const int ci = ew.coordinates[static_cast<size_t>(i)];
+    ws.rhs[ci] += ew.Q[i];
+    for (int l = 0; l < n; ++l) ws.M(ci, ew.coordinates[static_cast<size_t>(l)]) += ew.M(i, l);
+  }
+}
+
 double MultibodyTree::kineticEnergy(const TreeWorkspace& ws) const {
   double e = 0;
+  for (const auto& ew : ws.elastic) e += 0.5 * ew.qdot.dot(ew.M * ew.qdot);
   for (int b = 0; b < bodyCount(); ++b) {
+    if (elastic_of_[b] >= 0) continue;
     const auto& k = ws.bodies[b];
     e += 0.5 * bodies_[b].mass * k.v_track.squaredNorm() +
          0.5 * k.omega_body.dot(bodies_[b].inertia.cwiseProduct(k.omega_body));
@@ -241,13 +393,23 @@ double MultibodyTree::kineticEnergy(const TreeWorkspace& ws) const {
 
 Vector3d MultibodyTree::linearMomentum(const TreeWorkspace& ws) const {
   Vector3d p = Vector3d::Zero();
-  for (int b = 0; b < bodyCount(); ++b) p += bodies_[b].mass * ws.bodies[b].v_track;
+  for (const auto& ew : ws.elastic) p += ew.M.topRows<3>() * ew.qdot;
+  for (int b = 0; b < bodyCount(); ++b)
+    if (elastic_of_[b] < 0) p += bodies_[b].mass * ws.bodies[b].v_track;
   return p;
 }
 
 Vector3d MultibodyTree::angularMomentum(const TreeWorkspace& ws) const {
   Vector3d h = Vector3d::Zero();
+  // Elastic body: M's rotation rows are G^T A^T (A S_t x v + A (J omega + I_theta_f wdot)), the angular
+  // momentum about the frame origin less r x p (elastic_body.cpp); needs M from accelerations().
+  for (const auto& ew : ws.elastic) {
+    const Vector3d p = ew.M.topRows<3>() * ew.qdot;
+    const Vector3d rows = ew.M.middleRows<3>(3) * ew.qdot;
+    h += ew.q.head<3>().cross(p) + ew.A * ew.G.transpose().partialPivLu().solve(rows);
+  }
   for (int b = 0; b < bodyCount(); ++b) {
+    if (elastic_of_[b] >= 0) continue;
     const auto& k = ws.bodies[b];
     h += k.r_track.cross(bodies_[b].mass * k.v_track) + k.A_track_body * bodies_[b].inertia.cwiseProduct(k.omega_body);
   }

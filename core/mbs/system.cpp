@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "core/base/error.h"
+#include "core/mbs/elastic_interface.h"
 
 namespace railflex::mbs {
 
@@ -49,6 +50,19 @@ System::System(MultibodyTree tree, std::vector<WheelsetContact> wheelsets, std::
     offset += e.element->stateSize();
   }
   element_states_ = offset - 2 * tree_.coordinateCount();
+  for (const auto& e : elements_) {
+    std::array<int, 2> nodes{-1, -1};
+    const std::array<int, 2> ends{e.body_a, e.body_b};
+    const std::array<const Attachment*, 2> at{&e.element->attachmentA(), &e.element->attachmentB()};
+    for (int i = 0; i < 2; ++i)
+      if (ends[i] >= 0 && tree_.elasticIndex(ends[i]) >= 0)
+        nodes[i] = nearestNode(tree_.elasticBodies()[tree_.elasticIndex(ends[i])].model->data(), at[i]->point_body);
+    element_nodes_.push_back(nodes);
+  }
+  for (const auto& w : wheelsets_)
+    if (w.rims && tree_.elasticIndex(w.body) < 0)
+      throw InputError("", tree_.bodies()[w.body].name,
+                       "an elastic wheelset's body must be an elastic body of the tree");
   if (track_.dynamics != TrackDynamics::Rigid) {
     if (!track_.model) throw InputError("", "/track/model", "a massless or inertial track needs its track model");
     track_dofs_ = track_.model->dofs();
@@ -129,6 +143,7 @@ SystemWorkspace System::makeWorkspace() const {
   ws.frames.resize(wheelsets_.size());
   ws.rails.resize(wheelsets_.size());
   ws.track_force = Eigen::VectorXd::Zero(track_dofs_);
+  ws.wheel_poses.resize(wheelsets_.size());
   return ws;
 }
 
@@ -196,10 +211,15 @@ void System::wheelsetContacts(double t, const Eigen::Ref<const Eigen::VectorXd>&
       const int r = static_cast<int>(side);
       auto& rail = ws.rails[i][r];
       rail = RailPointState{};
+      BodyKinematics posed;
+      const BodyKinematics& kc = contactKinematics(i, side, ws, posed);
+      Wrench elastic_scratch;  // an elastic wheelset's contact force goes onto its rim nodes instead
+      Wrench& on_wheelset = w.rims ? elastic_scratch : ws.wrenches[w.body];
       if (track_.dynamics == TrackDynamics::Rigid) {
-        ws.contacts[i][r] = evaluateConicalContact(w.geometry, contact_, side, k,
-                                                   railUnderWheel(f, w, side, s_rate, rail), ws.wrenches[w.body]);
+        const RailUnderWheel under = railUnderWheel(f, w, side, s_rate, rail);
+        ws.contacts[i][r] = evaluateConicalContact(w.geometry, contact_, side, kc, under, on_wheelset);
         rail.force_local = -ws.contacts[i][r].force_track;
+        if (w.rims) applyElasticContact(i, side, under, elastic_scratch, kc, ws);
         continue;
       }
       const auto& shape = shapes_[i][r];
@@ -216,8 +236,8 @@ void System::wheelsetContacts(double t, const Eigen::Ref<const Eigen::VectorXd>&
           RailPointState probe = rail;
           probe.vy = vy, probe.vz = vz;
           Wrench scratch;
-          const auto c =
-              evaluateConicalContact(w.geometry, contact_, side, k, railUnderWheel(f, w, side, s_rate, probe), scratch);
+          const auto c = evaluateConicalContact(w.geometry, contact_, side, kc,
+                                                railUnderWheel(f, w, side, s_rate, probe), scratch);
           return Eigen::Vector2d(-c.force_track.y(), -c.force_track.z());
         };
         const Eigen::Vector2d F0 = railForce(0, 0);
@@ -232,9 +252,10 @@ void System::wheelsetContacts(double t, const Eigen::Ref<const Eigen::VectorXd>&
         xdot[offset + dy] = rail.vy;
         xdot[offset + dz] = rail.vz;
       }
-      ws.contacts[i][r] = evaluateConicalContact(w.geometry, contact_, side, k,
-                                                 railUnderWheel(f, w, side, s_rate, rail), ws.wrenches[w.body]);
+      const RailUnderWheel under = railUnderWheel(f, w, side, s_rate, rail);
+      ws.contacts[i][r] = evaluateConicalContact(w.geometry, contact_, side, kc, under, on_wheelset);
       rail.force_local = -ws.contacts[i][r].force_track;
+      if (w.rims) applyElasticContact(i, side, under, elastic_scratch, kc, ws);
       addShapeLoad(shape.lateral_dofs, shape.lateral, rail.force_local.y(), ws.track_force);
       addShapeLoad(shape.vertical_dofs, shape.vertical, rail.force_local.z(), ws.track_force);
     }
@@ -254,8 +275,9 @@ void System::derivative(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Ei
   tree_.kinematics(t, x.head(n), x.segment(n, n), ws.tree);
   for (int b = 0; b < tree_.bodyCount(); ++b) {
     ws.wrenches[b] = Wrench{};
-    ws.wrenches[b].force.z() = -tree_.bodies()[b].mass * gravity_;
+    if (tree_.elasticIndex(b) < 0) ws.wrenches[b].force.z() = -tree_.bodies()[b].mass * gravity_;
   }
+  ws.tree.gravity_track = Vector3d(0, 0, -gravity_);  // elastic bodies: on every node
   wheelsetContacts(t, x, xdot, ws);
   auto kinematicsOf = [&](int body) -> const BodyKinematics& {
     return body < 0 ? groundKinematics() : ws.tree.bodies[body];
@@ -265,17 +287,86 @@ void System::derivative(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Ei
     const int m = e.element->stateSize();
     const auto state = x.segment(e.state_offset, m);
     auto& result = ws.elements[i];
-    e.element->evaluate(t, kinematicsOf(e.body_a), kinematicsOf(e.body_b), state, result);
-    if (e.body_a >= 0)
+    const auto& nodes = element_nodes_[i];
+    BodyKinematics moved_a, moved_b;
+    const BodyKinematics& ka =
+        nodes[0] >= 0 ? elementEndKinematics(e.body_a, nodes[0], ws, moved_a) : kinematicsOf(e.body_a);
+    const BodyKinematics& kb =
+        nodes[1] >= 0 ? elementEndKinematics(e.body_b, nodes[1], ws, moved_b) : kinematicsOf(e.body_b);
+    e.element->evaluate(t, ka, kb, state, result);
+    if (nodes[0] >= 0)
+      applyElementEnd(e.body_a, nodes[0], result.on_a, ka, ws);
+    else if (e.body_a >= 0)
       ws.wrenches[e.body_a].force += result.on_a.force, ws.wrenches[e.body_a].moment += result.on_a.moment;
-    if (e.body_b >= 0)
+    if (nodes[1] >= 0)
+      applyElementEnd(e.body_b, nodes[1], result.on_b, kb, ws);
+    else if (e.body_b >= 0)
       ws.wrenches[e.body_b].force += result.on_b.force, ws.wrenches[e.body_b].moment += result.on_b.moment;
-    if (m)
-      e.element->stateDerivative(t, kinematicsOf(e.body_a), kinematicsOf(e.body_b), state,
-                                 xdot.segment(e.state_offset, m));
+    if (m) e.element->stateDerivative(t, ka, kb, state, xdot.segment(e.state_offset, m));
   }
   xdot.head(n) = x.segment(n, n);
   tree_.accelerations(ws.wrenches, ws.tree, xdot.segment(n, n));
+}
+
+// ---- elastic wheelsets and elastic force element ends (docs/methods/elastic-body.md) ----
+
+const BodyKinematics& System::contactKinematics(size_t i, Side side, SystemWorkspace& ws, BodyKinematics& posed) const {
+  const auto& w = wheelsets_[i];
+  const auto& k = ws.tree.bodies[w.body];
+  if (!w.rims) return k;
+  const int e = tree_.elasticIndex(w.body);
+  const auto& ew = ws.tree.elastic[static_cast<size_t>(e)];
+  const int nm = tree_.elasticBodies()[static_cast<size_t>(e)].model->modes();
+  auto& pose = ws.wheel_poses[i][static_cast<int>(side)];
+  pose = wheelPose(*w.rims, side, ew.q[5], ew.q.tail(nm), ew.qdot.tail(nm));
+  posed = posedWheelKinematics(k, w.rims->wheel(side), pose);
+  return posed;
+}
+
+void System::applyElasticContact(size_t i, Side side, const RailUnderWheel& rail, const Wrench& on_posed,
+                                 const BodyKinematics& posed, SystemWorkspace& ws) const {
+  const auto& w = wheelsets_[i];
+  const int e = tree_.elasticIndex(w.body);
+  auto& ew = ws.tree.elastic[static_cast<size_t>(e)];
+  const auto& k = ws.tree.bodies[w.body];
+  // Rigid part: the wrench about the posed frame's origin, moved to the body frame origin.
+  ws.wrenches[w.body].force += on_posed.force;
+  ws.wrenches[w.body].moment += on_posed.moment + (posed.r_track - k.r_track).cross(on_posed.force);
+  const int nm = tree_.elasticBodies()[static_cast<size_t>(e)].model->modes();
+  addContactModalForce(*w.rims, side, ws.wheel_poses[i][static_cast<int>(side)], ws.contacts[i][static_cast<int>(side)],
+                       rail.A_inertial_local, rail.origin, k, ew.Q_applied.tail(nm));
+}
+
+const BodyKinematics& System::elementEndKinematics(int body, int node, SystemWorkspace& ws,
+                                                   BodyKinematics& moved) const {
+  // The body frame carried along by the node's elastic translation: the attachment point then moves
+  // with the node (and turns with the frame).
+  const int e = tree_.elasticIndex(body);
+  const auto& model = *tree_.elasticBodies()[static_cast<size_t>(e)].model;
+  const auto& ew = ws.tree.elastic[static_cast<size_t>(e)];
+  const auto& k = ws.tree.bodies[body];
+  moved = k;
+  if (model.modes() == 0) return moved;
+  const auto Hk = model.data().H.middleRows(3 * node, 3);
+  Vector3d u, u_rate;
+  u.noalias() = Hk * ew.q.tail(model.modes());
+  u_rate.noalias() = Hk * ew.qdot.tail(model.modes());
+  const Vector3d offset = k.A_track_body * u;
+  moved.r_track = k.r_track + offset;
+  moved.v_track = k.v_track + k.omega_track.cross(offset) + k.A_track_body * u_rate;
+  return moved;
+}
+
+void System::applyElementEnd(int body, int node, const Wrench& on_end, const BodyKinematics& moved,
+                             SystemWorkspace& ws) const {
+  // The force acts at the node; the rest of the moment (about the node) turns the frame.
+  const int e = tree_.elasticIndex(body);
+  const auto& model = *tree_.elasticBodies()[static_cast<size_t>(e)].model;
+  auto& ew = ws.tree.elastic[static_cast<size_t>(e)];
+  const Vector3d rho_track = moved.A_track_body * model.data().rho_body[static_cast<size_t>(node)];
+  model.addNodalForce(ew.A, ew.G, ew.q.tail(model.modes()), node, on_end.force, ew.Q_applied);
+  const Vector3d moment = on_end.moment - rho_track.cross(on_end.force);
+  ew.Q_applied.segment<3>(3) += ew.G.transpose() * (ew.A.transpose() * moment);
 }
 
 }  // namespace railflex::mbs

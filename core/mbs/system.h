@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 
 #include "core/mbs/conical_wheel_contact.h"
+#include "core/mbs/elastic_wheelset.h"
 #include "core/mbs/force_elements/force_element.h"
 #include "core/mbs/multibody_tree.h"
 #include "core/track/track_geometry.h"
@@ -30,6 +31,9 @@ struct WheelsetContact {
   ConicalWheelsetGeometry geometry;
   double s0 = 0;     // distance along the track at t = 0 [m]
   double speed = 0;  // nominal forward speed: s0 + speed t is the first guess of the projection [m/s]
+  // Elastic wheelset (the body is an elastic body of the tree): its rim structure; null = rigid.
+  std::shared_ptr<const ElasticWheelsetRims> rims;
+  std::vector<ElasticControlNode> control_nodes;  // output points of an elastic wheelset
 };
 
 // A force element between two tree bodies (index -1: the ground), with its internal states at
@@ -89,6 +93,7 @@ struct SystemWorkspace {
   bool frames_valid = false;                               // frames hold a previous evaluation (projection guess)
   std::vector<std::array<RailPointState, 2>> rails;        // per wheelset: left, right
   Eigen::VectorXd track_force;                             // generalized force on the track DOFs
+  std::vector<std::array<WheelPose, 2>> wheel_poses;       // per wheelset: elastic profile pose, left, right
 };
 
 class System {
@@ -122,6 +127,14 @@ class System {
                                 const RailPointState& rail) const;
   void wheelsetContacts(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot,
                         SystemWorkspace& ws) const;
+  // Elastic wheelsets: the posed wheel's kinematics for the contact, and the contact force onto the rim.
+  const BodyKinematics& contactKinematics(size_t wheelset, Side side, SystemWorkspace& ws, BodyKinematics& posed) const;
+  void applyElasticContact(size_t wheelset, Side side, const RailUnderWheel& rail, const Wrench& on_posed,
+                           const BodyKinematics& posed, SystemWorkspace& ws) const;
+  // A force element end on an elastic body acts at the node nearest to its attachment point.
+  const BodyKinematics& elementEndKinematics(int body, int node, SystemWorkspace& ws, BodyKinematics& moved) const;
+  void applyElementEnd(int body, int node, const Wrench& on_end, const BodyKinematics& moved,
+                       SystemWorkspace& ws) const;
 
   MultibodyTree tree_;
   std::vector<WheelsetContact> wheelsets_;
@@ -133,6 +146,7 @@ class System {
   int track_dofs_ = 0, track_states_ = 0;
   Eigen::MatrixXd M_inv_, C_, K_;                             // dense track matrices (small lumped models)
   std::vector<std::array<track::RailPointShape, 2>> shapes_;  // per wheelset: left, right rail points
+  std::vector<std::array<int, 2>> element_nodes_;  // per force element: node of end a, b on an elastic body, or -1
 };
 
 }  // namespace railflex::mbs

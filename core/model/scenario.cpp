@@ -111,6 +111,12 @@ WheelsetSpec wheelsetFromJson(const json& j) {
   w.position = j["position"];
   const auto& ini = j["initial"];
   w.initial = {ini["y"], ini["yaw"], ini["vy"], ini["yaw_rate"]};
+  const auto& el = j["elastic"];
+  w.elastic.modal = el["modal"];
+  w.elastic.max_modes = el["max_modes"];
+  w.elastic.fmax = el["fmax"];
+  w.elastic.damping_ratio = el["damping_ratio"];
+  for (const auto& c : el["control_nodes"]) w.elastic.control_nodes.push_back({c["name"], vec3(c["point"])});
   return w;
 }
 std::array<double, 6> array6(const json& j) {
@@ -209,6 +215,16 @@ json trackDocument(const TrackSpec& t) {
   return j;
 }
 
+static json elasticToJson(const ElasticWheelsetSpec& e) {
+  json nodes = json::array();
+  for (const auto& c : e.control_nodes) nodes.push_back({{"name", c.name}, {"point", toJson3(c.point)}});
+  return {{"modal", e.modal},
+          {"max_modes", e.max_modes},
+          {"fmax", e.fmax},
+          {"damping_ratio", e.damping_ratio},
+          {"control_nodes", nodes}};
+}
+
 json toJson(const Scenario& s) {
   json wheelsets = json::array();
   for (const auto& w : s.wheelsets) {
@@ -222,7 +238,8 @@ json toJson(const Scenario& s) {
          {"contact_distance", w.contact_distance},
          {"position", w.position},
          {"initial",
-          {{"y", w.initial.y}, {"yaw", w.initial.yaw}, {"vy", w.initial.vy}, {"yaw_rate", w.initial.yaw_rate}}}});
+          {{"y", w.initial.y}, {"yaw", w.initial.yaw}, {"vy", w.initial.vy}, {"yaw_rate", w.initial.yaw_rate}}},
+         {"elastic", elasticToJson(w.elastic)}});
   }
   json bodies = json::array(), joints = json::array();
   for (const auto& b : s.bodies) bodies.push_back(toJson(b));

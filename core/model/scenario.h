@@ -23,6 +23,21 @@ struct WheelsetInitial {
   double yaw_rate = 0;  // [rad/s]
 };
 
+// An output point of an elastic wheelset (the nearest mesh node).
+struct ControlNodeSpec {
+  std::string name;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  // wheelset body frame [m]
+};
+
+// The reduced elastic body of an elastic wheelset.
+struct ElasticWheelsetSpec {
+  std::string modal;          // .rfmodal file, relative to the scenario file
+  int max_modes = -1;         // -1: all
+  double fmax = 0;            // [Hz], 0: no limit
+  double damping_ratio = -1;  // -1: the file's
+  std::vector<ControlNodeSpec> control_nodes;
+};
+
 struct WheelsetSpec {
   std::string name;
   std::string type = "rigid";
@@ -33,6 +48,7 @@ struct WheelsetSpec {
   double contact_distance = 1.5;                      // lateral distance of the two contact points, 2 s [m]
   double position = 0;                                // initial distance along the track s [m]
   WheelsetInitial initial;
+  ElasticWheelsetSpec elastic;  // type "elastic" only; mass and inertia then come from the .rfmodal
 };
 
 // A rigid body of the vehicle other than a wheelset (car body, bogie frame, axle box, ...).

@@ -20,6 +20,37 @@ Spec wheelsetInitialSpec() {
       }});
 }
 
+Spec controlNodeSpec() {
+  return std::make_shared<ObjectSpec>(ObjectSpec{
+      "control node",
+      "An output point of an elastic wheelset: the mesh node nearest to `point` reports its elastic "
+      "displacement (body axes, rotating with the wheel) and, when the .rfmodal holds stress modes, its von "
+      "Mises stress.",
+      {
+          text("name", "Name of the output group (/WHEELSET/elastic/NAME/...).").isRequired(),
+          vector("point", 3, "m", "Point in the wheelset body frame (y along the axle, origin at the centre).")
+              .isRequired(),
+      }});
+}
+
+Spec elasticWheelsetSpec() {
+  return std::make_shared<ObjectSpec>(ObjectSpec{
+      "elastic wheelset",
+      "The reduced elastic body of an elastic wheelset (type \"elastic\"): a .rfmodal file written by "
+      "`railflex reduce` from a revolved wheelset mesh. Mass, inertia and the modes come from the file; "
+      "joints on the wheelset attach at the file's nearest interface (e.g. the journals).",
+      {
+          text("modal", "The .rfmodal file, relative to the scenario file (required for type \"elastic\").")
+              .defaults(""),
+          integer("max_modes", "Use at most this many modes (the lowest); -1: all.").defaults(-1).atLeast(-1),
+          number("fmax", "Hz", "Use only modes up to this frequency; 0: no limit.").defaults(0.0).nonNegative(),
+          number("damping_ratio", "", "Modal damping of every mode (fraction of critical); -1: the file's.")
+              .defaults(-1.0)
+              .range(-1.0, 1.0),
+          objectArray("control_nodes", controlNodeSpec(), "Output points (displacement, von Mises stress)."),
+      }});
+}
+
 Spec wheelsetSpec() {
   return std::make_shared<ObjectSpec>(ObjectSpec{
       "wheelset",
@@ -28,7 +59,9 @@ Spec wheelsetSpec() {
       "Klingel and Wickens).",
       {
           text("name", "Unique name; the result groups use it (/NAME/...).").isRequired(),
-          choice("type", {"rigid"}, "Rigid body wheelset.").defaults("rigid"),
+          choice("type", {"rigid", "elastic"},
+                 "Rigid body wheelset, or elastic (floating frame, modes from `elastic.modal`).")
+              .defaults("rigid"),
           number("mass", "kg", "Mass of the wheelset.").isRequired().positive(),
           vector("inertia", 3, "kg m^2", "Principal moments of inertia about x (roll), y (axle) and z (yaw).")
               .isRequired()
@@ -43,6 +76,7 @@ Spec wheelsetSpec() {
               .positive(),
           number("position", "m", "Initial distance along the track.").defaults(0.0),
           object("initial", wheelsetInitialSpec(), "Initial displacement and velocity."),
+          object("elastic", elasticWheelsetSpec(), "The elastic body of an elastic wheelset (type \"elastic\")."),
       }});
 }
 

@@ -1,0 +1,156 @@
+#include "core/mbs/elastic_wheelset.h"
+
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <utility>
+
+#include <fmt/format.h>
+#include <Eigen/LU>
+
+#include "core/base/error.h"
+
+namespace railflex::mbs {
+
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+double vonMises(const Eigen::Matrix<double, 6, 1>& s) {
+  const double a = s[0] - s[1], b = s[1] - s[2], c = s[2] - s[0];
+  return std::sqrt(0.5 * (a * a + b * b + c * c) + 3 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
+}
+
+ElasticWheelsetRims::ElasticWheelsetRims(const fe::Mesh& mesh, const ElasticBodyData& body) {
+  const auto& rs = mesh.revolved;
+  const int n = mesh.nodeCount();
+  if (rs.section_count < 3 || static_cast<int>(rs.section.size()) != n || static_cast<int>(rs.plane_node.size()) != n ||
+      rs.profile_sizes.size() != 2)
+    throw InputError("", "revolved",
+                     "expected a revolved wheelset mesh (sections, plane nodes and the two running surfaces)");
+  if (std::abs(rs.section_count * rs.d_alpha - 2 * std::numbers::pi) > 1e-6)
+    throw InputError("", "revolved", "expected sections all around the axle (section_count * d_alpha = 2 pi)");
+  if (static_cast<int>(body.rho_body.size()) != n)
+    throw InputError("", "revolved", "the mesh and the modal body have different node counts");
+  d_alpha_ = rs.d_alpha;
+  sections_ = rs.section_count;
+  std::map<std::pair<int, int>, int> node_of;  // (plane node, section) -> node
+  for (int k = 0; k < n; ++k) node_of[{rs.plane_node[k], rs.section[k]}] = k;
+  const Eigen::Index nm = body.H.cols();
+  size_t first = 0;
+  for (int w = 0; w < 2; ++w) {
+    auto& rim = wheels_[w];
+    const int count = rs.profile_sizes[w];
+    if (count < 2 || first + static_cast<size_t>(count) > rs.profile_nodes_2d.size())
+      throw InputError("", "revolved/profile_sizes", "expected at least two profile nodes per running surface");
+    rim.nodes.assign(sections_, std::vector<int>(count));
+    for (int j = 0; j < sections_; ++j)
+      for (int i = 0; i < count; ++i) {
+        const auto it = node_of.find({rs.profile_nodes_2d[first + i], j});
+        if (it == node_of.end())
+          throw InputError(
+              "", "revolved/profile_nodes_2d",
+              fmt::format("profile plane node {} has no node in section {}", rs.profile_nodes_2d[first + i], j));
+        rim.nodes[j][i] = it->second;
+      }
+    first += static_cast<size_t>(count);
+    rim.centroid.setZero();
+    for (int i = 0; i < count; ++i) {
+      const Vector3d& p = body.rho_body[static_cast<size_t>(rim.nodes[0][i])];
+      rim.y.push_back(p.y());
+      rim.r.push_back(std::hypot(p.x(), p.z()));
+      rim.centroid += Eigen::Vector2d(p.y(), -rim.r.back()) / count;
+    }
+    // Least squares of the pose: rows (1, 0, -(z - c_z)) and (0, 1, y - c_y) per node.
+    Eigen::MatrixXd D = Eigen::MatrixXd::Zero(2 * count, 3);
+    for (int i = 0; i < count; ++i) {
+      D.row(2 * i) << 1, 0, -(-rim.r[i] - rim.centroid.y());
+      D.row(2 * i + 1) << 0, 1, rim.y[i] - rim.centroid.x();
+    }
+    const Eigen::Matrix3d DtD = D.transpose() * D;
+    if (std::abs(DtD.determinant()) < 1e-18)
+      throw InputError("", "revolved/profile_nodes_2d", "the running-surface nodes do not determine a profile pose");
+    const Eigen::MatrixXd F = DtD.inverse() * D.transpose();  // 3 x 2 count
+    rim.pose_modes.resize(sections_);
+    for (int j = 0; j < sections_; ++j) {
+      const double a = j * d_alpha_;
+      const Vector3d e_r(std::sin(a), 0, std::cos(a));
+      Eigen::MatrixXd d(2 * count, nm);  // (axial, -radial) displacement per mode
+      for (int i = 0; i < count; ++i) {
+        const auto Hk = body.H.middleRows(3 * static_cast<Eigen::Index>(rim.nodes[j][i]), 3);
+        d.row(2 * i) = Hk.row(1);
+        d.row(2 * i + 1) = -(e_r.transpose() * Hk);
+      }
+      rim.pose_modes[j] = F * d;
+    }
+  }
+  // Left is +y (the track frame's convention); the mesh's own order of the running surfaces may differ.
+  if (wheels_[0].centroid.x() < wheels_[1].centroid.x()) std::swap(wheels_[0], wheels_[1]);
+  if (!(wheels_[0].centroid.x() > 0 && wheels_[1].centroid.x() < 0))
+    throw InputError("", "revolved/profile_nodes_2d", "expected one running surface at y > 0 and one at y < 0");
+}
+
+ElasticWheelsetRims::SectionPair ElasticWheelsetRims::contactSections(double pitch) const {
+  double a = std::fmod(std::numbers::pi - pitch, 2 * std::numbers::pi);
+  if (a < 0) a += 2 * std::numbers::pi;
+  const double u = a / d_alpha_;
+  SectionPair s;
+  const double base = std::floor(u);
+  s.t = u - base;
+  s.j0 = static_cast<int>(base) % sections_;
+  s.j1 = (s.j0 + 1) % sections_;
+  return s;
+}
+
+WheelPose wheelPose(const ElasticWheelsetRims& rims, Side side, double pitch,
+                    const Eigen::Ref<const Eigen::VectorXd>& w, const Eigen::Ref<const Eigen::VectorXd>& wdot) {
+  WheelPose p;
+  p.sections = rims.contactSections(pitch);
+  if (w.size() == 0) return p;
+  const auto& rim = rims.wheel(side);
+  const auto& P0 = rim.pose_modes[static_cast<size_t>(p.sections.j0)];
+  const auto& P1 = rim.pose_modes[static_cast<size_t>(p.sections.j1)];
+  const double t = p.sections.t;
+  Vector3d a, b;
+  a.noalias() = P0 * w;
+  b.noalias() = P1 * w;
+  p.pose = (1 - t) * a + t * b;
+  a.noalias() = P0 * wdot;
+  b.noalias() = P1 * wdot;
+  p.pose_rate = (1 - t) * a + t * b;
+  return p;
+}
+
+BodyKinematics posedWheelKinematics(const BodyKinematics& k, const ElasticWheelRim& rim, const WheelPose& p) {
+  const Matrix3d A_ns = rotationYawRoll(k.angles[0], k.angles[1]);
+  const double cy = rim.centroid.x(), cz = rim.centroid.y();
+  const Vector3d d0(0, p.pose[0] + p.pose[2] * cz, p.pose[1] - p.pose[2] * cy);
+  const Vector3d d0_rate(0, p.pose_rate[0] + p.pose_rate[2] * cz, p.pose_rate[1] - p.pose_rate[2] * cy);
+  BodyKinematics e = k;
+  const Vector3d offset = A_ns * d0;
+  e.r_track = k.r_track + offset;
+  e.angles[1] = k.angles[1] + p.pose[2];
+  e.A_track_body = rotationFromAngles(e.angles);
+  e.omega_track = k.omega_track + A_ns.col(0) * p.pose_rate[2];
+  e.omega_body = e.A_track_body.transpose() * e.omega_track;
+  e.v_track = k.v_track + k.omega_track.cross(offset) + A_ns * d0_rate;
+  return e;
+}
+
+void addContactModalForce(const ElasticWheelsetRims& rims, Side side, const WheelPose& pose, const WheelContactState& c,
+                          const Matrix3d& A_inertial_local, const Vector3d& origin, const BodyKinematics& k,
+                          Eigen::Ref<Eigen::VectorXd> Q_modal) {
+  if (!c.in_contact || Q_modal.size() == 0) return;
+  const auto& rim = rims.wheel(side);
+  const Matrix3d A_ns = rotationYawRoll(k.angles[0], k.angles[1]);
+  const Vector3d F = A_ns.transpose() * (A_inertial_local * c.force_track);
+  const Vector3d p = A_ns.transpose() * (origin + A_inertial_local * c.point_track - k.r_track);
+  const Vector3d M = A_ns.transpose() * (c.creep_force.mz * (A_inertial_local * c.normal_track));
+  // The profile centroid where the pose has put it; g_phi is the moment about it (axis x).
+  const double cy = rim.centroid.x() + pose.pose[0], cz = rim.centroid.y() + pose.pose[1];
+  const Vector3d g(F.y(), F.z(), (p.y() - cy) * F.z() - (p.z() - cz) * F.y() + M.x());
+  const double t = pose.sections.t;
+  Q_modal.noalias() += (1 - t) * (rim.pose_modes[static_cast<size_t>(pose.sections.j0)].transpose() * g);
+  Q_modal.noalias() += t * (rim.pose_modes[static_cast<size_t>(pose.sections.j1)].transpose() * g);
+}
+
+}  // namespace railflex::mbs

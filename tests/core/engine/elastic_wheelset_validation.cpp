@@ -1,0 +1,311 @@
+// Validation of the elastic wheelset in the engine (core/mbs/elastic_wheelset.*, multibody_tree.*,
+// vehicle_builder.cpp; method: docs/methods/elastic-body.md, DESIGN.md section 6). The wheelset is the
+// coarse Craig-Bampton model of elastic_wheelset_fixture.h (6933 nodes, 15 deg sections, 18 modes from
+// 76 Hz to 4.3 kHz, journals as interfaces).
+#include <cmath>
+#include <fstream>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <Eigen/CholmodSupport>
+
+#include "core/base/monitor.h"
+#include "core/engine/model.h"
+#include "core/engine/simulation.h"
+#include "core/engine/state.h"
+#include "core/fe/assembly.h"
+#include "core/fe/craig_bampton.h"
+#include "core/mbs/elastic_interface.h"
+#include "core/mbs/elastic_wheelset.h"
+#include "elastic_wheelset_fixture.h"
+
+using namespace railflex;
+using railflex::testing::coarseWheelsetModal;
+
+namespace {
+
+struct RunValues {
+  std::shared_ptr<const engine::Model> model;
+  Eigen::VectorXd values;
+  double channel(const std::string& path) const {
+    const int i = engine::findChannel(model->channels(), path);
+    EXPECT_GE(i, 0) << path;
+    return i >= 0 ? values[i] : NAN;
+  }
+};
+
+// Runs a scenario to `end` and returns the channels at every `every` seconds.
+std::vector<RunValues> runScenario(const std::filesystem::path& file, double end, double every) {
+  const auto model = engine::Model::load(file);
+  engine::State state = engine::initialState(*model);
+  Monitor monitor;
+  std::vector<RunValues> out;
+  for (double t = every; t <= end + 1e-9; t += every) {
+    engine::advance(*model, state, t, monitor);
+    RunValues r{model, Eigen::VectorXd(static_cast<Eigen::Index>(model->channels().size()))};
+    model->evaluateChannels(state.t, state.x, r.values);
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+std::filesystem::path withModal(const std::filesystem::path& dir) {
+  std::filesystem::copy_file(coarseWheelsetModal(), dir / "ws.rfmodal");
+  return dir;
+}
+
+// Mass and principal inertia of the elastic wheelset as the builder takes them from the .rfmodal.
+std::pair<double, Eigen::Vector3d> meshInertia(const std::filesystem::path& file) {
+  const auto modal = engine::Model::load(file);
+  const auto& b = modal->system().tree().bodies()[0];
+  return {b.mass, b.inertia};
+}
+
+}  // namespace
+
+// (1) With no modes the elastic wheelset is a rigid body of the mesh's mass and inertia: its run must
+// reproduce the rigid wheelset's (same mass, inertia) channel by channel. Reference: the rigid wheelset
+// model (conical_wheel_contact.h, validated against Klingel in klingel_validation.cpp). Tolerance: the
+// two differ only in the path of the same equations (node sums of the mesh's invariants vs the principal
+// moments; rounding and integrator error at rtol 1e-6): 1e-6 m in y, 1e-3 N/N in the contact force.
+// Then with the 18 modes: the Klingel motion (0.5 s) must stay within 2 % of the rigid one (the axle
+// bending barely changes the kinematics of the treads); measured values are printed.
+TEST(ElasticWheelsetValidation, RigidLimitReproducesTheRigidWheelset) {
+  const auto dir = withModal(railflex::testing::scratchDir());
+  using railflex::testing::singleWheelsetScenario;
+  using railflex::testing::writeScenario;
+  const auto zero = writeScenario(
+      dir, "zero.json",
+      singleWheelsetScenario({{"type", "elastic"}, {"elastic", {{"modal", "ws.rfmodal"}, {"max_modes", 0}}}}, 0.5));
+  const auto [mass, inertia] = meshInertia(zero);
+  const auto rigid = writeScenario(
+      dir, "rigid.json",
+      singleWheelsetScenario({{"mass", mass}, {"inertia", {inertia.x(), inertia.y(), inertia.z()}}}, 0.5));
+  const auto elastic = writeScenario(
+      dir, "elastic.json", singleWheelsetScenario({{"type", "elastic"}, {"elastic", {{"modal", "ws.rfmodal"}}}}, 0.5));
+  const auto a = runScenario(rigid, 0.5, 0.05), b = runScenario(zero, 0.5, 0.05), c = runScenario(elastic, 0.5, 0.05);
+  double dy0 = 0, dfn0 = 0, dy_el = 0, y_max = 0, dfn_el = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    const double y = a[i].channel("/ws/y");
+    y_max = std::max(y_max, std::abs(y));
+    dy0 = std::max(dy0, std::abs(b[i].channel("/ws/y") - y));
+    dy_el = std::max(dy_el, std::abs(c[i].channel("/ws/y") - y));
+    const double fn = a[i].channel("/ws/contact/left/fn");
+    dfn0 = std::max(dfn0, std::abs(b[i].channel("/ws/contact/left/fn") - fn) / fn);
+    dfn_el = std::max(dfn_el, std::abs(c[i].channel("/ws/contact/left/fn") - fn) / fn);
+  }
+  std::printf(
+      "rigid limit: max |dy| %.2e m, max |dfn|/fn %.2e; with 18 modes: max |dy| %.2e m (of %.2e), |dfn|/fn %.2e\n", dy0,
+      dfn0, dy_el, y_max, dfn_el);
+  EXPECT_LT(dy0, 1e-6);
+  EXPECT_LT(dfn0, 1e-3);
+  EXPECT_LT(dy_el, 0.02 * y_max);
+}
+
+// (2) Static: the wheelset stands (creeps at 1 cm/s) on rigid rails carrying two 2 t axle boxes on
+// revolute joints at its journals, under gravity; modal damping 30 %, 1 s to settle on its contacts.
+// Reference: the full FE model (all 20799 DOFs, the same mesh, material and lumped masses) under the same
+// loads: gravity on every node, each axle box's weight spread over its journal's nodes in proportion to
+// their mass, and the engine's contact forces applied as the engine applies them (least-squares weights of
+// the contact section's profile nodes); free body, inertia relief. Compared, frame-independently: the
+// journal's drop below the tread (journal interface translation minus the fitted profile shift at the
+// contact section, mean of left and right) and the von Mises stress at the axle mid-section bottom.
+//  a) The engine at rest must equal the static solution of its own modes, w = Omega^-2 H^T f (this checks
+//     the coupling of joints, contact and modes): 1 % (measured 0.1 %).
+//  b) Against the full FE the difference is the modal truncation of the reduced model, not integrator
+//     error. Measured with 12 / 30 / 60 fixed-interface modes (18 / 36 / 66 modes): drop -20 / -14 / -11 %,
+//     von Mises +24 / -8 / +2.5 %. The default-run model has 18 modes: bounds 25 % and 30 %; the
+//     convergence with the mode count is the evidence that the method itself is right.
+// The contact forces must carry the total weight (Newton, 0.5 %; measured 1e-5).
+TEST(ElasticWheelsetValidation, StaticJournalLoadsBendTheAxleAsTheFullFeModel) {
+  const auto dir = withModal(railflex::testing::scratchDir());
+  const double box_mass = 2000, y_journal = 0.97, g = 9.81;
+  nlohmann::json s = railflex::testing::singleWheelsetScenario(
+      {{"type", "elastic"},
+       {"initial", {{"y", 0.0}}},
+       {"elastic",
+        {{"modal", "ws.rfmodal"},
+         {"damping_ratio", 0.3},
+         {"control_nodes", {{{"name", "axle_mid_bottom"}, {"point", {0.0, 0.0, -0.085}}}}}}}},
+      1.0);
+  s["simulation"]["speed"] = 0.01;  // > 0 (the scenario requires it); the wheel turns 1.2 deg in 1 s
+  for (int side : {1, -1}) {
+    const std::string name = side > 0 ? "box_left" : "box_right";
+    s["vehicle"]["bodies"].push_back({{"name", name}, {"mass", box_mass}, {"inertia", {20.0, 20.0, 20.0}}});
+    s["vehicle"]["joints"].push_back({{"name", name + "_bearing"},
+                                      {"type", "revolute"},
+                                      {"parent", "ws"},
+                                      {"child", name},
+                                      {"axis", "y"},
+                                      {"position_parent", {0.0, side * y_journal, 0.0}}});
+  }
+  const auto file = railflex::testing::writeScenario(dir, "static.json", s);
+  const auto runs = runScenario(file, 1.0, 0.5);
+  const RunValues& r = runs.back();
+  const auto& sys = r.model->system();
+  const auto& eb = sys.tree().elasticBodies()[0];
+  const auto& rims = *sys.wheelsets()[0].rims;
+
+  // Engine: journal drop below the tread per side (left = +y).
+  auto interfaceNear = [&](double y) {
+    const mbs::ElasticInterface* best = nullptr;
+    for (const auto& f : eb.interfaces)
+      if (!best || std::abs(f.point_body.y() - y) < std::abs(best->point_body.y() - y)) best = &f;
+    return best;
+  };
+  double drop_engine = 0;
+  for (int side : {1, -1}) {
+    const char* wheel = side > 0 ? "left" : "right";
+    drop_engine += 0.5 * (r.channel(fmt::format("/ws/elastic/{}/dz", wheel)) -
+                          r.channel(fmt::format("/ws/elastic/{}/uz", interfaceNear(side * y_journal)->name)));
+  }
+  const double vm_engine = r.channel("/ws/elastic/axle_mid_bottom/von_mises");
+  const double cone = std::atan(0.1);
+  double vertical = 0;
+  for (const char* side : {"left", "right"}) {
+    // The contact plane is inclined by the cone angle: fn cos(cone) +- fy sin(cone) (vehicle_validation.cpp).
+    const double sign = std::string(side) == "left" ? 1.0 : -1.0;
+    vertical += r.channel(fmt::format("/ws/contact/{}/fn", side)) * std::cos(cone) +
+                sign * r.channel(fmt::format("/ws/contact/{}/fy", side)) * std::sin(cone);
+  }
+  const double weight = (eb.model->invariants().mass + 2 * box_mass) * g;
+  EXPECT_NEAR(vertical / weight, 1.0, 5e-3);
+
+  // Full FE static solution.
+  const auto modal = fe::readRfmodal(dir / "ws.rfmodal");
+  const auto material =
+      fe::readWheelsetFile(railflex::testing::sourceDir() / "examples" / "elastic-wheelset-geometry.json").material;
+  fe::AssemblyOptions options;
+  options.mass = fe::MassType::Lumped;
+  const auto matrices = fe::assemble(modal.mesh, material, options);
+  const int n = modal.mesh.nodeCount();
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(3 * n);
+  for (int k = 0; k < n; ++k) f[3 * k + 2] -= modal.lumped_mass[k] * g;
+  for (int side : {1, -1}) {
+    const auto* journal = interfaceNear(side * y_journal);
+    const auto& set = *fe::findNodeSet(modal.mesh, journal->name);
+    double m = 0;
+    for (int k : set) m += modal.lumped_mass[k];
+    for (int k : set) f[3 * k + 2] -= box_mass * g * modal.lumped_mass[k] / m;
+  }
+  // The contact forces as the engine found them (lateral from the cone angle and creep, vertical), at
+  // the contact section (interpolated between the two sections around angle pi - pitch), applied by the
+  // engine's least-squares weights D (D^T D)^-1 g, g = (F_y, F_z, moment about the profile centroid).
+  const auto sections = rims.contactSections(r.channel("/ws/pitch"));
+  const auto& L = rims.wheel(mbs::Side::Left);
+  const auto& R = rims.wheel(mbs::Side::Right);
+  auto contactLoad = [&](const char* side, const mbs::ElasticWheelRim& rim) {
+    const double Fy = -r.channel(fmt::format("/ws/rail/{}/fy", side)),
+                 Fz = -r.channel(fmt::format("/ws/rail/{}/fz", side));
+    const double py = r.channel(fmt::format("/ws/contact/{}/y", side)) - r.channel("/ws/y"), pz = -r.channel("/ws/z");
+    return Eigen::Vector3d(Fy, Fz, (py - rim.centroid.x()) * Fz - (pz - rim.centroid.y()) * Fy);
+  };
+  for (auto [rim, g_contact] : {std::pair{&L, contactLoad("left", L)}, std::pair{&R, contactLoad("right", R)}}) {
+    const int count = static_cast<int>(rim->y.size());
+    Eigen::MatrixXd D = Eigen::MatrixXd::Zero(2 * count, 3);
+    for (int i = 0; i < count; ++i) {
+      D.row(2 * i) << 1, 0, rim->r[i] + rim->centroid.y();
+      D.row(2 * i + 1) << 0, 1, rim->y[i] - rim->centroid.x();
+    }
+    const Eigen::VectorXd nodal = D * (D.transpose() * D).inverse() * g_contact;
+    for (auto [j, share] : {std::pair{sections.j0, 1 - sections.t}, std::pair{sections.j1, sections.t}}) {
+      // Section j's profile nodes at angle j d_alpha: the in-plane force (axial, normal to the tread).
+      const double a = j * rims.dAlpha();
+      for (int i = 0; i < count; ++i) {
+        const int k = rim->nodes[static_cast<size_t>(j)][static_cast<size_t>(i)];
+        f[3 * k + 0] -= share * nodal[2 * i + 1] * std::sin(a);  // up = -e_r at the bottom
+        f[3 * k + 1] += share * nodal[2 * i];
+        f[3 * k + 2] -= share * nodal[2 * i + 1] * std::cos(a);
+      }
+    }
+  }
+  // Free body, inertia relief (the unbalanced rest of f, from the tread force's 15 deg spread over two
+  // sections, accelerates the body rigidly): f_bal = f - M R (R^T M R)^-1 R^T f, then
+  // (K + sigma M) u = f_bal with sigma = (2 pi 1 Hz)^2 (changes the elastic response by
+  // sigma / omega_1^2 ~ 2e-4), and the rigid part of u removed as the modes have it removed.
+  const Eigen::MatrixXd Rm = fe::rigidBodyModes(modal.mesh);
+  const Eigen::MatrixXd MR = matrices.M * Rm;
+  const Eigen::MatrixXd RMR = Rm.transpose() * MR;
+  const Eigen::VectorXd f_bal = f - MR * RMR.ldlt().solve(Rm.transpose() * f);
+  const fe::SparseMatrix A = matrices.K + std::pow(2 * std::numbers::pi, 2) * matrices.M;
+  Eigen::CholmodSupernodalLLT<fe::SparseMatrix> llt(A);
+  ASSERT_EQ(llt.info(), Eigen::Success);
+  Eigen::VectorXd u = llt.solve(f_bal);
+  u -= Rm * RMR.ldlt().solve(MR.transpose() * u);
+  // The same static loads on the engine's modes alone: w = Omega^-2 H^T f (H^T M H = I).
+  const Eigen::VectorXd w_static =
+      (modal.H.transpose() * f_bal)
+          .cwiseQuotient((2 * std::numbers::pi * modal.frequencies_hz).array().square().matrix());
+  const Eigen::VectorXd u_modal = modal.H * w_static;
+  // The same measures of u as of the engine's modes: u as a one-column "mode".
+  auto dropOf = [&](const Eigen::VectorXd& field) {
+    mbs::ElasticBodyData one;
+    one.rho_body = modal.mesh.nodes;
+    one.node_mass = modal.lumped_mass;
+    one.H = field;
+    const mbs::ElasticWheelsetRims rims_u(modal.mesh, one);
+    double drop = 0;
+    for (int side : {1, -1}) {
+      const auto* journal = interfaceNear(side * y_journal);
+      const auto fit = mbs::fitInterface(one, *fe::findNodeSet(modal.mesh, journal->name), journal->name);
+      const auto& rim = rims_u.wheel(side > 0 ? mbs::Side::Left : mbs::Side::Right);
+      const double dz = (1 - sections.t) * rim.pose_modes[static_cast<size_t>(sections.j0)](1, 0) +
+                        sections.t * rim.pose_modes[static_cast<size_t>(sections.j1)](1, 0);
+      drop += 0.5 * (dz - fit.H_t(2, 0));
+    }
+    return drop;
+  };
+  const double drop_fe = dropOf(u), drop_modal = dropOf(u_modal);
+  const int mid = sys.wheelsets()[0].control_nodes[0].node;
+  const auto stress = fe::nodalStress(modal.mesh, material, options.formulation, u);
+  const double vm_fe = fe::vonMises(stress.row(mid));
+  Eigen::Matrix<double, 1, 6> stress_modal = Eigen::Matrix<double, 1, 6>::Zero();
+  for (int i = 0; i < w_static.size(); ++i)
+    stress_modal += w_static[i] * modal.stress_modes[static_cast<size_t>(i)].row(mid);
+  const double vm_modal = fe::vonMises(stress_modal);
+  std::printf("static, modal solution of the same %d modes: drop %.4e m, von Mises %.3f MPa\n",
+              static_cast<int>(w_static.size()), drop_modal, vm_modal / 1e6);
+  std::printf(
+      "static: journal drop below the tread engine %.4e m, full FE %.4e m (%.2f %%); von Mises at the axle "
+      "mid bottom engine %.3f MPa, full FE %.3f MPa (%.2f %%); contact load / weight %.5f\n",
+      drop_engine, drop_fe, 100 * (drop_engine / drop_fe - 1), vm_engine / 1e6, vm_fe / 1e6,
+      100 * (vm_engine / vm_fe - 1), vertical / weight);
+  EXPECT_GT(drop_fe, 0);
+  EXPECT_NEAR(drop_engine / drop_modal, 1.0, 0.01);
+  EXPECT_NEAR(vm_engine / vm_modal, 1.0, 0.01);
+  EXPECT_NEAR(drop_engine / drop_fe, 1.0, 0.25);
+  EXPECT_NEAR(vm_engine / vm_fe, 1.0, 0.30);
+}
+
+// (3) Bad input: a missing file, a file that is not an .rfmodal, and a reduced body that is not a
+// revolved wheelset give an InputError naming the field (and the file).
+TEST(ElasticWheelsetValidation, BadModalFilesAreInputErrorsNamingTheField) {
+  const auto dir = railflex::testing::scratchDir();
+  auto expectError = [&](const std::string& modal, const std::string& needle) {
+    const auto file = railflex::testing::writeScenario(
+        dir, "bad.json",
+        railflex::testing::singleWheelsetScenario({{"type", "elastic"}, {"elastic", {{"modal", modal}}}}, 0.1));
+    try {
+      engine::Model::load(file);
+      ADD_FAILURE() << "no error for " << modal;
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("/vehicle/wheelsets/0/elastic/modal"), std::string::npos) << what;
+      EXPECT_NE(what.find(needle), std::string::npos) << what;
+    }
+  };
+  expectError("", "needs its .rfmodal file");
+  expectError("missing.rfmodal", "file not found");
+  std::ofstream(dir / "text.rfmodal") << "not hdf5";
+  expectError("text.rfmodal", "text.rfmodal");
+  // A reduced bar (no revolved sections): the elastic body is valid, the wheelset structure is not.
+  fe::ModalBody bar;
+  bar.mesh.nodes = {{0, -1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 0}};
+  bar.lumped_mass = Eigen::VectorXd::Constant(4, 10.0);
+  bar.H = Eigen::MatrixXd::Zero(12, 0);
+  bar.frequencies_hz.resize(0);
+  bar.damping_ratio.resize(0);
+  fe::computeInvariants(bar);
+  fe::writeRfmodal(dir / "bar.rfmodal", bar);
+  expectError("bar.rfmodal", "revolved");
+}
