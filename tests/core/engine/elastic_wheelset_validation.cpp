@@ -309,3 +309,22 @@ TEST(ElasticWheelsetValidation, BadModalFilesAreInputErrorsNamingTheField) {
   fe::writeRfmodal(dir / "bar.rfmodal", bar);
   expectError("bar.rfmodal", "revolved");
 }
+
+// examples/elastic-wheelset.json (the bogie with its front wheelset elastic) loads and runs with the
+// .rfmodal its description says to write (the same reduction as the fixture's): 0.2 s, the bogie's
+// weight on the rails, and the journal deflection and axle stress channels are there and finite.
+TEST(ElasticWheelsetValidation, ExampleBogieWithAnElasticWheelsetRuns) {
+  const auto dir = railflex::testing::scratchDir();
+  std::filesystem::copy_file(coarseWheelsetModal(), dir / "elastic-wheelset.rfmodal");
+  std::filesystem::copy_file(railflex::testing::sourceDir() / "examples" / "elastic-wheelset.json",
+                             dir / "example.json");
+  const auto runs = runScenario(dir / "example.json", 0.2, 0.2);
+  const auto& r = runs.back();
+  const double vm = r.channel("/wheelset1/elastic/axle_mid_bottom/von_mises");
+  const double rim = r.channel("/wheelset1/elastic/rim_left/uz");
+  std::printf("example at 0.2 s: axle mid von Mises %.2f MPa, rim node uz %.2e m, left fn %.0f N\n", vm / 1e6, rim,
+              r.channel("/wheelset1/contact/left/fn"));
+  EXPECT_TRUE(std::isfinite(vm) && vm > 0);
+  EXPECT_TRUE(std::isfinite(rim));
+  EXPECT_GT(r.channel("/wheelset1/contact/left/fn"), 1000);
+}
