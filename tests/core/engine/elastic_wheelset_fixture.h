@@ -3,7 +3,10 @@
 // sections, 5 cm elements) reduced once per test executable by Craig-Bampton with the journals as
 // interfaces, and scenarios around it written into a scratch folder.
 #include <filesystem>
+#include <fstream>
 #include <string>
+
+#include <unistd.h>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -16,7 +19,9 @@
 namespace railflex::testing {
 
 // The reduced coarse wheelset (12 fixed-interface modes + 12 interface modes - 6 rigid = 18 modes),
-// written once to the build tree and reused (reduceOrReuse: the input hash decides).
+// written once to the build tree and reused while its input hash matches. ctest runs every test case as
+// its own process, several at once: each reduces into a file of its own and renames it into place
+// (atomic), so a reader never sees a half-written file.
 inline const std::filesystem::path& coarseWheelsetModal() {
   static const std::filesystem::path file = [] {
     const auto input = sourceDir() / "examples" / "elastic-wheelset-geometry.json";
@@ -32,8 +37,11 @@ inline const std::filesystem::path& coarseWheelsetModal() {
     const auto dir = binaryDir() / "test-scratch" / "elastic-wheelset";
     std::filesystem::create_directories(dir);
     const auto out = dir / "coarse.rfmodal";
+    if (fe::rfmodalInputHash(out) == fe::reductionHash(in)) return out;
+    const auto own = dir / fmt::format("coarse-{}.rfmodal", static_cast<long>(::getpid()));
     fe::ModalBody body;
-    fe::reduceOrReuse(in, out, body);
+    fe::reduceOrReuse(in, own, body, true);
+    std::filesystem::rename(own, out);
     return out;
   }();
   return file;
