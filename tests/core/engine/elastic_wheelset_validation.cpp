@@ -67,9 +67,10 @@ std::pair<double, Eigen::Vector3d> meshInertia(const std::filesystem::path& file
 // reproduce the rigid wheelset's (same mass, inertia) channel by channel. Reference: the rigid wheelset
 // model (conical_wheel_contact.h, validated against Klingel in klingel_validation.cpp). Tolerance: the
 // two differ only in the path of the same equations (node sums of the mesh's invariants vs the principal
-// moments; rounding and integrator error at rtol 1e-6): 1e-6 m in y, 1e-3 N/N in the contact force.
-// Then with the 18 modes: the Klingel motion (0.5 s) must stay within 2 % of the rigid one (the axle
-// bending barely changes the kinematics of the treads); measured values are printed.
+// moments; rounding and integrator error at rtol 1e-6): 1e-6 m in y, 1e-3 N/N in the contact force
+// (measured 3.8e-10 m and 1e-5). Then with the 18 modes: the Klingel motion (0.5 s) must stay within 2 %
+// of the rigid one, as the wheelset's elasticity barely changes the tread kinematics (measured 0.55 %;
+// the normal force differs by 0.7 % through the contact's elastic vibration).
 TEST(ElasticWheelsetValidation, RigidLimitReproducesTheRigidWheelset) {
   const auto dir = withModal(railflex::testing::scratchDir());
   using railflex::testing::singleWheelsetScenario;
