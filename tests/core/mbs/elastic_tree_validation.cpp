@@ -4,11 +4,14 @@
 #include <cmath>
 #include <complex>
 #include <numbers>
+#include <string>
 
 #include <gtest/gtest.h>
 
 #include "core/mbs/elastic_interface.h"
+#include "core/mbs/force_elements/point_to_point.h"
 #include "core/mbs/multibody_tree.h"
+#include "core/mbs/system.h"
 #include "core/solver/integrator.h"
 #include "elastic_test_bodies.h"
 
@@ -195,4 +198,70 @@ TEST(ElasticTreeValidation, FirstBendingFrequencyShowsInTheResponse) {
               f_peak, f_model, f_analytic, 100 * (f_peak / f_analytic - 1));
   EXPECT_NEAR(f_peak / f_analytic, 1.0, 0.02);
   EXPECT_NEAR(f_peak / f_model, 1.0, 0.005);
+}
+
+// Force elements on an elastic body act at the node nearest to their attachment point (System,
+// docs/methods/elastic-body.md 9.2): two linear springs from the ground to points 2 cm off the beam's
+// end nodes, no damping, no gravity. The system is conservative, so kinetic + strain + spring energy is
+// constant to integrator accuracy (Lagrange, conservative forces). The rule is consistent only if the
+// spring sees the node's elastic motion and its force enters the modal equations at that node (force at
+// the node, the moment of the 2 cm offset on the frame). Tolerance: integrator accuracy; measured over
+// 0.5 s: 3.1e-7 at rtol 1e-8, 6.9e-9 at rtol 1e-10; bound 1e-7 and 5x below the coarse drift.
+TEST(ElasticTreeValidation, SpringsOnAnElasticBodyConserveEnergy) {
+  const auto beam = mbs::testing::makeRingBeam(beamSpec());
+  auto model = std::make_shared<const ElasticBodyModel>(beam.data);
+  const double k = 2e5;
+  std::vector<ForceElementSlot> slots;
+  for (int node : {0, 8 * 4 + 2}) {
+    PointToPointParams p;
+    p.name = "spring" + std::to_string(node);
+    p.a.body = "beam";
+    p.a.point_body = model->data().rho_body[static_cast<size_t>(node)] + Vector3d(0.02, 0.0, -0.02);
+    p.b.body = kGroundBody;
+    p.b.point_body = p.a.point_body + Vector3d(0.1, 0.0, -0.5);
+    p.free_length = 0.45;  // preloaded: the springs pull at the start
+    p.spring.gradient = k;
+    slots.push_back({std::make_shared<const PointToPointElement>(p), 0, -1, 0});
+  }
+  const System system(MultibodyTree({{"beam", 1, {1, 1, 1}}}, {Joint::free(0)},
+                                    std::vector<ElasticTreeBody>{ElasticTreeBody{0, model, {}}}),
+                      {}, std::move(slots), ContactSettings{}, 0.0);
+  const int n = system.tree().coordinateCount(), offset = system.tree().modalOffset(0);
+  Eigen::VectorXd x0 = system.initialState();
+  x0.segment<3>(n) = Vector3d(0.05, 0.0, 0.1);
+  x0.segment<3>(n + 3) = Vector3d(0.1, 0.2, 2.0);
+  for (int i = 0; i < model->modes(); ++i) x0[n + offset + i] = 0.1 * std::cos(i);
+  auto ws = system.makeWorkspace();
+  auto energy = [&](const Eigen::VectorXd& x) {
+    Eigen::VectorXd xd(x.size());
+    system.derivative(0, x, xd, ws);
+    double e = system.tree().kineticEnergy(ws.tree) + model->strainEnergy(ws.tree.elastic[0].q);
+    for (const auto& r : ws.elements) e += 0.5 * k * std::pow(r.outputs[PointToPointElement::kElongation], 2);
+    return e;
+  };
+  auto drift = [&](double rtol) {
+    solver::IntegratorSettings s;
+    s.method = "cvode_bdf";
+    s.rtol = rtol, s.atol = 1e-2 * rtol, s.max_step = 1e-3, s.end_time = 0.5;
+    auto rhs_ws = system.makeWorkspace();
+    auto integrator = solver::makeIntegrator(
+        static_cast<int>(x0.size()),
+        [&](double t, const Eigen::Ref<const VectorXd>& x, Eigen::Ref<VectorXd> xd) {
+          system.derivative(t, x, xd, rhs_ws);
+        },
+        s, 0.0, x0);
+    const double e0 = energy(x0);
+    double d = 0;
+    VectorXd x;
+    while (integrator->time() < 0.5) {
+      const double t = integrator->step();
+      integrator->interpolate(t, x);
+      d = std::max(d, std::abs(energy(x) - e0) / e0);
+    }
+    return d;
+  };
+  const double coarse = drift(1e-8), fine = drift(1e-10);
+  std::printf("springs on the elastic beam: energy drift %.2e (rtol 1e-8), %.2e (rtol 1e-10)\n", coarse, fine);
+  EXPECT_LT(fine, 1e-7);
+  EXPECT_LT(fine, 0.2 * coarse);
 }
