@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "core/engine/vehicle_builder.h"
+#include "core/fe/assembly.h"
 #include "core/model/json_file.h"
 
 namespace railflex::engine {
@@ -121,7 +122,7 @@ void evaluateElasticChannels(const mbs::System& sys, size_t i, const mbs::System
   for (const auto& c : w.control_nodes) {
     const Eigen::Vector3d u = eb.model->data().H.middleRows(3 * c.node, 3) * q;
     for (int d = 0; d < 3; ++d) out[k++] = u[d];
-    if (c.stress.cols() > 0) out[k++] = mbs::vonMises(c.stress * q);
+    if (c.stress.cols() > 0) out[k++] = fe::vonMises((c.stress * q).transpose());
   }
 }
 

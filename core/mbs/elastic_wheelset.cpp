@@ -15,11 +15,6 @@ namespace railflex::mbs {
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
-double vonMises(const Eigen::Matrix<double, 6, 1>& s) {
-  const double a = s[0] - s[1], b = s[1] - s[2], c = s[2] - s[0];
-  return std::sqrt(0.5 * (a * a + b * b + c * c) + 3 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
-}
-
 ElasticWheelsetRims::ElasticWheelsetRims(const fe::Mesh& mesh, const ElasticBodyData& body) {
   const auto& rs = mesh.revolved;
   const int n = mesh.nodeCount();

@@ -72,9 +72,6 @@ struct ElasticControlNode {
   Eigen::Matrix<double, 6, Eigen::Dynamic> stress;
 };
 
-// von Mises stress of a Voigt stress vector (xx yy zz xy yz zx) [Pa].
-double vonMises(const Eigen::Matrix<double, 6, 1>& s);
-
 // The profile pose of one wheel at the contact section (non-spinning frame at the bottom).
 struct WheelPose {
   Eigen::Vector3d pose = Eigen::Vector3d::Zero();       // dy, dz [m], dphi [rad]
