@@ -114,6 +114,12 @@ WheelsetSpec wheelsetFromJson(const json& j) {
   const auto& c = j["contact"];
   w.contact = {c["model"],       c["wheel_profile"], c["rail_profile"], c["rail_inclination"],
                c["flange_back"], c["normal"],        c["tangential"],   c["friction"]};
+  const auto& el = j["elastic"];
+  w.elastic.modal = el["modal"];
+  w.elastic.max_modes = el["max_modes"];
+  w.elastic.fmax = el["fmax"];
+  w.elastic.damping_ratio = el["damping_ratio"];
+  for (const auto& node : el["control_nodes"]) w.elastic.control_nodes.push_back({node["name"], vec3(node["point"])});
   return w;
 }
 std::array<double, 6> array6(const json& j) {
@@ -212,6 +218,16 @@ json trackDocument(const TrackSpec& t) {
   return j;
 }
 
+static json elasticToJson(const ElasticWheelsetSpec& e) {
+  json nodes = json::array();
+  for (const auto& c : e.control_nodes) nodes.push_back({{"name", c.name}, {"point", toJson3(c.point)}});
+  return {{"modal", e.modal},
+          {"max_modes", e.max_modes},
+          {"fmax", e.fmax},
+          {"damping_ratio", e.damping_ratio},
+          {"control_nodes", nodes}};
+}
+
 json toJson(const Scenario& s) {
   json wheelsets = json::array();
   for (const auto& w : s.wheelsets) {
@@ -234,7 +250,8 @@ json toJson(const Scenario& s) {
            {"flange_back", w.contact.flange_back},
            {"normal", w.contact.normal},
            {"tangential", w.contact.tangential},
-           {"friction", w.contact.friction}}}});
+           {"friction", w.contact.friction}}},
+         {"elastic", elasticToJson(w.elastic)}});
   }
   json bodies = json::array(), joints = json::array();
   for (const auto& b : s.bodies) bodies.push_back(toJson(b));

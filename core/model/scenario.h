@@ -36,6 +36,21 @@ struct WheelsetContactSpec {
   double friction = 0.3;                  // coefficient of friction (FASTSIM saturation)
 };
 
+// An output point of an elastic wheelset (the nearest mesh node).
+struct ControlNodeSpec {
+  std::string name;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  // wheelset body frame [m]
+};
+
+// The reduced elastic body of an elastic wheelset.
+struct ElasticWheelsetSpec {
+  std::string modal;          // .rfmodal file, relative to the scenario file
+  int max_modes = -1;         // -1: all
+  double fmax = 0;            // [Hz], 0: no limit
+  double damping_ratio = -1;  // -1: the file's
+  std::vector<ControlNodeSpec> control_nodes;
+};
+
 struct WheelsetSpec {
   std::string name;
   std::string type = "rigid";
@@ -47,6 +62,7 @@ struct WheelsetSpec {
   double position = 0;                                // initial distance along the track s [m]
   WheelsetInitial initial;
   WheelsetContactSpec contact;
+  ElasticWheelsetSpec elastic;  // type "elastic" only; mass and inertia then come from the .rfmodal
 };
 
 // A rigid body of the vehicle other than a wheelset (car body, bogie frame, axle box, ...).
