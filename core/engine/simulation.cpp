@@ -6,6 +6,7 @@
 
 #include "core/solver/integrator.h"
 #include "core/solver/park_integrator.h"
+#include "core/solver/sparsity_detection.h"
 
 namespace railflex::engine {
 
@@ -58,8 +59,16 @@ AdvanceStatus advance(const Model& model, State& state, double until, Monitor& m
     auto rhs = [system, ws](double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot) {
       system->derivative(t, x, xdot, *ws);
     };
+    // The sparse IDA factors the Newton matrix on the Jacobian's pattern, probed at the start (a vehicle:
+    // n + 1 evaluations per probe state, milliseconds); the dense methods take df/dx as dense.
+    solver::OdeProblem problem{system->stateSize(), rhs, {}};
+    if (sim.integrator == "ida_klu") {
+      const double t0 = state.t;
+      const Eigen::VectorXd x0 = state.x;
+      problem.jacobian_pattern = [rhs, t0, x0, n = problem.n] { return solver::detectSparsity(n, rhs, t0, x0); };
+    }
     state.integrator = elastic ? makeLockstepIntegrator(model, state, rhs)
-                               : solver::makeIntegrator(system->stateSize(), rhs, settings, state.t, state.x);
+                               : solver::makeIntegrator(problem, settings, state.t, state.x);
   }
   auto& integrator = *state.integrator;
   Eigen::VectorXd x, xdot, forces;

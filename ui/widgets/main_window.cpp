@@ -31,6 +31,7 @@
 
 #include "core/base/version.h"
 #include "core/engine/model.h"
+#include "ui/scene/track_structure_view.h"
 #include "ui/widgets/modal_import_wizard.h"
 #include "ui/widgets/profile_window.h"
 #include "ui/widgets/property_editor.h"
@@ -38,6 +39,7 @@
 #include "ui/widgets/scenario_tree.h"
 #include "ui/widgets/track_document.h"
 #include "ui/widgets/track_layout_editor.h"
+#include "ui/widgets/track_structure_panel.h"
 #include "ui/widgets/vehicle_editor_actions.h"
 #include "ui/widgets/vtk_opengl_widget.h"
 #include "ui/widgets/wheelset_editor.h"
@@ -62,6 +64,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), document_(new Sce
   connect(document_, &ScenarioDocument::valueChanged, this, &MainWindow::onValueChanged, Qt::QueuedConnection);
   connect(document_->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
   connect(&runner_, &RunController::samplesArrived, this, &MainWindow::onSamples);
+  connect(&runner_, &RunController::trackDeformationArrived, this, &MainWindow::onTrackDeformation);
   connect(&runner_, &RunController::progressed, this, &MainWindow::onProgress);
   connect(&runner_, &RunController::finished, this, &MainWindow::onFinished);
   resize(1440, 900);
@@ -541,6 +544,15 @@ void MainWindow::startRun() {
   status_text_->setText(tr("Running..."));
   runner_.start(run_model_, result);
   updateActions();
+}
+
+void MainWindow::onTrackDeformation(const TrackDeformationSample& sample) {
+  if (!track_editor_ || !run_model_ || !run_model_->system().track().elastic) return;
+  const auto& track = *run_model_->system().track().elastic;
+  if (static_cast<int>(sample.q.size()) != track.dofs()) return;
+  const Eigen::VectorXd q =
+      Eigen::Map<const Eigen::VectorXd>(sample.q.data(), static_cast<Eigen::Index>(sample.q.size()));
+  track_editor_->structurePanel()->showRunDeflection(scene::deflectionOf(track, q), sample.origin, sample.t);
 }
 
 void MainWindow::onSamples(const std::vector<RunSample>& samples) {

@@ -75,6 +75,8 @@ class MainWindow : public QMainWindow {
 
   void startRun();
   void onSamples(const std::vector<RunSample>& samples);
+  // Elastic track runs: the newest deformation goes to the track layout window's structure view.
+  void onTrackDeformation(const TrackDeformationSample& sample);
   void onProgress(const Progress& progress);
   void onFinished(const engine::RunOutcome& outcome);
   void onPlayback(int index);

@@ -9,6 +9,13 @@ class RunController::Observer final : public engine::RunObserver {
     std::lock_guard lock(mutex_);
     queue_.push_back({t, std::vector<double>(values.begin(), values.end())});
   }
+  void onTrackDeformation(double t, double origin, const Eigen::VectorXd& q) override {
+    std::lock_guard lock(mutex_);
+    deformation_.t = t;
+    deformation_.origin = origin;
+    deformation_.q.assign(q.data(), q.data() + q.size());  // keeps its capacity: no allocation after the first
+    has_deformation_ = true;
+  }
   void onProgress(const Progress& p) override {
     std::lock_guard lock(mutex_);
     progress_ = p;
@@ -23,6 +30,15 @@ class RunController::Observer final : public engine::RunObserver {
   }
 
   // GUI thread.
+  bool takeDeformation(TrackDeformationSample& out) {
+    std::lock_guard lock(mutex_);
+    if (!has_deformation_) return false;
+    out.t = deformation_.t;
+    out.origin = deformation_.origin;
+    out.q = deformation_.q;
+    has_deformation_ = false;
+    return true;
+  }
   bool take(std::vector<RunSample>& samples, Progress& progress, bool& has_progress, engine::RunOutcome& outcome) {
     std::lock_guard lock(mutex_);
     samples.swap(queue_);
@@ -40,6 +56,8 @@ class RunController::Observer final : public engine::RunObserver {
   std::vector<RunSample> queue_;
   Progress progress_;
   bool has_progress_ = false;
+  TrackDeformationSample deformation_;
+  bool has_deformation_ = false;
   bool done_ = false;
   engine::RunOutcome outcome_;
 };
@@ -94,6 +112,8 @@ void RunController::drain() {
   engine::RunOutcome outcome;
   const bool done = observer_->take(samples, progress, has_progress, outcome);
   if (!samples.empty()) emit samplesArrived(samples);
+  TrackDeformationSample deformation;
+  if (observer_->takeDeformation(deformation)) emit trackDeformationArrived(deformation);
   if (has_progress) emit progressed(progress);
   if (done) {
     timer_.stop();

@@ -22,6 +22,13 @@ struct RunSample {
   std::vector<double> values;  // in Model::channels() order
 };
 
+// The newest elastic-track deformation of a run (engine::RunObserver::onTrackDeformation).
+struct TrackDeformationSample {
+  double t = 0;
+  double origin = 0;      // route s of the moving section's start [m]
+  std::vector<double> q;  // the track DOFs (track::ElasticTrack numbering)
+};
+
 class RunController : public QObject {
   Q_OBJECT
  public:
@@ -37,6 +44,9 @@ class RunController : public QObject {
  signals:
   void samplesArrived(const std::vector<railflex::widgets::RunSample>& samples);
   void progressed(const railflex::Progress& progress);
+  // Elastic track only: the newest deformation since the last one (older ones in between are skipped,
+  // the view only shows the latest).
+  void trackDeformationArrived(const railflex::widgets::TrackDeformationSample& sample);
   void finished(const railflex::engine::RunOutcome& outcome);
 
  private:

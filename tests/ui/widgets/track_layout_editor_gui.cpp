@@ -332,6 +332,41 @@ TEST(TrackLayoutEditorGui, FileFieldsAreChosenWithTheBrowseButton) {
   EXPECT_TRUE(QTest::qWaitFor([&] { return !editor.isBusy(); }, 30000));
 }
 
+// A run on the elastic track feeds the track layout window: its 3D structure view shows the rails and
+// sleepers deflected under the running wheelset (the engine's track state, not the static preview).
+TEST(TrackLayoutEditorGui, RunOnTheElasticTrackShowsItsDeflection) {
+  ASSERT_TRUE(scene::haveDisplay()) << "GUI tests need an X display: run under xvfb-run";
+  application();
+  widgets::MainWindow window;
+  ASSERT_TRUE(window.openFile(QString(RAILFLEX_SOURCE_DIR) + "/examples/elastic-track.json"));
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  QAction* action = actionNamed(window, "&Track Layout...");
+  ASSERT_NE(action, nullptr);
+  action->trigger();
+  QTest::qWait(100);
+  auto* editor = window.findChild<TrackLayoutEditor*>();
+  ASSERT_NE(editor, nullptr);
+  EXPECT_TRUE(QTest::qWaitFor([&] { return !editor->isBusy(); }, 30000));
+  // The example's track has no route (a straight of its length), as scenarios may: the editor reads it.
+  for (const auto& issue : editor->document()->issues()) ADD_FAILURE() << issue.location << ": " << issue.message;
+  window.runAction()->trigger();
+  EXPECT_TRUE(QTest::qWaitFor([&] { return window.lastOutcome().has_value(); }, 90000)) << "the run did not finish";
+  ASSERT_TRUE(window.lastOutcome().has_value());
+  EXPECT_EQ(window.lastOutcome()->status, engine::RunStatus::Completed) << window.lastOutcome()->message;
+  QTest::qWait(100);
+  auto* panel = editor->structurePanel();
+  EXPECT_FALSE(panel->deflectionToggle()->isChecked()) << "the static preview still shows, not the run";
+  // A 1.5 t wheelset (7.4 kN per wheel) deflects the ballasted track by tenths of a millimetre.
+  EXPECT_GT(panel->structureScene().maxDeflection(), 2e-5);
+  EXPECT_LT(panel->structureScene().maxDeflection(), 2e-3);
+  for (auto* tabs : editor->findChildren<QTabWidget*>())
+    for (int i = 0; i < tabs->count(); ++i)
+      if (tabs->tabText(i) == "Track model") tabs->setCurrentIndex(i);
+  QTest::qWait(200);
+  screenshot(*editor).save(screenshotFile("track_layout_editor_live_run.png"));
+}
+
 TEST(TrackLayoutEditorGui, ToolsMenuOpensTheEditor) {
   ASSERT_TRUE(scene::haveDisplay()) << "GUI tests need an X display: run under xvfb-run";
   application();
