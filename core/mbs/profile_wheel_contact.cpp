@@ -36,7 +36,8 @@ WheelContactState evaluateProfileContact(const contact::WheelsetContact& c, cons
   contact::WheelsetMotion motion;
   motion.speed = v_creep.x();
   motion.lateral_velocity = v_creep.y();
-  motion.omega = omega_local.y() / axle_local.y();
+  // (A wheelset yawed or rolled far out of the track axes, e.g. derailing, falls back to the projection.)
+  motion.omega = std::abs(axle_local.y()) > 0.5 ? omega_local.y() / axle_local.y() : omega_local.dot(axle_local);
   motion.yaw_rate = omega_local.z() - motion.omega * axle_local.z();
 
   contact::WheelResult wheel;
