@@ -181,20 +181,23 @@ TrackDescription readTrack(const json& track, const std::filesystem::path& base_
   return d;
 }
 
-TrackDescription readScenarioTrack(const json& track, const std::filesystem::path& base_dir, const std::string& file) {
-  if (!track.is_object()) return readTrack(track, base_dir, file, "/track");
-  json with_route = track;
+json withScenarioRoute(const json& track) {
+  if (!track.is_object()) return track;
   const auto route = track.find("route");
   const bool has_route =
       route != track.end() && route->is_object() &&
       ((route->contains("elements") && !(*route)["elements"].empty()) || route->contains("table_file"));
-  if (!has_route) {
-    const auto length = track.find("length");
-    const double l =
-        length != track.end() && length->is_number() && length->get<double>() > 0 ? length->get<double>() : 100.0;
-    with_route["route"]["elements"] = json::array({{{"type", "straight"}, {"length", l}}});
-  }
-  return readTrack(with_route, base_dir, file, "/track");
+  if (has_route) return track;
+  json with_route = track;
+  const auto length = track.find("length");
+  const double l =
+      length != track.end() && length->is_number() && length->get<double>() > 0 ? length->get<double>() : 100.0;
+  with_route["route"]["elements"] = json::array({{{"type", "straight"}, {"length", l}}});
+  return with_route;
+}
+
+TrackDescription readScenarioTrack(const json& track, const std::filesystem::path& base_dir, const std::string& file) {
+  return readTrack(withScenarioRoute(track), base_dir, file, "/track");
 }
 
 }  // namespace railflex::track

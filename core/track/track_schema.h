@@ -23,5 +23,8 @@ TrackDescription readTrack(const nlohmann::json& track, const std::filesystem::p
 // runs on a straight line of `length` (the scenario's default track).
 TrackDescription readScenarioTrack(const nlohmann::json& track, const std::filesystem::path& base_dir,
                                    const std::string& file);
+// The scenario's rule on its own: `track` with a straight route of its `length` (100 m without one) when it
+// has no route elements and no table file; otherwise unchanged.
+nlohmann::json withScenarioRoute(const nlohmann::json& track);
 
 }  // namespace railflex::track

@@ -19,18 +19,6 @@ namespace {
 
 enum Column { kName = 0, kValue = 1, kUnit = 2 };
 
-QString valueText(const nlohmann::json& v) {
-  if (v.is_null()) return {};
-  if (v.is_string()) return QString::fromStdString(v.get<std::string>());
-  if (v.is_number_float()) return QString::number(v.get<double>(), 'g', 10);
-  if (v.is_array()) {
-    QStringList parts;
-    for (const auto& e : v) parts << valueText(e);
-    return parts.join(", ");
-  }
-  return QString::fromStdString(v.dump());
-}
-
 bool isProblemAt(const Issue& issue, const std::string& field_pointer) {
   return issue.location == field_pointer || issue.location.rfind(field_pointer + "/", 0) == 0;
 }
@@ -41,6 +29,18 @@ QString fieldTitle(const std::string& key) {
   QString t = QString::fromStdString(key).replace('_', ' ');
   if (t.size() > 1 || (t.size() == 1 && t[0].isLower())) t[0] = t[0].toUpper();
   return t;
+}
+
+QString valueText(const nlohmann::json& v) {
+  if (v.is_null()) return {};
+  if (v.is_string()) return QString::fromStdString(v.get<std::string>());
+  if (v.is_number_float()) return QString::number(v.get<double>(), 'g', 10);
+  if (v.is_array()) {
+    QStringList parts;
+    for (const auto& e : v) parts << valueText(e);
+    return parts.join(", ");
+  }
+  return QString::fromStdString(v.dump());
 }
 
 bool parseFieldText(const model::Field& f, const QString& text, nlohmann::json& value) {

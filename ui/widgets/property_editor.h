@@ -51,6 +51,8 @@ class PropertyEditor : public QTableWidget {
   bool updating_ = false;
 };
 
+// A field value as the panels show and parse it: numbers to 10 digits, vectors as "1, 2, 3", null empty.
+QString valueText(const nlohmann::json& v);
 // Title of a field for display ("contact_distance" -> "Contact distance").
 QString fieldTitle(const std::string& key);
 // The value a user typed for field `f`: empty text is null (the field becomes absent, its default

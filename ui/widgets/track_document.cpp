@@ -33,19 +33,9 @@ void TrackDocument::validate() {
   issues_.clear();
   description_.reset();
   try {
-    // A scenario's track without a route runs on a straight of its length (track::readScenarioTrack); the
-    // editor reads it the same way (an empty route table until elements are added).
-    const auto route = document_.find("route");
-    const bool has_route =
-        route != document_.end() && route->is_object() &&
-        ((route->contains("elements") && !(*route)["elements"].empty()) || route->contains("table_file"));
-    if (has_route || !document_.is_object() || !document_.contains("length")) {
-      description_ = track::readTrack(document_, base_dir_, "track");
-    } else {
-      nlohmann::json straight = document_;
-      straight["route"]["elements"] = nlohmann::json::array({{{"type", "straight"}, {"length", document_["length"]}}});
-      description_ = track::readTrack(straight, base_dir_, "track");
-    }
+    // A scenario's track without a route runs on a straight of its length; the editor reads it the same way
+    // (an empty route table until elements are added).
+    description_ = track::readTrack(track::withScenarioRoute(document_), base_dir_, "track");
   } catch (const InputError& e) {
     issues_ = e.issues();
   } catch (const std::exception& e) {

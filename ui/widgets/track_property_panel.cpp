@@ -30,18 +30,6 @@ std::pair<std::string, int> splitIndex(const std::string& pointer) {
   return ok ? std::pair{pointer.substr(0, slash), index} : std::pair{pointer, -1};
 }
 
-QString valueText(const nlohmann::json& v) {
-  if (v.is_null()) return {};
-  if (v.is_string()) return QString::fromStdString(v.get<std::string>());
-  if (v.is_number_float()) return QString::number(v.get<double>(), 'g', 10);
-  if (v.is_array()) {
-    QStringList parts;
-    for (const auto& e : v) parts << valueText(e);
-    return parts.join(", ");
-  }
-  return QString::fromStdString(v.dump());
-}
-
 QString titleOf(const std::string& key) {
   QString t = QString::fromStdString(key).replace('_', ' ');
   if (!t.isEmpty()) t[0] = t[0].toUpper();
