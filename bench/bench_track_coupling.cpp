@@ -17,6 +17,7 @@
 #include "core/model/scenario.h"
 #include "core/track/elastic_track.h"
 #include "core/track/mirror_split_solver.h"
+#include "core/wheelrail/elastic_track_run.h"
 
 namespace {
 
@@ -117,7 +118,7 @@ void coupledSteps(benchmark::State& state, int sleepers, double element_length) 
     t += 1e-4;
     railflex::engine::advance(*model, s, t, monitor);
   }
-  const auto& run = *s.workspace->elastic_run;
+  const auto& run = dynamic_cast<const railflex::wheelrail::ElasticTrackRun&>(*s.track);
   state.counters["track_dofs"] = run.track().dofs();
   state.counters["track_share"] =
       run.stats().seconds / (s.stats.rhs_seconds + s.stats.solver_seconds + run.stats().seconds);

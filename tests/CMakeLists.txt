@@ -58,3 +58,12 @@ if(RAILFLEX_GUI)
     endif()
   endforeach()
 endif()
+
+# The layer order (docs/development.md): every include of core/, ui/ and app/ follows it, and the check
+# itself catches a violation.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layers.IncludesFollowTheLayerOrder
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-layers.py ${PROJECT_SOURCE_DIR})
+add_test(NAME layers.CheckCatchesAViolation
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-layers.py --self-test)
+set_tests_properties(layers.IncludesFollowTheLayerOrder layers.CheckCatchesAViolation PROPERTIES LABELS unit)

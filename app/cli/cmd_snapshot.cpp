@@ -10,7 +10,6 @@
 #include "core/engine/model.h"
 #include "core/engine/simulation.h"
 #include "core/engine/state.h"
-#include "core/mbs/system.h"
 #include "core/model/scenario.h"
 #include "ui/scene/snapshot.h"
 #include "ui/scene/track_scene.h"
@@ -71,7 +70,7 @@ int run(const Options& o) {
     Monitor plain;
     engine::advance(*model, state, o.time, plain);
     Eigen::VectorXd values(static_cast<Eigen::Index>(model->channels().size()));
-    model->evaluateChannels(state.t, state.x, values, state.workspace ? state.workspace->elastic_run : nullptr);
+    model->evaluateChannels(state.t, state.x, values, state.track.get());
     view.setPose(state.t, std::span<const double>(values.data(), static_cast<size_t>(values.size())));
   }
   scene::renderPng(view.renderer(), width, height, out);

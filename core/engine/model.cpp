@@ -75,7 +75,7 @@ constexpr const char* kAxisNames[] = {"ux", "uy", "uz"};
 
 // Channels of an elastic wheelset (docs/results.md): modal coordinates, the profile pose per wheel, the
 // elastic displacement of each interface (journals) and control node, von Mises stress where available.
-void addElasticChannels(const mbs::System& sys, size_t i, std::vector<Channel>& channels) {
+void addElasticChannels(const wheelrail::RailVehicleSystem& sys, size_t i, std::vector<Channel>& channels) {
   const auto& w = sys.wheelsets()[i];
   const int e = sys.tree().elasticIndex(w.body);
   if (e < 0) return;
@@ -104,17 +104,18 @@ void addElasticChannels(const mbs::System& sys, size_t i, std::vector<Channel>& 
   }
 }
 
-void evaluateElasticChannels(const mbs::System& sys, size_t i, const mbs::SystemWorkspace& ws, Eigen::VectorXd& out,
+void evaluateElasticChannels(const wheelrail::RailVehicleSystem& sys, size_t i, const wheelrail::RailVehicleWorkspace& ws,
+                             Eigen::VectorXd& out,
                              int& k) {
   const auto& w = sys.wheelsets()[i];
   const int e = sys.tree().elasticIndex(w.body);
   if (e < 0) return;
   const auto& eb = sys.tree().elasticBodies()[static_cast<size_t>(e)];
   const int nm = eb.model->modes();
-  const auto q = ws.tree.elastic[static_cast<size_t>(e)].q.tail(nm);
+  const auto q = ws.mbs.tree.elastic[static_cast<size_t>(e)].q.tail(nm);
   for (int m = 0; m < nm; ++m) out[k++] = q[m];
-  for (const auto& pose : ws.wheel_poses[i])
-    for (int c = 0; c < 3; ++c) out[k++] = pose.pose[c];
+  for (int side = 0; side < 2; ++side)
+    for (int c = 0; c < 3; ++c) out[k++] = ws.wheel_poses[2 * i + static_cast<size_t>(side)].pose[c];
   for (const auto& f : eb.interfaces) {
     const Eigen::Vector3d u = f.H_t * q;
     for (int c = 0; c < 3; ++c) out[k++] = u[c];
@@ -169,40 +170,48 @@ std::shared_ptr<const Model> Model::finalize(const model::Scenario& scenario) {
   return m;
 }
 
-void Model::evaluateChannels(double t, const Eigen::VectorXd& x, Eigen::VectorXd& out) const {
-  evaluateChannels(t, x, out, nullptr);
+ChannelWorkspace Model::makeChannelWorkspace() const {
+  return {system_->makeWorkspace(), Eigen::VectorXd::Zero(system_->stateSize())};
 }
 
 void Model::evaluateChannels(double t, const Eigen::VectorXd& x, Eigen::VectorXd& out,
-                             const std::shared_ptr<mbs::ElasticTrackRun>& elastic_run) const {
-  mbs::SystemWorkspace ws = system_->makeWorkspace();
-  ws.elastic_run = elastic_run;
-  Eigen::VectorXd xdot(x.size());
-  system_->derivative(t, x, xdot, ws);
+                             const wheelrail::TrackRunState* run) const {
+  ChannelWorkspace ws = makeChannelWorkspace();
+  evaluateChannels(t, x, out, run, ws);
+}
+
+void Model::evaluateChannels(double t, const Eigen::VectorXd& x, Eigen::VectorXd& out,
+                             const wheelrail::TrackRunState* run, ChannelWorkspace& channel_ws) const {
+  // A sample depends on (t, x) and the run state only, not on the samples before it.
+  auto& ws = channel_ws.system;
+  ws.clearCaches();
+  system_->derivative(t, x, channel_ws.xdot, ws, run);
   int k = 0;
   for (size_t i = 0; i < system_->wheelsets().size(); ++i) {
-    const auto& body = ws.tree.bodies[system_->wheelsets()[i].body];
-    const auto rel = system_->relativeToTrack(body, ws.frames[i].s);
+    const auto& body = ws.mbs.tree.bodies[system_->wheelsets()[i].body];
+    const auto rel = system_->relativeToTrack(body, ws.frames[i].frame.s);
     const double values[kBodyChannelCount] = {rel.s,           rel.r_local.y(),    rel.r_local.z(), rel.yaw,
                                               rel.roll,        body.angles[2],     rel.v_local.x(), rel.v_local.y(),
                                               rel.v_local.z(), body.omega_body.y()};
     for (double v : values) out[k++] = v;
-    for (const auto& c : ws.contacts[i]) {
+    for (size_t wheel = 2 * i; wheel < 2 * i + 2; ++wheel) {
+      const auto& c = ws.contacts[wheel];
       const double contact_values[kContactChannelCount] = {
           c.normal_force,     c.creep_force.fx, c.creep_force.fy, c.creep_force.mz, c.creepage.longitudinal,
           c.creepage.lateral, c.creepage.spin,  c.rolling_radius, c.approach,       c.patch.a,
           c.patch.b,          c.patch.p_max,    c.point_track.y()};
       for (double v : contact_values) out[k++] = v;
     }
-    for (const auto& r : ws.rails[i]) {
+    for (size_t wheel = 2 * i; wheel < 2 * i + 2; ++wheel) {
+      const auto& r = ws.rails[wheel];
       const double rail_values[kRailChannelCount] = {r.y, r.z, r.force_local.y(), r.force_local.z()};
       for (double v : rail_values) out[k++] = v;
     }
     evaluateElasticChannels(*system_, i, ws, out, k);
   }
   for (int b = static_cast<int>(system_->wheelsets().size()); b < system_->tree().bodyCount(); ++b) {
-    const auto& body = ws.tree.bodies[b];
-    const double guess = ws.frames.empty() ? body.r_track.x() : ws.frames[0].s;
+    const auto& body = ws.mbs.tree.bodies[b];
+    const double guess = ws.frames.empty() ? body.r_track.x() : ws.frames[0].frame.s;
     const auto rel = system_->relativeToTrack(body, guess);
     const double values[kBodyChannelCount - 1] = {rel.s,           rel.r_local.y(), rel.r_local.z(),
                                                   rel.yaw,         rel.roll,        body.angles[2],
@@ -211,7 +220,7 @@ void Model::evaluateChannels(double t, const Eigen::VectorXd& x, Eigen::VectorXd
   }
   for (size_t i = 0; i < system_->forceElements().size(); ++i) {
     const auto count = system_->forceElements()[i].element->outputChannels().size();
-    for (size_t c = 0; c < count; ++c) out[k++] = ws.elements[i].outputs[c];
+    for (size_t c = 0; c < count; ++c) out[k++] = ws.mbs.elements[i].outputs[c];
   }
 }
 

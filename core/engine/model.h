@@ -10,10 +10,16 @@
 #include <nlohmann/json.hpp>
 
 #include "core/engine/channel.h"
-#include "core/mbs/system.h"
+#include "core/wheelrail/rail_vehicle_system.h"
 #include "core/model/scenario.h"
 
 namespace railflex::engine {
+
+// Scratch of the channel evaluation: the system evaluated at the sample (not shared with the integrator).
+struct ChannelWorkspace {
+  wheelrail::RailVehicleWorkspace system;
+  Eigen::VectorXd xdot;
+};
 
 class Model {
  public:
@@ -24,25 +30,28 @@ class Model {
 
   const model::Scenario& scenario() const { return scenario_; }
   const nlohmann::json& scenarioDocument() const { return document_; }
-  const mbs::System& system() const { return *system_; }
+  const wheelrail::RailVehicleSystem& system() const { return *system_; }
   const std::vector<Channel>& channels() const { return channels_; }
 
   double startTime() const { return 0.0; }
   double endTime() const { return scenario_.simulation.end_time; }
   double outputInterval() const { return 1.0 / scenario_.simulation.output_rate; }
 
-  // Values of every channel (in channels() order) at state x; `out` must have channels().size().
-  void evaluateChannels(double t, const Eigen::VectorXd& x, Eigen::VectorXd& out) const;
-  // The same with the run's elastic track state (the rails as the run has them; without it the elastic
-  // track is at its initial static deflection).
+  // Values of every channel (in channels() order) at state x with the track model's run state (the rails as
+  // the run has them; null: none, the elastic track at its initial static deflection); `out` must have
+  // channels().size(). `ws` is the scratch of the evaluation (makeChannelWorkspace), reused sample to sample.
   void evaluateChannels(double t, const Eigen::VectorXd& x, Eigen::VectorXd& out,
-                        const std::shared_ptr<mbs::ElasticTrackRun>& elastic_run) const;
+                        const wheelrail::TrackRunState* run, ChannelWorkspace& ws) const;
+  // The same with a workspace of its own (one-off evaluations: snapshots, tests).
+  void evaluateChannels(double t, const Eigen::VectorXd& x, Eigen::VectorXd& out,
+                        const wheelrail::TrackRunState* run = nullptr) const;
+  ChannelWorkspace makeChannelWorkspace() const;
 
  private:
   Model() = default;
   model::Scenario scenario_;
   nlohmann::json document_;
-  std::shared_ptr<const mbs::System> system_;
+  std::shared_ptr<const wheelrail::RailVehicleSystem> system_;
   std::vector<Channel> channels_;
 };
 

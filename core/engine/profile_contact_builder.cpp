@@ -26,12 +26,6 @@ std::shared_ptr<const contact::WheelsetContact> buildProfileContact(const model:
   const model::WheelsetContactSpec& c = w.contact;
   if (c.model != "profile") return nullptr;
   const std::string at = fmt::format("/vehicle/wheelsets/{}/contact", index);
-  if (w.type == "elastic") {
-    issues.add(at + "/model",
-               "an elastic wheelset rolls on the conical contact of its fitted rim pose; the profile "
-               "contact is for rigid wheelsets (use \"conical\" here)");
-    return nullptr;
-  }
   const size_t problems = issues.issues().size();
   profile::Profile wheel, rail;
   try {

@@ -7,7 +7,7 @@
 #include "core/base/error.h"
 #include "core/base/version.h"
 #include "core/engine/model.h"
-#include "core/mbs/system.h"
+#include "core/wheelrail/rail_vehicle_system.h"
 
 namespace railflex::engine {
 
@@ -143,7 +143,7 @@ struct Recorder::Impl {
   }
 
   // The elastic track's datasets (docs/results.md, "Track deformation").
-  void createTrackDatasets(const mbs::TrackSetup& track) {
+  void createTrackDatasets(const wheelrail::TrackSetup& track) {
     for (const char* name : {"steps", "solves", "shifts", "seconds"})
       track_stats.push_back(scalar(std::string("/track_solver/") + name, std::string(name) == "seconds" ? "s" : ""));
     if (!(track.elastic_settings.deformation_interval > 0)) return;
@@ -242,7 +242,7 @@ Recorder::Recorder(const std::filesystem::path& file, const Model& model, double
   H5Dclose(impl_->fixedText("/run/scenario", scenario.size(), scenario));
   impl_->wall = impl_->scalar("/run/wall_seconds", "s");
   for (const auto& s : kStats) impl_->stats.push_back(impl_->scalar(std::string("/solver/") + s.name, s.unit));
-  if (model.system().hasElasticTrack()) impl_->createTrackDatasets(model.system().track());
+  if (model.system().track().dynamics == wheelrail::TrackDynamics::Elastic) impl_->createTrackDatasets(model.system().track());
 
   check(H5Fstart_swmr_write(impl_->fid), "start of SWMR writing", file);
   buffer_.reserve(kBufferSamples * (1 + model.channels().size()));
@@ -291,7 +291,7 @@ void Recorder::writeBuffer() {
   buffer_.clear();
 }
 
-void Recorder::appendDeformation(const mbs::TrackDeformationSample& sample) {
+void Recorder::appendDeformation(const wheelrail::TrackDeformationSample& sample) {
   if (impl_->deformation_q < 0 || static_cast<hsize_t>(sample.q.size()) != impl_->track_dofs) return;
   const auto row = static_cast<hsize_t>(deformation_written_);
   impl_->appendRow(impl_->deformation_time, row, 0, &sample.t);
@@ -300,7 +300,7 @@ void Recorder::appendDeformation(const mbs::TrackDeformationSample& sample) {
   ++deformation_written_;
 }
 
-void Recorder::recordTrackStats(const mbs::ElasticTrackStats& stats) {
+void Recorder::recordTrackStats(const wheelrail::ElasticTrackStats& stats) {
   if (impl_->track_stats.empty()) return;
   const double values[] = {double(stats.steps), double(stats.solves), double(stats.shifts), stats.seconds};
   for (size_t i = 0; i < impl_->track_stats.size(); ++i) impl_->writeScalar(impl_->track_stats[i], values[i]);

@@ -22,10 +22,10 @@
 
 #include "core/solver/solver_stats.h"
 
-namespace railflex::mbs {
+namespace railflex::wheelrail {
 struct TrackDeformationSample;
 struct ElasticTrackStats;
-}  // namespace railflex::mbs
+}  // namespace railflex::wheelrail
 
 namespace railflex::engine {
 
@@ -46,8 +46,8 @@ class Recorder {
               double wall_seconds);
   long samples() const { return written_ + static_cast<long>(buffered_); }
   // Elastic track: one deformation sample (written at once; they are few), the track's statistics.
-  void appendDeformation(const mbs::TrackDeformationSample& sample);
-  void recordTrackStats(const mbs::ElasticTrackStats& stats);
+  void appendDeformation(const wheelrail::TrackDeformationSample& sample);
+  void recordTrackStats(const wheelrail::ElasticTrackStats& stats);
   long deformationSamples() const { return deformation_written_; }
 
  private:

@@ -7,6 +7,7 @@
 #include "core/engine/recorder.h"
 #include "core/engine/simulation.h"
 #include "core/engine/state.h"
+#include "core/wheelrail/elastic_track_run.h"
 
 namespace railflex::engine {
 
@@ -36,9 +37,9 @@ RunOutcome runModel(const Model& model, const std::filesystem::path& result_file
   progress.start_time = model.startTime();
   progress.end_time = model.endTime();
 
-  const auto elasticRun = [&] { return state.workspace ? state.workspace->elastic_run : nullptr; };
+  ChannelWorkspace channel_ws = model.makeChannelWorkspace();
   auto emit = [&] {
-    if (const auto run = elasticRun()) {
+    if (auto* run = dynamic_cast<wheelrail::ElasticTrackRun*>(state.track.get())) {
       for (auto& samples = run->deformationSamples(); !samples.empty(); samples.pop_front()) {
         const auto& sample = samples.front();
         recorder.appendDeformation(sample);
@@ -46,7 +47,7 @@ RunOutcome runModel(const Model& model, const std::filesystem::path& result_file
       }
       recorder.recordTrackStats(run->stats());
     }
-    model.evaluateChannels(state.t, state.x, values, elasticRun());
+    model.evaluateChannels(state.t, state.x, values, state.track.get(), channel_ws);
     recorder.append(state.t, values, state.stats);
     observer.onSample(state.t, std::span<const double>(values.data(), static_cast<size_t>(values.size())));
     progress.time = state.t;

@@ -1,18 +1,21 @@
 #include "core/engine/state.h"
 
 #include "core/engine/model.h"
+#include "core/solver/integrator.h"
 
 namespace railflex::engine {
+
+State::State() = default;
+State::State(State&&) noexcept = default;
+State& State::operator=(State&&) noexcept = default;
+State::~State() = default;
 
 State initialState(const Model& model) {
   State s;
   s.t = model.startTime();
   s.x = model.system().initialState();
-  if (model.system().hasElasticTrack()) {
-    // The elastic track's state lives with the run (factorized once here); channels at t = 0 already see it.
-    s.workspace = std::make_shared<mbs::SystemWorkspace>(model.system().makeWorkspace());
-    s.workspace->elastic_run = model.system().makeElasticTrackRun();
-  }
+  // A track model with its own state (the elastic track, factorized once here): channels at t = 0 see it.
+  s.track = model.system().makeTrackRunState();
   return s;
 }
 

@@ -1,11 +1,13 @@
 #pragma once
-// The state of a run: everything that changes in time. Separate from the immutable Model.
+// The state of a run: everything that changes in time, separate from the immutable Model. Move-only, so
+// that it is never copied by accident; snapshot() gives the copy a display needs (t, x and the solver
+// statistics), which shares nothing with the running integrator.
 #include <memory>
 
 #include <Eigen/Core>
 
-#include "core/mbs/system.h"
 #include "core/solver/solver_stats.h"
+#include "core/wheelrail/rail_vehicle_system.h"
 
 namespace railflex::solver {
 class Integrator;
@@ -13,16 +15,32 @@ class Integrator;
 
 namespace railflex::engine {
 
-struct State {
+struct StateSnapshot {
   double t = 0;
-  Eigen::VectorXd x;          // system state (positions and velocities)
+  Eigen::VectorXd x;
+  solver::SolverStats stats;
+};
+
+struct State {
+  State();
+  State(State&&) noexcept;
+  State& operator=(State&&) noexcept;
+  State(const State&) = delete;
+  State& operator=(const State&) = delete;
+  ~State();
+
+  double t = 0;
+  Eigen::VectorXd x;          // system state (positions and velocities, track states)
   solver::SolverStats stats;  // cumulative integrator statistics
-  // Integrator history (multistep memory). Not copied by value: a snapshot for display copies
-  // t and x only; advance() creates it on first use.
-  std::shared_ptr<solver::Integrator> integrator;
-  // Scratch of the force evaluations, allocated once with the integrator; with the elastic track it also
-  // holds the track's state (workspace->elastic_run), created by initialState.
-  std::shared_ptr<mbs::SystemWorkspace> workspace;
+  // The track model's own state (the elastic track's FE state), advanced by the periodic update; null when
+  // the track model has none.
+  std::unique_ptr<wheelrail::TrackRunState> track;
+  // Integrator history (multistep memory); advance() creates it on first use.
+  std::unique_ptr<solver::Integrator> integrator;
+  // Scratch of the integrator's evaluations (recomputable; allocated once with the integrator).
+  std::unique_ptr<wheelrail::RailVehicleWorkspace> workspace;
+
+  StateSnapshot snapshot() const { return {t, x, stats}; }
 };
 
 // Initial state of a finalized model.

@@ -8,17 +8,18 @@
 #include <sstream>
 
 #include <fmt/format.h>
-#include <Eigen/SparseCholesky>
 
 #include "core/engine/profile_contact_builder.h"
 #include "core/fe/rfmodal.h"
 #include "core/mbs/elastic_interface.h"
 #include "core/mbs/force_elements/force_element_schema.h"
-#include "core/mbs/profile_wheel_contact.h"
 #include "core/model/subsystems.h"
 #include "core/track/elastic_track.h"
 #include "core/track/lumped_track.h"
+#include "core/track/static_deflection.h"
 #include "core/track/track_schema.h"
+#include "core/wheelrail/combinations.h"
+#include "core/wheelrail/profile_contact.h"
 
 namespace railflex::engine {
 
@@ -35,23 +36,23 @@ int motionIndex(const std::string& m) {
 // deflection of a massless or inertial track), roll from the cone radii at the initial lateral shift,
 // forward speed along the track and spin for pure rolling.
 mbs::Joint wheelsetJoint(int body, const model::WheelsetSpec& w, const model::Scenario& s,
-                         const mbs::WheelsetContact& contact_model, const mbs::ContactSettings& contact,
-                         const mbs::TrackFrame& frame, double rail_deflection,
+                         const wheelrail::ConicalWheelsetGeometry& geometry,
+                         const contact::WheelsetContact* profile, const wheelrail::WheelRailMaterial& contact,
+                         const track::TrackFrame& frame, double rail_deflection,
                          const track::IrregularityPoint& irregularity) {
-  const mbs::ConicalWheelsetGeometry& geometry = contact_model.geometry;
   const double wheel_load = 0.5 * w.mass * s.simulation.gravity;
   // Height of the axle centre above the top of rail and roll on nominal rails, resting under its weight.
   double height = 0, roll = 0, rolling_radius = w.radius;
-  if (contact_model.profile) {
-    contact::ContactWorkspace scratch(*contact_model.profile);
-    const auto pose = mbs::restingPose(*contact_model.profile, w.initial.y, w.initial.yaw, 2 * wheel_load, scratch);
+  if (profile) {
+    contact::ContactWorkspace scratch(*profile);
+    const auto pose = wheelrail::restingPose(*profile, w.initial.y, w.initial.yaw, 2 * wheel_load, scratch);
     height = w.radius + pose.z;
     roll = pose.roll;
     // Spin for pure rolling on the mean rolling radius of the two contacts there.
-    const auto rigid = contact_model.profile->rigidContact(w.initial.y, scratch);
+    const auto rigid = profile->rigidContact(w.initial.y, scratch);
     rolling_radius = 0.5 * (rigid.r_left + rigid.r_right);
   } else {
-    const double approach = wheel_load > 0 ? mbs::staticApproach(geometry, contact, wheel_load) : 0.0;
+    const double approach = wheel_load > 0 ? wheelrail::staticApproach(geometry, contact, wheel_load) : 0.0;
     height = w.radius - approach / std::cos(std::atan(w.conicity));
     roll = std::atan(w.conicity * w.initial.y / geometry.contact_half_distance);
   }
@@ -75,7 +76,7 @@ mbs::Joint wheelsetJoint(int body, const model::WheelsetSpec& w, const model::Sc
 // extends the same margin behind the last and ahead of the first wheelset, and its DOFs at the static
 // deflection under the wheelsets' own weight.
 void buildElasticTrack(const model::Scenario& s, const track::TrackDescription& d, IssueList& issues,
-                       mbs::TrackSetup& setup, std::vector<double>& rail_deflection) {
+                       wheelrail::TrackSetup& setup, std::vector<double>& rail_deflection) {
   const auto& spec = d.model.elastic;
   const std::string at = "/track/model/elastic";
   std::shared_ptr<const track::ElasticTrack> elastic;
@@ -108,7 +109,7 @@ void buildElasticTrack(const model::Scenario& s, const track::TrackDescription& 
   const double end = s.simulation.end_time;
   if (end / h > 5e7)
     issues.add(at + "/time_step", fmt::format("{} s gives more than 5e7 steps to the end time {} s", h, end));
-  setup.dynamics = mbs::TrackDynamics::Elastic;
+  setup.dynamics = wheelrail::TrackDynamics::Elastic;
   setup.elastic = elastic;
   setup.model = elastic;
   auto& settings = setup.elastic_settings;
@@ -117,53 +118,34 @@ void buildElasticTrack(const model::Scenario& s, const track::TrackDescription& 
   settings.moving_section = spec.moving_section;
   settings.front_margin = margin - 0.5 * spacing;
   settings.deformation_interval = spec.deformation_output_rate > 0 ? 1.0 / spec.deformation_output_rate : 0.0;
-  // Static deflection under each wheel's load W = m g / 2 at its position: K q = N^T W.
-  Eigen::VectorXd f = Eigen::VectorXd::Zero(elastic->dofs());
-  for (const auto& w : s.wheelsets)
-    for (int rail : {track::kLeftRail, track::kRightRail})
-      elastic->addPointLoad(elastic->shapeAt(rail, w.position - settings.section_origin), 0.0,
-                            -0.5 * w.mass * s.simulation.gravity, 0.0, f);
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> statics(elastic->stiffness());
-  setup.initial_q = statics.solve(f);
-  // Nonlinear pads: K q = f + f_pad(q) (f_pad the table's difference to the linear pads) by fixed-point
-  // iteration on the tangent K; it contracts while the table's slopes stay near the tangent.
-  if (spec.pad.table_deflection.size() >= 2) {
-    Eigen::VectorXd load(f.size());
-    bool converged = false;
-    for (int iteration = 0; iteration < 200 && !converged; ++iteration) {
-      load = f;
-      elastic->addPadNonlinearity(setup.initial_q, load);
-      const Eigen::VectorXd next = statics.solve(load);
-      converged = (next - setup.initial_q).lpNorm<Eigen::Infinity>() <= 1e-12 * next.lpNorm<Eigen::Infinity>();
-      setup.initial_q = next;
-    }
-    if (!converged)
-      issues.add(at + "/pad/table_force",
-                 "the static deflection under the wheelsets does not converge with this pad table (its slopes differ "
-                 "too much from the slope at the preload)");
+  std::vector<double> x, wheel_load;
+  for (const auto& w : s.wheelsets) {
+    x.push_back(w.position - settings.section_origin);
+    wheel_load.push_back(0.5 * w.mass * s.simulation.gravity);
   }
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(elastic->dofs());
-  for (size_t i = 0; i < s.wheelsets.size(); ++i) {
-    const double x = s.wheelsets[i].position - settings.section_origin;
-    rail_deflection[i] = -0.5 * (track::railMotion(elastic->shapeAt(track::kLeftRail, x), setup.initial_q, zero).z +
-                                 track::railMotion(elastic->shapeAt(track::kRightRail, x), setup.initial_q, zero).z);
-  }
+  auto statics = track::staticDeflection(*elastic, x, wheel_load);
+  if (!statics.converged)
+    issues.add(at + "/pad/table_force",
+               "the static deflection under the wheelsets does not converge with this pad table (its slopes differ "
+               "too much from the slope at the preload)");
+  setup.initial_q = std::move(statics.q);
+  rail_deflection = std::move(statics.rail_drop);
 }
 
 // The track of the scenario: geometry and, for the lumped models, the track model with its DOFs at the
 // static deflection under the wheelsets' own weight.
-mbs::TrackSetup buildTrack(const model::Scenario& s, IssueList& issues, std::vector<double>& rail_deflection) {
-  mbs::TrackSetup setup;
+wheelrail::TrackSetup buildTrack(const model::Scenario& s, IssueList& issues, std::vector<double>& rail_deflection) {
+  wheelrail::TrackSetup setup;
   rail_deflection.assign(s.wheelsets.size(), 0.0);
   track::TrackDescription d;
   try {
     d = track::readScenarioTrack(model::trackDocument(s.track), s.file.parent_path(), s.file.string());
-    setup.geometry = std::make_shared<const track::TrackGeometry>(track::buildTrackGeometry(d));
+    setup.route.geometry = std::make_shared<const track::TrackGeometry>(track::buildTrackGeometry(d));
   } catch (const InputError& e) {
     for (const auto& issue : e.issues()) issues.add(issue.location, issue.message);
     return setup;
   }
-  setup.nominal_gauge = d.route.gauge;
+  setup.route.nominal_gauge = d.route.gauge;
   const int count = static_cast<int>(s.wheelsets.size());
   const double rail_distance = d.route.rail_distance;
   switch (d.model.type) {
@@ -178,28 +160,22 @@ mbs::TrackSetup buildTrack(const model::Scenario& s, IssueList& issues, std::vec
         issues.add("/track/model/massless",
                    "the engine's massless rail needs vertical_damping and lateral_damping > 0 (its displacement is a "
                    "first-order state, c u' + k u = F)");
-      setup.dynamics = mbs::TrackDynamics::Massless;
+      setup.dynamics = wheelrail::TrackDynamics::Massless;
       setup.model = std::make_shared<const track::LumpedTrack>(track::LumpedTrack::massless(m, count, rail_distance));
       break;
     }
     case track::TrackModelType::Inertial:
-      setup.dynamics = mbs::TrackDynamics::Inertial;
+      setup.dynamics = wheelrail::TrackDynamics::Inertial;
       setup.model = std::make_shared<const track::LumpedTrack>(
           track::LumpedTrack::inertial(d.model.inertial, count, rail_distance));
       break;
   }
-  // Static rail deflection under each wheel's load W = m g / 2: K q = N^T W (both rails of a wheelset).
-  const auto& model = *setup.model;
-  Eigen::VectorXd f = Eigen::VectorXd::Zero(model.dofs());
-  for (int i = 0; i < count; ++i)
-    for (int rail : {track::kLeftRail, track::kRightRail})
-      track::addPointLoad(model.shapeAt(i, rail, 0.0), 0.0, -0.5 * s.wheelsets[i].mass * s.simulation.gravity, 0.0, f);
-  const Eigen::MatrixXd K(model.stiffness());
-  setup.initial_q = K.ldlt().solve(f);
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.dofs());
-  for (int i = 0; i < count; ++i)
-    rail_deflection[i] = -0.5 * (track::railMotion(model.shapeAt(i, track::kLeftRail, 0.0), setup.initial_q, zero).z +
-                                 track::railMotion(model.shapeAt(i, track::kRightRail, 0.0), setup.initial_q, zero).z);
+  // The rails at rest under each wheel's load W = m g / 2.
+  std::vector<double> wheel_load;
+  for (const auto& w : s.wheelsets) wheel_load.push_back(0.5 * w.mass * s.simulation.gravity);
+  auto statics = track::staticDeflection(*setup.model, wheel_load);
+  setup.initial_q = std::move(statics.q);
+  rail_deflection = std::move(statics.rail_drop);
   return setup;
 }
 
@@ -208,8 +184,8 @@ mbs::TrackSetup buildTrack(const model::Scenario& s, IssueList& issues, std::vec
 // rigidly), the rim structure for the contact and the control nodes. Problems go to `issues` at `pointer`.
 struct ElasticWheelsetBuild {
   mbs::ElasticTreeBody tree_body;
-  std::shared_ptr<const mbs::ElasticWheelsetRims> rims;
-  std::vector<mbs::ElasticControlNode> control_nodes;
+  std::shared_ptr<const wheelrail::ElasticWheelsetRims> rims;
+  std::vector<wheelrail::ElasticControlNode> control_nodes;
   double mass = 0;
   Eigen::Vector3d inertia = Eigen::Vector3d::Zero();
 };
@@ -255,13 +231,13 @@ std::optional<ElasticWheelsetBuild> buildElasticWheelset(const model::WheelsetSp
   ElasticWheelsetBuild b;
   try {
     auto model = std::make_shared<const mbs::ElasticBodyModel>(std::move(data));
-    b.rims = std::make_shared<const mbs::ElasticWheelsetRims>(modal.mesh, model->data());
+    b.rims = std::make_shared<const wheelrail::ElasticWheelsetRims>(modal.mesh, model->data());
     b.tree_body.model = model;
     for (const auto& name : modal.interface_sets)
       if (const auto* set = fe::findNodeSet(modal.mesh, name))
         b.tree_body.interfaces.push_back(mbs::fitInterface(model->data(), *set, name));
     for (const auto& c : spec.control_nodes) {
-      mbs::ElasticControlNode n;
+      wheelrail::ElasticControlNode n;
       n.name = c.name;
       n.node = mbs::nearestNode(model->data(), c.point);
       if (!modal.stress_modes.empty() && static_cast<int>(modal.stress_modes.size()) >= modes) {
@@ -312,52 +288,64 @@ mbs::Joint scenarioJoint(const model::JointSpec& spec, int child, int parent, do
 
 }  // namespace
 
-std::shared_ptr<const mbs::System> buildSystem(const model::Scenario& s, IssueList& issues) {
-  mbs::ContactSettings contact;
+std::shared_ptr<const wheelrail::RailVehicleSystem> buildSystem(const model::Scenario& s, IssueList& issues) {
+  wheelrail::WheelRailMaterial contact;
   contact.material = {s.contact.E, s.contact.nu};
 
   std::vector<mbs::RigidBodyParams> bodies;
   std::map<std::string, int> bodyIndex;
   std::vector<mbs::Joint> joints;
-  std::vector<mbs::WheelsetContact> wheelsets;
+  std::vector<wheelrail::WheelsetOnTrack> wheelsets;
   std::vector<double> rail_deflection;
-  mbs::TrackSetup track = buildTrack(s, issues, rail_deflection);
+  wheelrail::TrackSetup track = buildTrack(s, issues, rail_deflection);
   if (!issues.empty()) return nullptr;
-  // The track frame at any s, for placing the bodies (a system without bodies knows the track).
-  mbs::TrackSetup geometry_only;
-  geometry_only.geometry = track.geometry;
-  geometry_only.nominal_gauge = track.nominal_gauge;
-  const mbs::System placement(mbs::MultibodyTree({}, {}), {}, {}, contact, s.simulation.gravity, geometry_only);
   std::vector<mbs::ElasticTreeBody> elastic;
   for (size_t i = 0; i < s.wheelsets.size(); ++i) {
     model::WheelsetSpec w = s.wheelsets[i];
+    const auto pointer = fmt::format("/vehicle/wheelsets/{}", i);
     const int body = static_cast<int>(bodies.size());
-    mbs::WheelsetContact contact_spec;
-    contact_spec.body = body;
-    contact_spec.geometry = {w.radius, w.conicity, 0.5 * w.contact_distance, s.track.rail_head_radius};
-    contact_spec.profile = buildProfileContact(s, i, track.nominal_gauge, issues);
-    contact_spec.s0 = w.position;
-    contact_spec.speed = s.simulation.speed;
-    if (w.type == "elastic") {
-      auto built = buildElasticWheelset(w, s, fmt::format("/vehicle/wheelsets/{}", i), issues);
+    const auto kind = w.type == "elastic" ? wheelrail::WheelsetKind::Elastic : wheelrail::WheelsetKind::Rigid;
+    const auto contact_kind =
+        w.contact.model == "profile" ? wheelrail::ContactKind::Profile : wheelrail::ContactKind::Conical;
+    if (const auto* refused = wheelrail::findRefusal(kind, contact_kind, track.dynamics)) {
+      const std::string field = refused->field;
+      issues.add(field.front() == '/' ? field : pointer + "/" + field, refused->reason);
+      continue;
+    }
+    wheelrail::WheelsetOnTrack on_track;
+    on_track.body = body;
+    const wheelrail::ConicalWheelsetGeometry geometry{w.radius, w.conicity, 0.5 * w.contact_distance,
+                                                      s.track.rail_head_radius};
+    on_track.contact_half_distance = geometry.contact_half_distance;
+    on_track.s0 = w.position;
+    on_track.speed = s.simulation.speed;
+    const auto profile = buildProfileContact(s, i, track.route.nominal_gauge, issues);
+    if (contact_kind == wheelrail::ContactKind::Profile && !profile) continue;  // its problems are in `issues`
+    if (profile)
+      on_track.contact = std::make_shared<const wheelrail::ProfileContactModel>(profile, contact);
+    else
+      on_track.contact = std::make_shared<const wheelrail::ConicalContactModel>(geometry, contact);
+    if (kind == wheelrail::WheelsetKind::Elastic) {
+      auto built = buildElasticWheelset(w, s, pointer, issues);
       if (!built) continue;
       w.mass = built->mass, w.inertia = built->inertia;
       built->tree_body.body = body;
+      on_track.wheelset = std::make_shared<const wheelrail::ElasticWheelsetBody>(
+          body, static_cast<int>(elastic.size()), built->tree_body.model->modes(), built->rims);
       elastic.push_back(std::move(built->tree_body));
-      contact_spec.rims = built->rims;
-      contact_spec.control_nodes = std::move(built->control_nodes);
+      on_track.control_nodes = std::move(built->control_nodes);
+    } else {
+      on_track.wheelset = std::make_shared<const wheelrail::RigidWheelsetBody>(body);
     }
     bodies.push_back({w.name, w.mass, w.inertia});
     bodyIndex[w.name] = body;
-    const bool profile_failed = w.contact.model == "profile" && !contact_spec.profile;
-    wheelsets.push_back(std::move(contact_spec));
-    if (profile_failed) continue;  // its problems are in `issues`
-    const auto irregularity = track.geometry->irregularities.evaluate(w.position);
+    wheelsets.push_back(std::move(on_track));
+    const auto irregularity = track.route.geometry->irregularities.evaluate(w.position);
     try {
-      joints.push_back(wheelsetJoint(body, w, s, wheelsets.back(), contact, placement.trackFrame(w.position),
+      joints.push_back(wheelsetJoint(body, w, s, geometry, profile.get(), contact, track.route.frameAt(w.position),
                                      rail_deflection[i], irregularity));
     } catch (const NumericalError& e) {  // the profiles do not give a resting position
-      issues.add(fmt::format("/vehicle/wheelsets/{}/contact", i), e.what());
+      issues.add(pointer + "/contact", e.what());
     }
   }
   if (!issues.empty()) return nullptr;
@@ -376,7 +364,7 @@ std::shared_ptr<const mbs::System> buildSystem(const model::Scenario& s, IssueLi
     const int body = static_cast<int>(s.wheelsets.size() + i);
     if (hasJoint[body]) continue;
     // Placed on the track frame at s = x: (y, z) in the canted track plane, heading and cant angle.
-    const auto frame = placement.trackFrame(s.bodies[i].position.x());
+    const auto frame = track.route.frameAt(s.bodies[i].position.x());
     const Eigen::Vector3d r =
         frame.origin + frame.A_inertial_local * Eigen::Vector3d(0, s.bodies[i].position.y(), s.bodies[i].position.z());
     const Eigen::Vector3d v = frame.A_inertial_local * Eigen::Vector3d(s.simulation.speed, 0, 0);
@@ -411,9 +399,10 @@ std::shared_ptr<const mbs::System> buildSystem(const model::Scenario& s, IssueLi
   }
   if (!issues.empty()) return nullptr;
   try {
-    return std::make_shared<mbs::System>(mbs::MultibodyTree(std::move(bodies), std::move(joints), std::move(elastic)),
-                                         std::move(wheelsets), std::move(elements), contact, s.simulation.gravity,
-                                         std::move(track));
+    mbs::MultibodySystem multibody(mbs::MultibodyTree(std::move(bodies), std::move(joints), std::move(elastic)),
+                                   std::move(elements), s.simulation.gravity);
+    return std::make_shared<wheelrail::RailVehicleSystem>(std::move(multibody), std::move(wheelsets),
+                                                          std::move(track));
   } catch (const InputError& e) {
     for (const auto& issue : e.issues()) issues.add("/vehicle/joints (" + issue.location + ")", issue.message);
     return nullptr;

@@ -7,30 +7,30 @@
 
 namespace railflex::scene {
 
-RouteMap::RouteMap(const mbs::TrackSetup& track) {
-  if (track.geometry) track_ = track;
+RouteMap::RouteMap(const track::Route& route) {
+  if (route.geometry) route_ = route;
 }
 
 Eigen::Matrix4d RouteMap::frame(double s) const {
   Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-  if (!track_) {
+  if (!route_) {
     m(0, 3) = s;
     return m;
   }
-  const mbs::TrackFrame f = mbs::trackFrameAt(*track_, s);
+  const track::TrackFrame f = route_->frameAt(s);
   m.topLeftCorner<3, 3>() = f.A_inertial_local;
   m.topRightCorner<3, 1>() = f.origin;
   return m;
 }
 
 Eigen::Vector3d RouteMap::toWorld(const Eigen::Vector3d& developed) const {
-  if (!track_) return developed;
+  if (!route_) return developed;
   const Eigen::Vector4d local(0.0, developed.y(), developed.z(), 1.0);
   return (frame(developed.x()) * local).head<3>();
 }
 
 Eigen::Matrix4d RouteMap::poseToWorld(const Eigen::Matrix4d& developed_pose) const {
-  if (!track_) return developed_pose;
+  if (!route_) return developed_pose;
   Eigen::Matrix4d local = developed_pose;
   const double s = local(0, 3);
   local(0, 3) = 0.0;
@@ -38,14 +38,14 @@ Eigen::Matrix4d RouteMap::poseToWorld(const Eigen::Matrix4d& developed_pose) con
 }
 
 void RouteMap::warp(vtkPolyData* data) const {
-  if (!track_ || !data || !data->GetPoints()) return;
+  if (!route_ || !data || !data->GetPoints()) return;
   vtkPoints* points = data->GetPoints();
   vtkDataArray* normals = data->GetPointData() ? data->GetPointData()->GetNormals() : nullptr;
-  mbs::TrackFrame f = mbs::trackFrameAt(*track_, 0.0);
+  track::TrackFrame f = route_->frameAt(0.0);
   for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i) {
     double p[3];
     points->GetPoint(i, p);
-    if (p[0] != f.s) f = mbs::trackFrameAt(*track_, p[0]);  // the points of one station share their s
+    if (p[0] != f.s) f = route_->frameAt(p[0]);  // the points of one station share their s
     const Eigen::Vector3d world = f.origin + f.A_inertial_local * Eigen::Vector3d(0.0, p[1], p[2]);
     points->SetPoint(i, world.data());
     if (normals) {

@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-#include "core/mbs/system.h"
+#include "core/track/track_frame.h"
 
 class vtkPolyData;
 
@@ -17,10 +17,10 @@ namespace railflex::scene {
 class RouteMap {
  public:
   RouteMap() = default;  // straight along x
-  // The route of a finalized model's track; straight when the track has no geometry.
-  explicit RouteMap(const mbs::TrackSetup& track);
+  // The route of a finalized model's track; straight when the route has no geometry.
+  explicit RouteMap(const track::Route& route);
 
-  bool straight() const { return !track_; }
+  bool straight() const { return !route_; }
   // World <- local track frame at s (rotation A_inertial_local and the centre line point).
   Eigen::Matrix4d frame(double s) const;
   // A developed point (x = s) in the world.
@@ -31,7 +31,7 @@ class RouteMap {
   void warp(vtkPolyData* data) const;
 
  private:
-  std::optional<mbs::TrackSetup> track_;
+  std::optional<track::Route> route_;
 };
 
 }  // namespace railflex::scene

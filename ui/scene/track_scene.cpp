@@ -298,7 +298,7 @@ void TrackScene::buildScene(const model::Scenario& scenario, const std::vector<e
 }
 
 void TrackScene::build(const engine::Model& model) {
-  route_ = RouteMap(model.system().track());
+  route_ = RouteMap(model.system().track().route);
   buildScene(model.scenario(), model.channels());
   const engine::State state = engine::initialState(model);
   Eigen::VectorXd values(static_cast<Eigen::Index>(model.channels().size()));

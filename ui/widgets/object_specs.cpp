@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "core/mbs/force_elements/force_element_schema.h"
+#include "core/engine/scenario_fields.h"
 #include "core/model/scenario_schema.h"
 
 namespace railflex::widgets {
@@ -36,7 +36,7 @@ const model::ObjectSpec* externalElementSpec(const std::string& array_pointer, c
       !element["type"].is_string())
     return nullptr;
   try {
-    return &mbs::forceElementSpec(element["type"].get<std::string>());
+    return &engine::forceElementSpec(element["type"].get<std::string>());
   } catch (const std::out_of_range&) {
     return nullptr;
   }

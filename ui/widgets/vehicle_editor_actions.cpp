@@ -7,7 +7,7 @@
 #include <QStringList>
 #include <QWidget>
 
-#include "core/mbs/force_elements/force_element_schema.h"
+#include "core/engine/scenario_fields.h"
 #include "ui/widgets/property_editor.h"
 #include "ui/widgets/scenario_document.h"
 #include "ui/widgets/scenario_tree.h"
@@ -42,7 +42,7 @@ VehicleEditorActions::VehicleEditorActions(ScenarioDocument* document, ScenarioT
   add_body_->setShortcut(QKeySequence(tr("Ctrl+Shift+B")));
   add_menu->addAction(tr("&Joint"), this, [this] { add(static_cast<int>(VehicleItemKind::Joint)); });
   auto* elements = add_menu->addMenu(tr("&Force element"));
-  for (const auto& type : mbs::forceElementTypes()) {
+  for (const auto& type : engine::forceElementTypes()) {
     const QString t = QString::fromStdString(type);
     elements->addAction(fieldTitle(type), this, [this, t] { add(static_cast<int>(VehicleItemKind::ForceElement), t); });
   }

@@ -57,7 +57,7 @@ Series run(const json& scenario, double end_time, double dt = 5e-4, double vz_ki
   const int steps = static_cast<int>(std::lround(end_time / dt));
   for (int i = 0; i <= steps; ++i) {
     if (i > 0) engine::advance(*model, state, i * dt, monitor);
-    model->evaluateChannels(state.t, state.x, values, state.workspace->elastic_run);
+    model->evaluateChannels(state.t, state.x, values, state.track.get());
     out.t.push_back(state.t);
     out.s.push_back(values[s]);
     out.fz_left.push_back(values[fzl]);

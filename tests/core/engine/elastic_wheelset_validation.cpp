@@ -16,7 +16,7 @@
 #include "core/fe/assembly.h"
 #include "core/fe/craig_bampton.h"
 #include "core/mbs/elastic_interface.h"
-#include "core/mbs/elastic_wheelset.h"
+#include "core/wheelrail/elastic_rim.h"
 #include "elastic_wheelset_fixture.h"
 
 using namespace railflex;
@@ -145,7 +145,7 @@ TEST(ElasticWheelsetValidation, StaticJournalLoadsBendTheAxleAsTheFullFeModel) {
   const RunValues& r = runs.back();
   const auto& sys = r.model->system();
   const auto& eb = sys.tree().elasticBodies()[0];
-  const auto& rims = *sys.wheelsets()[0].rims;
+  const auto& rims = dynamic_cast<const wheelrail::ElasticWheelsetBody&>(*sys.wheelsets()[0].wheelset).rims();
 
   // Engine: journal drop below the tread per side (left = +y).
   auto interfaceNear = [&](double y) {
@@ -193,9 +193,9 @@ TEST(ElasticWheelsetValidation, StaticJournalLoadsBendTheAxleAsTheFullFeModel) {
   // the contact section (interpolated between the two sections around angle pi - pitch), applied by the
   // engine's least-squares weights D (D^T D)^-1 g, g = (F_y, F_z, moment about the profile centroid).
   const auto sections = rims.contactSections(r.channel("/ws/pitch"));
-  const auto& L = rims.wheel(mbs::Side::Left);
-  const auto& R = rims.wheel(mbs::Side::Right);
-  auto contactLoad = [&](const char* side, const mbs::ElasticWheelRim& rim) {
+  const auto& L = rims.wheel(wheelrail::Side::Left);
+  const auto& R = rims.wheel(wheelrail::Side::Right);
+  auto contactLoad = [&](const char* side, const wheelrail::ElasticWheelRim& rim) {
     const double Fy = -r.channel(fmt::format("/ws/rail/{}/fy", side)),
                  Fz = -r.channel(fmt::format("/ws/rail/{}/fz", side));
     const double py = r.channel(fmt::format("/ws/contact/{}/y", side)) - r.channel("/ws/y"), pz = -r.channel("/ws/z");
@@ -244,12 +244,12 @@ TEST(ElasticWheelsetValidation, StaticJournalLoadsBendTheAxleAsTheFullFeModel) {
     one.rho_body = modal.mesh.nodes;
     one.node_mass = modal.lumped_mass;
     one.H = field;
-    const mbs::ElasticWheelsetRims rims_u(modal.mesh, one);
+    const wheelrail::ElasticWheelsetRims rims_u(modal.mesh, one);
     double drop = 0;
     for (int side : {1, -1}) {
       const auto* journal = interfaceNear(side * y_journal);
       const auto fit = mbs::fitInterface(one, *fe::findNodeSet(modal.mesh, journal->name), journal->name);
-      const auto& rim = rims_u.wheel(side > 0 ? mbs::Side::Left : mbs::Side::Right);
+      const auto& rim = rims_u.wheel(side > 0 ? wheelrail::Side::Left : wheelrail::Side::Right);
       const double dz = (1 - sections.t) * rim.pose_modes[static_cast<size_t>(sections.j0)](1, 0) +
                         sections.t * rim.pose_modes[static_cast<size_t>(sections.j1)](1, 0);
       drop += 0.5 * (dz - fit.H_t(2, 0));

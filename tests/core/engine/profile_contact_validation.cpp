@@ -93,7 +93,8 @@ Oscillation measure(model::Scenario scenario) {
   EXPECT_GE(crossings.size(), 4u) << "no oscillation";
   if (crossings.size() < 4) return o;
   o.wavelength = 2.0 * (crossings.back() - crossings[1]) / static_cast<double>(crossings.size() - 2);
-  const auto& pair = *model->system().wheelsets()[0].profile;
+  const auto& pair =
+      dynamic_cast<const wheelrail::ProfileContactModel&>(*model->system().wheelsets()[0].contact).contact();
   const auto functions = contact::contactGeometryFunctions(pair);
   o.lambda_e = contact::equivalentConicity(functions, o.amplitude);
   const auto centred = functions.points[functions.points.size() / 2];

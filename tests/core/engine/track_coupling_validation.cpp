@@ -13,7 +13,7 @@
 #include "core/engine/model.h"
 #include "core/engine/simulation.h"
 #include "core/engine/state.h"
-#include "core/mbs/conical_wheel_contact.h"
+#include "core/wheelrail/conical_contact.h"
 #include "core/model/json_file.h"
 #include "core/model/scenario.h"
 #include "test_support.h"
@@ -245,9 +245,10 @@ TEST(TrackCouplingValidation, InertialRailWheelBounceMatchesTheTwoMassModel) {
   Probe p(scenarioWith(lumpedTrack("inertial", parameters), 5.0, conicity, 2.0));
   const auto& system = p.model->system();
   const double gamma = std::atan(conicity), W = 0.5 * kMass * kGravity;
-  const double delta = mbs::staticApproach(system.wheelsets()[0].geometry, system.contactSettings(), W);
+  const auto& conical = dynamic_cast<const wheelrail::ConicalContactModel&>(*system.wheelsets()[0].contact);
+  const double delta = wheelrail::staticApproach(conical.geometry(), conical.material(), W);
   const double k_c = 1.5 * (W / std::cos(gamma)) / delta * std::cos(gamma) * std::cos(gamma);
-  const double c_c = system.contactSettings().normal_damping * std::cos(gamma) * std::cos(gamma);
+  const double c_c = conical.material().normal_damping * std::cos(gamma) * std::cos(gamma);
   Eigen::Matrix2d M, K, C;
   M << kMass, 0, 0, m_r;
   K << 2 * k_c, -2 * k_c, -2 * k_c, 2 * k_c + 2 * k_r;

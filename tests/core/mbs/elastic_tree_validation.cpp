@@ -11,7 +11,7 @@
 #include "core/mbs/elastic_interface.h"
 #include "core/mbs/force_elements/point_to_point.h"
 #include "core/mbs/multibody_tree.h"
-#include "core/mbs/system.h"
+#include "core/mbs/multibody_system.h"
 #include "core/solver/integrator.h"
 #include "elastic_test_bodies.h"
 
@@ -223,9 +223,9 @@ TEST(ElasticTreeValidation, SpringsOnAnElasticBodyConserveEnergy) {
     p.spring.gradient = k;
     slots.push_back({std::make_shared<const PointToPointElement>(p), 0, -1, 0});
   }
-  const System system(MultibodyTree({{"beam", 1, {1, 1, 1}}}, {Joint::free(0)},
-                                    std::vector<ElasticTreeBody>{ElasticTreeBody{0, model, {}}}),
-                      {}, std::move(slots), ContactSettings{}, 0.0);
+  const MultibodySystem system(MultibodyTree({{"beam", 1, {1, 1, 1}}}, {Joint::free(0)},
+                                             std::vector<ElasticTreeBody>{ElasticTreeBody{0, model, {}}}),
+                               std::move(slots), 0.0);
   const int n = system.tree().coordinateCount(), offset = system.tree().modalOffset(0);
   Eigen::VectorXd x0 = system.initialState();
   x0.segment<3>(n) = Vector3d(0.05, 0.0, 0.1);

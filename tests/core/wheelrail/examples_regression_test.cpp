@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -117,20 +118,24 @@ TEST_P(ExamplesRegression, ChannelsEqualTheReference) {
   for (const auto& row : ref.rows)
     for (size_t c = 0; c < row.size(); ++c) scale[c] = std::max(scale[c], std::abs(row[c]));
   int reported = 0;
+  long values = 0, identical = 0;
   for (size_t i = 0; i < ref.rows.size(); ++i) {
     ASSERT_EQ(ref.rows[i].size(), samples.rows[i].size());
     for (size_t c = 0; c < ref.rows[i].size(); ++c) {
+      ++values;
+      identical += samples.rows[i][c] == ref.rows[i][c] ? 1 : 0;
       const double tolerance = 1e-9 * scale[c] + 1e-300;
       if (std::abs(samples.rows[i][c] - ref.rows[i][c]) > tolerance && reported++ < 20)
         ADD_FAILURE() << ref.header[c] << " at t = " << ref.rows[i][0] << ": " << samples.rows[i][c]
                       << " vs the reference " << ref.rows[i][c] << " (tolerance " << tolerance << ")";
     }
   }
+  std::cout << example.name << ": " << identical << " of " << values << " values identical bit for bit\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, ExamplesRegression, ::testing::ValuesIn(kExamples),
-                         [](const ::testing::TestParamInfo<Example>& info) {
-                           std::string name = info.param.name;
+                         [](const ::testing::TestParamInfo<Example>& example) {
+                           std::string name = example.param.name;
                            for (char& ch : name)
                              if (ch == '-') ch = '_';
                            return name;

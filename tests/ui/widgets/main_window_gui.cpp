@@ -3,6 +3,7 @@
 // window's picture must show the 3D scene and the plotted results.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 
@@ -19,6 +20,7 @@
 #include <QToolBar>
 #include <QUndoStack>
 
+#include "core/results/result_file.h"
 #include "ui/gui_test_support.h"
 #include "ui/scene/snapshot.h"
 #include "ui/widgets/main_window.h"
@@ -83,6 +85,18 @@ TEST(MainWindowGui, RunThroughTheUiShowsSceneAndPlots) {
   EXPECT_GT(colourCount(plot_part), 8) << "the plot panel is uniform; see " << file;
   // The first series (lateral displacement) is drawn in the first palette colour.
   EXPECT_GT(pixelsNear(plot_part, QColor(31, 119, 180)), 400) << "no plotted line; see " << file;
+
+  // The GUI's run path and `railflex run` give the same channels, bit for bit (DESIGN.md section 2).
+  const auto cli_dir = screenshotFolder() / "cli-run";
+  std::filesystem::remove_all(cli_dir);
+  const std::string command = std::string(RAILFLEX_BINARY_DIR) + "/bin/railflex run " + kExample.toStdString() +
+                              " --out " + cli_dir.string() + " > /dev/null";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  const results::ResultFile gui(window.lastOutcome()->result_file);
+  const results::ResultFile cli(cli_dir / window.lastOutcome()->result_file.filename());
+  ASSERT_EQ(gui.channels().size(), cli.channels().size());
+  EXPECT_EQ(gui.read("/time"), cli.read("/time"));
+  for (const auto& c : gui.channels()) EXPECT_EQ(gui.read(c.path), cli.read(c.path)) << c.path;
 }
 
 TEST(MainWindowGui, EditsAreValidatedHighlightedAndUndoable) {

@@ -11,15 +11,16 @@
 #include <memory>
 
 #include "core/contact/wheelset_contact.h"
-#include "core/mbs/conical_wheel_contact.h"
+#include "core/mbs/rigid_body.h"
+#include "core/wheelrail/wheel_rail.h"
 
-namespace railflex::mbs {
+namespace railflex::wheelrail {
 
 // Contact state of one wheel (channels from the patch carrying the largest normal force; forces and
 // normal force summed over all patches) and its wrench on the wheelset (inertial axes, added).
-WheelContactState evaluateProfileContact(const contact::WheelsetContact& c, const ContactSettings& settings, Side side,
-                                         const BodyKinematics& k, const RailUnderWheel& rail,
-                                         contact::ContactWorkspace& ws, Wrench& wrench_on_wheelset);
+WheelContactState evaluateProfileContact(const contact::WheelsetContact& c, const WheelRailMaterial& settings, Side side,
+                                         const mbs::BodyKinematics& k, const RailUnderWheel& rail,
+                                         contact::ContactWorkspace& ws, mbs::Wrench& wrench_on_wheelset);
 
 // The wheelset resting on rigid, nominal rails at lateral shift y and yaw, carrying `wheelset_load` [N]
 // on its two wheels: roll and z (axle centre height relative to the nominal radius above the top of rail;
@@ -27,4 +28,4 @@ WheelContactState evaluateProfileContact(const contact::WheelsetContact& c, cons
 contact::WheelsetPose restingPose(const contact::WheelsetContact& c, double y, double yaw, double wheelset_load,
                                   contact::ContactWorkspace& ws);
 
-}  // namespace railflex::mbs
+}  // namespace railflex::wheelrail

@@ -1,4 +1,4 @@
-#include "core/mbs/elastic_track_coupling.h"
+#include "core/wheelrail/elastic_track_run.h"
 
 #include <chrono>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include "core/base/error.h"
 
-namespace railflex::mbs {
+namespace railflex::wheelrail {
 
 Eigen::Vector2d shapeTimes(const track::RailPointShape& p, const Eigen::Ref<const Eigen::VectorXd>& q) {
   Eigen::Vector2d r = Eigen::Vector2d::Zero();
@@ -164,4 +164,4 @@ void ElasticTrackRun::sampleDeformation(double t) {
                   std::max(1.0, std::floor((t - next_sample_) / settings_.deformation_interval) + 1);
 }
 
-}  // namespace railflex::mbs
+}  // namespace railflex::wheelrail

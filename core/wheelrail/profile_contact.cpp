@@ -1,4 +1,4 @@
-#include "core/mbs/profile_wheel_contact.h"
+#include "core/wheelrail/profile_contact.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,18 +6,18 @@
 #include "core/base/error.h"
 #include "core/mbs/multibody_tree.h"
 
-namespace railflex::mbs {
+namespace railflex::wheelrail {
 
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
-WheelContactState evaluateProfileContact(const contact::WheelsetContact& c, const ContactSettings& settings, Side side,
-                                         const BodyKinematics& k, const RailUnderWheel& rail,
-                                         contact::ContactWorkspace& ws, Wrench& wrench_on_wheelset) {
+WheelContactState evaluateProfileContact(const contact::WheelsetContact& c, const WheelRailMaterial& settings, Side side,
+                                         const mbs::BodyKinematics& k, const RailUnderWheel& rail,
+                                         contact::ContactWorkspace& ws, mbs::Wrench& wrench_on_wheelset) {
   const Matrix3d& A = rail.A_inertial_local;
   const double r0 = c.dimensions().nominal_radius;
   const Vector3d centre_local = A.transpose() * (k.r_track - rail.origin);
-  const Vector3d angles = anglesFromRotation(A.transpose() * k.A_track_body);  // yaw, roll, pitch in the local frame
+  const Vector3d angles = mbs::anglesFromRotation(A.transpose() * k.A_track_body);  // yaw, roll, pitch in the local frame
   contact::WheelsetPose pose;
   pose.y = centre_local.y() - rail.y;
   pose.z = centre_local.z() - r0 - rail.z;
@@ -109,4 +109,4 @@ contact::WheelsetPose restingPose(const contact::WheelsetContact& c, double y, d
   return pose;
 }
 
-}  // namespace railflex::mbs
+}  // namespace railflex::wheelrail

@@ -1,9 +1,9 @@
-#include "core/mbs/conical_wheel_contact.h"
+#include "core/wheelrail/conical_contact.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace railflex::mbs {
+namespace railflex::wheelrail {
 
 using Eigen::Vector3d;
 
@@ -17,14 +17,14 @@ double curvatureB(const ConicalWheelsetGeometry& g) {
 }
 }  // namespace
 
-double staticApproach(const ConicalWheelsetGeometry& g, const ContactSettings& settings, double wheel_load) {
+double staticApproach(const ConicalWheelsetGeometry& g, const WheelRailMaterial& settings, double wheel_load) {
   const double cone = std::atan(g.conicity);
   const double normal = wheel_load / std::cos(cone);
   return contact::hertzFromForce(curvatureA(g.radius), curvatureB(g), normal, settings.material).approach;
 }
 
-WheelContactState evaluateConicalContact(const ConicalWheelsetGeometry& g, const ContactSettings& settings, Side side,
-                                         const BodyKinematics& k, const RailUnderWheel& rail, Wrench& wrench) {
+WheelContactState evaluateConicalContact(const ConicalWheelsetGeometry& g, const WheelRailMaterial& settings, Side side,
+                                         const mbs::BodyKinematics& k, const RailUnderWheel& rail, mbs::Wrench& wrench) {
   WheelContactState c;
   const double sigma = sideSign(side);
   const double cone = std::atan(g.conicity);
@@ -33,7 +33,7 @@ WheelContactState evaluateConicalContact(const ConicalWheelsetGeometry& g, const
   // Wheelset centre and non-spinning axle in the local track frame; the direction to the lowest point of
   // a wheel circle (towards the track plane).
   const Vector3d r = A.transpose() * (k.r_track - rail.origin);
-  const Vector3d axle = A.transpose() * rotationYawRoll(k.angles[0], k.angles[1]).col(1);
+  const Vector3d axle = A.transpose() * mbs::rotationYawRoll(k.angles[0], k.angles[1]).col(1);
   Vector3d down = -(Vector3d::UnitZ() - axle.z() * axle);
   down.normalize();
   // The rail is a knife edge at y = sigma s + rail.y: find the axle coordinate eta whose lowest circle
@@ -75,9 +75,9 @@ WheelContactState evaluateConicalContact(const ConicalWheelsetGeometry& g, const
   return c;
 }
 
-WheelContactState evaluateConicalContact(const ConicalWheelsetGeometry& g, const ContactSettings& settings, Side side,
-                                         const BodyKinematics& k, Wrench& wrench) {
+WheelContactState evaluateConicalContact(const ConicalWheelsetGeometry& g, const WheelRailMaterial& settings, Side side,
+                                         const mbs::BodyKinematics& k, mbs::Wrench& wrench) {
   return evaluateConicalContact(g, settings, side, k, RailUnderWheel{}, wrench);
 }
 
-}  // namespace railflex::mbs
+}  // namespace railflex::wheelrail

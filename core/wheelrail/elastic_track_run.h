@@ -11,7 +11,8 @@
 //      (solveElasticContacts): the wheel-track coupling is implicit, stable at Hertz contact stiffness;
 //   3. finishStep: with the converged F at t_{n+1}: q_{n+1} = q* + X F, Newmark's v, a; the moving section
 //      follows the foremost contact; the deformation output is sampled.
-// One ElasticTrackRun per run (mutable, owned by the engine's State); the System is not changed by it.
+// One ElasticTrackRun per run (the track model's run state, owned by the engine's State and changed only by
+// the periodic update, elastic_track_under_wheels.h); the system is not changed by it.
 #include <algorithm>
 #include <deque>
 #include <memory>
@@ -23,8 +24,9 @@
 #include "core/track/elastic_track.h"
 #include "core/track/moving_section.h"
 #include "core/track/track_newmark.h"
+#include "core/wheelrail/track_under_wheels.h"
 
-namespace railflex::mbs {
+namespace railflex::wheelrail {
 
 struct ElasticTrackSettings {
   double step = 1e-4;               // fixed track (and vehicle) step h [s]
@@ -65,7 +67,7 @@ struct ElasticTrackStats {
   double seconds = 0;  // wall time in beginStep + finishStep (track predictions, flexibility, updates)
 };
 
-class ElasticTrackRun {
+class ElasticTrackRun final : public TrackRunState {
  public:
   // `contacts` contact points (2 per wheelset: left, right), track at rest at q_static.
   ElasticTrackRun(std::shared_ptr<const track::ElasticTrack> track, const ElasticTrackSettings& settings, int contacts,
@@ -101,6 +103,13 @@ class ElasticTrackRun {
   // Deformation samples taken since the last call (in time order).
   std::deque<TrackDeformationSample>& deformationSamples() { return samples_; }
 
+  // Scratch of the periodic update (sized once, reused every step).
+  struct UpdateScratch {
+    std::vector<double> s_contact;  // per contact point: route s at the end of the step to open [m]
+    Eigen::VectorXd forces;         // per contact point: force on the rail, (y, z) [N]
+  };
+  UpdateScratch& updateScratch() { return update_scratch_; }
+
  private:
   void sampleDeformation(double t);
 
@@ -118,16 +127,20 @@ class ElasticTrackRun {
   double t_n_ = 0;
   double next_sample_ = 0;
   std::deque<TrackDeformationSample> samples_;
+  UpdateScratch update_scratch_;
   ElasticTrackStats stats_;
 };
 
-// Scratch of the contact solve, one per SystemWorkspace (sized on first use).
-struct ElasticContactScratch {
+// Scratch of the contact solve, one per workspace (sized on first use). F is a cache: the last solve's forces,
+// the warm start of the next Newton iteration (converged to 1e-11 of the force, so the start leaves only
+// the last bits).
+struct ElasticContactScratch final : TrackScratch {
+  void clearCaches() override { warm = false; }
+  bool warm = false;  // F holds the last solve's forces
   Eigen::VectorXd F, a, b, u, v, slope_a, slope, phi, residual, delta;
   Eigen::MatrixXd D, J;  // D: 2m x 2 blocks dPhi_c/du_c; J = I - D G
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   int iterations = 0;          // of the last solve
-  std::vector<double> s_rate;  // per wheelset: ds/dt of its projection [m/s]
 };
 
 // Solves F = Phi(u(F), u'(F)) over the contact points of the open step at time t:
@@ -148,11 +161,15 @@ bool solveElasticContacts(const ElasticTrackRun& run, double t, ElasticContactSc
   const double tau = std::clamp((t - run.stepStart()) / h, 0.0, 1.0);
   const double kappa = tau * 2.0 / h;
   if (s.F.size() != n) {
-    s.F = run.forcesAtStart();
+    s.F.setZero(n);
     for (auto* v : {&s.a, &s.b, &s.u, &s.v, &s.slope_a, &s.slope, &s.phi, &s.residual, &s.delta}) v->setZero(n);
     s.D.setZero(n, 2);
     s.J.setZero(n, n);
     s.lu = Eigen::PartialPivLU<Eigen::MatrixXd>(n);
+  }
+  if (!s.warm) {
+    s.F = run.forcesAtStart();
+    s.warm = true;
   }
   for (int c = 0; c < m; ++c) {
     const auto& p = points[c];
@@ -197,4 +214,4 @@ bool solveElasticContacts(const ElasticTrackRun& run, double t, ElasticContactSc
   return s.residual.cwiseAbs().maxCoeff() <= 1e-6 * scale;
 }
 
-}  // namespace railflex::mbs
+}  // namespace railflex::wheelrail

@@ -18,30 +18,22 @@ TEST(ElasticTrackAllocation, CoupledResidualAndTrackStepAllocateNothing) {
   const auto model = engine::Model::finalize(model::scenarioFromJson(document, "elastic-track.json"));
   const auto& system = model->system();
   engine::State state = engine::initialState(*model);
-  auto& ws = *state.workspace;
-  auto& run = *ws.elastic_run;
-  const double h = run.step();
+  auto ws = system.makeWorkspace();
+  auto& run = dynamic_cast<wheelrail::ElasticTrackRun&>(*state.track);
+  const double h = system.updatePeriod();
   const Eigen::VectorXd x = state.x;
-  Eigen::VectorXd xdot(x.size()), forces;
-  std::vector<double> s_contact;
-  system.derivative(0.0, x, xdot, ws);
-  system.elasticContactForces(ws, forces);
-  run.setInitialForces(forces);
-  system.elasticContactPositions(ws, h, s_contact);
-  run.beginStep(0.0, s_contact);
-  system.derivative(h, x, xdot, ws);
+  Eigen::VectorXd xdot(x.size());
+  system.periodicUpdate(0.0, x, run, ws);  // the initial forces, and the first step opened
+  system.derivative(h, x, xdot, ws, &run);
   EXPECT_EQ(railflex::testing::countAllocations([&] {
-              for (int i = 0; i < 10; ++i) system.derivative(h * (1 + 1e-3 * i), x, xdot, ws);
+              for (int i = 0; i < 10; ++i) system.derivative(h * (1 + 1e-3 * i), x, xdot, ws, &run);
             }),
             0);
   EXPECT_TRUE(xdot.allFinite());
   EXPECT_EQ(railflex::testing::countAllocations([&] {
               for (int i = 1; i <= 10; ++i) {
-                system.derivative(i * h, x, xdot, ws);
-                system.elasticContactForces(ws, forces);
-                run.finishStep(forces);
-                system.elasticContactPositions(ws, h, s_contact);
-                run.beginStep(i * h, s_contact);
+                system.derivative(i * h, x, xdot, ws, &run);
+                system.periodicUpdate(i * h, x, run, ws);
               }
             }),
             0);

@@ -10,7 +10,7 @@
 //       min sum_i |d_i - (dy, dz) - dphi e_x x (p_i - c)|^2,  p_i = (y_i, -r_i), c their centroid,
 //     interpolated linearly between j0 and j1. The fit is linear in w, so it is precomputed per section
 //     as a 3 x nm matrix ("pose modes");
-//  3. the conical contact (conical_wheel_contact.h) is evaluated for the wheel's frame displaced by
+//  3. the wheel-rail contact model (contact_model.h) is evaluated for the wheel's frame displaced by
 //     that pose: origin r + A_ns (0, dy + dphi c_z, dz - dphi c_y), roll + dphi, its velocity from wdot;
 //  4. the contact force goes back onto the rim through the transpose of the same map (virtual work of
 //     the posed profile): the in-plane force and the moment about the profile centroid, weighted
@@ -27,11 +27,11 @@
 #include <Eigen/Core>
 
 #include "core/fe/mesh.h"
-#include "core/mbs/conical_wheel_contact.h"
 #include "core/mbs/elastic_body.h"
 #include "core/mbs/rigid_body.h"
+#include "core/wheelrail/wheel_rail.h"
 
-namespace railflex::mbs {
+namespace railflex::wheelrail {
 
 struct ElasticWheelRim {
   std::vector<double> y, r;                 // profile node coordinates in the section plane [m] (axial, radial)
@@ -45,7 +45,7 @@ class ElasticWheelsetRims {
  public:
   // From the revolved mesh structure (plane nodes, sections, running-surface nodes) and the modes.
   // Throws InputError (location "revolved") when the mesh is not a revolved wheelset mesh.
-  ElasticWheelsetRims(const fe::Mesh& mesh, const ElasticBodyData& body);
+  ElasticWheelsetRims(const fe::Mesh& mesh, const mbs::ElasticBodyData& body);
 
   int sections() const { return sections_; }
   double dAlpha() const { return d_alpha_; }
@@ -83,7 +83,7 @@ WheelPose wheelPose(const ElasticWheelsetRims& rims, Side side, double pitch,
                     const Eigen::Ref<const Eigen::VectorXd>& w, const Eigen::Ref<const Eigen::VectorXd>& wdot);
 
 // Kinematics of the frame that carries the posed wheel (input of the conical contact).
-BodyKinematics posedWheelKinematics(const BodyKinematics& k, const ElasticWheelRim& rim, const WheelPose& pose);
+mbs::BodyKinematics posedWheelKinematics(const mbs::BodyKinematics& k, const ElasticWheelRim& rim, const WheelPose& pose);
 
 // Modal generalized force of the contact (force and point in local track axes, as WheelContactState),
 // the transpose of the pose kinematics: Q_w += P(pitch)^T g with g = (F_y, F_z, moment about the posed
@@ -92,6 +92,6 @@ BodyKinematics posedWheelKinematics(const BodyKinematics& k, const ElasticWheelR
 // rigid part of the contact wrench acts on the frame as for a rigid wheelset.
 void addContactModalForce(const ElasticWheelsetRims& rims, Side side, const WheelPose& pose, const WheelContactState& c,
                           const Eigen::Matrix3d& A_inertial_local, const Eigen::Vector3d& origin_inertial,
-                          const BodyKinematics& k, Eigen::Ref<Eigen::VectorXd> Q_modal);
+                          const mbs::BodyKinematics& k, Eigen::Ref<Eigen::VectorXd> Q_modal);
 
-}  // namespace railflex::mbs
+}  // namespace railflex::wheelrail

@@ -1,4 +1,4 @@
-#include "core/mbs/elastic_wheelset.h"
+#include "core/wheelrail/elastic_rim.h"
 
 #include <cmath>
 #include <map>
@@ -10,12 +10,12 @@
 
 #include "core/base/error.h"
 
-namespace railflex::mbs {
+namespace railflex::wheelrail {
 
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
-ElasticWheelsetRims::ElasticWheelsetRims(const fe::Mesh& mesh, const ElasticBodyData& body) {
+ElasticWheelsetRims::ElasticWheelsetRims(const fe::Mesh& mesh, const mbs::ElasticBodyData& body) {
   const auto& rs = mesh.revolved;
   const int n = mesh.nodeCount();
   if (rs.section_count < 3 || static_cast<int>(rs.section.size()) != n || static_cast<int>(rs.plane_node.size()) != n ||
@@ -115,16 +115,16 @@ WheelPose wheelPose(const ElasticWheelsetRims& rims, Side side, double pitch,
   return p;
 }
 
-BodyKinematics posedWheelKinematics(const BodyKinematics& k, const ElasticWheelRim& rim, const WheelPose& p) {
-  const Matrix3d A_ns = rotationYawRoll(k.angles[0], k.angles[1]);
+mbs::BodyKinematics posedWheelKinematics(const mbs::BodyKinematics& k, const ElasticWheelRim& rim, const WheelPose& p) {
+  const Matrix3d A_ns = mbs::rotationYawRoll(k.angles[0], k.angles[1]);
   const double cy = rim.centroid.x(), cz = rim.centroid.y();
   const Vector3d d0(0, p.pose[0] + p.pose[2] * cz, p.pose[1] - p.pose[2] * cy);
   const Vector3d d0_rate(0, p.pose_rate[0] + p.pose_rate[2] * cz, p.pose_rate[1] - p.pose_rate[2] * cy);
-  BodyKinematics e = k;
+  mbs::BodyKinematics e = k;
   const Vector3d offset = A_ns * d0;
   e.r_track = k.r_track + offset;
   e.angles[1] = k.angles[1] + p.pose[2];
-  e.A_track_body = rotationFromAngles(e.angles);
+  e.A_track_body = mbs::rotationFromAngles(e.angles);
   e.omega_track = k.omega_track + A_ns.col(0) * p.pose_rate[2];
   e.omega_body = e.A_track_body.transpose() * e.omega_track;
   e.v_track = k.v_track + k.omega_track.cross(offset) + A_ns * d0_rate;
@@ -132,11 +132,11 @@ BodyKinematics posedWheelKinematics(const BodyKinematics& k, const ElasticWheelR
 }
 
 void addContactModalForce(const ElasticWheelsetRims& rims, Side side, const WheelPose& pose, const WheelContactState& c,
-                          const Matrix3d& A_inertial_local, const Vector3d& origin, const BodyKinematics& k,
+                          const Matrix3d& A_inertial_local, const Vector3d& origin, const mbs::BodyKinematics& k,
                           Eigen::Ref<Eigen::VectorXd> Q_modal) {
   if (!c.in_contact || Q_modal.size() == 0) return;
   const auto& rim = rims.wheel(side);
-  const Matrix3d A_ns = rotationYawRoll(k.angles[0], k.angles[1]);
+  const Matrix3d A_ns = mbs::rotationYawRoll(k.angles[0], k.angles[1]);
   const Vector3d F = A_ns.transpose() * (A_inertial_local * c.force_track);
   const Vector3d p = A_ns.transpose() * (origin + A_inertial_local * c.point_track - k.r_track);
   const Vector3d M = A_ns.transpose() * (c.creep_force.mz * (A_inertial_local * c.normal_track));
@@ -148,4 +148,4 @@ void addContactModalForce(const ElasticWheelsetRims& rims, Side side, const Whee
   Q_modal.noalias() += t * (rim.pose_modes[static_cast<size_t>(pose.sections.j1)].transpose() * g);
 }
 
-}  // namespace railflex::mbs
+}  // namespace railflex::wheelrail

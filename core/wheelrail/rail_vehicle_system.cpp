@@ -1,0 +1,160 @@
+#include "core/wheelrail/rail_vehicle_system.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/base/error.h"
+#include "core/wheelrail/rail_under_wheel.h"
+
+namespace railflex::wheelrail {
+
+using Eigen::Vector3d;
+
+namespace {
+double wrapAngle(double a) {
+  return std::remainder(a, 2 * std::numbers::pi);
+}
+}  // namespace
+
+// The contact of a wheel for a trial rail state, without applying its wrench (the track models' implicit
+// wheel-rail force solves).
+class RailVehicleSystem::ContactProbe final : public RailForceProbe {
+ public:
+  ContactProbe(const RailVehicleSystem& system, RailVehicleWorkspace& ws) : system_(system), ws_(ws) {}
+  Eigen::Vector2d forceOnRail(int c, const RailPointState& rail) const override {
+    const auto i = static_cast<size_t>(c / 2);
+    const Side side = static_cast<Side>(c % 2);
+    const auto& w = system_.wheelsets_[i];
+    const auto& f = ws_.frames[i];
+    mbs::Wrench unused;
+    const auto contact =
+        w.contact->evaluate(side, ws_.wheel_frames[static_cast<size_t>(c)],
+                            railUnderWheel(system_.track_.route, f.frame, w.contact_half_distance, side, f.s_rate, rail),
+                            ws_.contact_scratch[i].get(), unused);
+    return {-contact.force_track.y(), -contact.force_track.z()};
+  }
+
+ private:
+  const RailVehicleSystem& system_;
+  RailVehicleWorkspace& ws_;
+};
+
+RailVehicleSystem::RailVehicleSystem(mbs::MultibodySystem multibody, std::vector<WheelsetOnTrack> wheelsets,
+                                     TrackSetup track)
+    : multibody_(std::move(multibody)), wheelsets_(std::move(wheelsets)), track_(std::move(track)) {
+  for (const auto& w : wheelsets_) {
+    if (!w.wheelset || !w.contact)
+      throw InputError("", tree().bodies()[w.body].name, "a wheelset needs its body model and its contact model");
+    if (dynamic_cast<const ElasticWheelsetBody*>(w.wheelset.get()) && tree().elasticIndex(w.body) < 0)
+      throw InputError("", tree().bodies()[w.body].name,
+                       "an elastic wheelset's body must be an elastic body of the tree");
+  }
+  track_model_ = makeTrackUnderWheels(track_, static_cast<int>(wheelsets_.size()));
+}
+
+TrackRelative RailVehicleSystem::relativeToTrack(const mbs::BodyKinematics& k, double s_guess) const {
+  TrackRelative r;
+  r.s = project(k.r_track, s_guess);
+  const auto f = trackFrame(r.s);
+  r.r_local = f.A_inertial_local.transpose() * (k.r_track - f.origin);
+  r.v_local = f.A_inertial_local.transpose() * k.v_track;
+  r.yaw = wrapAngle(k.angles[0] - f.heading);
+  r.roll = k.angles[1] - f.cant_angle;
+  return r;
+}
+
+void RailVehicleWorkspace::clearCaches() {
+  frames_valid = false;
+  if (track) track->clearCaches();
+}
+
+RailVehicleWorkspace RailVehicleSystem::makeWorkspace() const {
+  RailVehicleWorkspace ws;
+  ws.mbs = multibody_.makeWorkspace();
+  const size_t wheels = 2 * wheelsets_.size();
+  ws.frames.resize(wheelsets_.size());
+  ws.wheel_frames.resize(wheels);
+  ws.wheel_poses.resize(wheels);
+  ws.rails.resize(wheels);
+  ws.contacts.resize(wheels);
+  for (const auto& w : wheelsets_) ws.contact_scratch.push_back(w.contact->makeScratch());
+  ws.track = track_model_->makeScratch();
+  ws.xdot_update = Eigen::VectorXd::Zero(stateSize());
+  return ws;
+}
+
+Eigen::VectorXd RailVehicleSystem::initialState() const {
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(stateSize());
+  multibody_.initialState(x.head(multibody_.stateSize()));
+  track_model_->initialState(x.tail(track_model_->stateSize()));
+  return x;
+}
+
+void RailVehicleSystem::wheelsetFrames(double t, RailVehicleWorkspace& ws) const {
+  for (size_t i = 0; i < wheelsets_.size(); ++i) {
+    const auto& w = wheelsets_[i];
+    const auto& k = ws.mbs.tree.bodies[w.body];
+    const double guess = ws.frames_valid ? ws.frames[i].frame.s : w.s0 + w.speed * t;
+    auto& f = ws.frames[i];
+    f.frame = trackFrame(project(k.r_track, guess));
+    const Eigen::Vector2d tangent(std::cos(f.frame.heading), std::sin(f.frame.heading)),
+        normal(-tangent.y(), tangent.x());
+    const double lateral = (k.r_track.head<2>() - f.frame.origin.head<2>()).dot(normal);
+    f.s_rate = k.v_track.head<2>().dot(tangent) / std::max(1.0 - f.frame.curvature * lateral, 0.1);
+  }
+  ws.frames_valid = true;
+}
+
+void RailVehicleSystem::wheelFrames(RailVehicleWorkspace& ws) const {
+  for (size_t i = 0; i < wheelsets_.size(); ++i)
+    for (Side side : {Side::Left, Side::Right}) {
+      const auto c = static_cast<size_t>(wheelIndex(static_cast<int>(i), side));
+      wheelsets_[i].wheelset->poseWheel(side, ws.mbs, ws.wheel_poses[c], ws.wheel_frames[c]);
+    }
+}
+
+void RailVehicleSystem::wheelRailContacts(RailVehicleWorkspace& ws) const {
+  for (size_t i = 0; i < wheelsets_.size(); ++i) {
+    const auto& w = wheelsets_[i];
+    const auto& f = ws.frames[i];
+    for (Side side : {Side::Left, Side::Right}) {
+      const auto c = static_cast<size_t>(wheelIndex(static_cast<int>(i), side));
+      auto& rail = ws.rails[c];
+      const RailUnderWheel under =
+          railUnderWheel(track_.route, f.frame, w.contact_half_distance, side, f.s_rate, rail);
+      mbs::Wrench scratch;
+      mbs::Wrench& wrench = w.wheelset->contactWrench(ws.mbs, scratch);
+      ws.contacts[c] = w.contact->evaluate(side, ws.wheel_frames[c], under, ws.contact_scratch[i].get(), wrench);
+      rail.force_local = -ws.contacts[c].force_track;
+      w.wheelset->applyContact(side, under, ws.contacts[c], scratch, ws.wheel_frames[c], ws.wheel_poses[c], ws.mbs);
+    }
+  }
+}
+
+void RailVehicleSystem::derivative(double t, const Eigen::Ref<const Eigen::VectorXd>& x,
+                                   Eigen::Ref<Eigen::VectorXd> xdot, RailVehicleWorkspace& ws,
+                                   const TrackRunState* run) const {
+  const int offset = trackStateOffset(), track_states = track_model_->stateSize();
+  const auto x_track = x.segment(offset, track_states);
+  auto xdot_track = xdot.segment(offset, track_states);
+  multibody_.beginEvaluation(t, x, ws.mbs);
+  wheelsetFrames(t, ws);
+  wheelFrames(ws);
+  track_model_->railsUnderWheels(t, x_track, xdot_track, ws.frames, ContactProbe(*this, ws), run, ws.track.get(),
+                                 ws.rails);
+  wheelRailContacts(ws);
+  track_model_->trackLoads(x_track, xdot_track, ws.rails, ws.track.get());
+  multibody_.applyForceElements(t, x, xdot, ws.mbs);
+  multibody_.finishEvaluation(x, xdot, ws.mbs);
+}
+
+void RailVehicleSystem::periodicUpdate(double t, const Eigen::Ref<const Eigen::VectorXd>& x, TrackRunState& run,
+                                       RailVehicleWorkspace& ws) const {
+  derivative(t, x, ws.xdot_update, ws, &run);  // the forces on the rails at t, inside the open step
+  track_model_->closeStep(ws.rails, run);
+  derivative(t, x, ws.xdot_update, ws, &run);  // between steps: the rails of the finished step under the wheels
+  track_model_->openStep(t, ws.frames, run);
+}
+
+}  // namespace railflex::wheelrail

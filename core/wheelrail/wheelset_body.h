@@ -1,0 +1,64 @@
+#pragma once
+// How the wheel-rail contact sees a wheelset body and where its loads go: the wheel frame a contact model
+// evaluates (rigid: the wheelset frame; elastic: the frame carrying the wheel profile posed by the fit to the
+// rim's elastic displacements at the contact, elastic_rim.h) and the return of the contact wrench (rigid:
+// onto the body; elastic: the rigid part onto the frame, the rest onto the rim's modal coordinates).
+// So an elastic rim is just another way to pose the wheel, and every contact model runs on it.
+#include <memory>
+
+#include "core/mbs/multibody_system.h"
+#include "core/wheelrail/elastic_rim.h"
+#include "core/wheelrail/wheel_rail.h"
+
+namespace railflex::wheelrail {
+
+class WheelsetBody {
+ public:
+  explicit WheelsetBody(int body) : body_(body) {}
+  virtual ~WheelsetBody() = default;
+  int body() const { return body_; }
+
+  // Writes the frame that carries wheel `side` (`posed`) and, for an elastic wheel, its profile pose.
+  virtual void poseWheel(Side side, const mbs::MultibodyWorkspace& ws, WheelPose& pose,
+                         mbs::BodyKinematics& posed) const = 0;
+  // The wrench a contact model adds its wrench to: the body's own (rigid), or `scratch` (elastic, handed on
+  // by applyContact).
+  virtual mbs::Wrench& contactWrench(mbs::MultibodyWorkspace& ws, mbs::Wrench& scratch) const = 0;
+  // After the contact of wheel `side` (its wrench in `scratch` when contactWrench gave that).
+  virtual void applyContact(Side side, const RailUnderWheel& rail, const WheelContactState& contact,
+                            const mbs::Wrench& scratch, const mbs::BodyKinematics& posed, const WheelPose& pose,
+                            mbs::MultibodyWorkspace& ws) const = 0;
+
+ private:
+  int body_;
+};
+
+class RigidWheelsetBody final : public WheelsetBody {
+ public:
+  using WheelsetBody::WheelsetBody;
+  void poseWheel(Side side, const mbs::MultibodyWorkspace& ws, WheelPose& pose,
+                 mbs::BodyKinematics& posed) const override;
+  mbs::Wrench& contactWrench(mbs::MultibodyWorkspace& ws, mbs::Wrench& scratch) const override;
+  void applyContact(Side, const RailUnderWheel&, const WheelContactState&, const mbs::Wrench&,
+                    const mbs::BodyKinematics&, const WheelPose&, mbs::MultibodyWorkspace&) const override {}
+};
+
+// A floating-frame elastic wheelset (Lagrange approach: the mesh turns with the wheel).
+class ElasticWheelsetBody final : public WheelsetBody {
+ public:
+  // `elastic`: the body's index among the tree's elastic bodies; `modes` its modal coordinates.
+  ElasticWheelsetBody(int body, int elastic, int modes, std::shared_ptr<const ElasticWheelsetRims> rims);
+  const ElasticWheelsetRims& rims() const { return *rims_; }
+  void poseWheel(Side side, const mbs::MultibodyWorkspace& ws, WheelPose& pose,
+                 mbs::BodyKinematics& posed) const override;
+  mbs::Wrench& contactWrench(mbs::MultibodyWorkspace& ws, mbs::Wrench& scratch) const override;
+  void applyContact(Side side, const RailUnderWheel& rail, const WheelContactState& contact,
+                    const mbs::Wrench& scratch, const mbs::BodyKinematics& posed, const WheelPose& pose,
+                    mbs::MultibodyWorkspace& ws) const override;
+
+ private:
+  int elastic_, modes_;
+  std::shared_ptr<const ElasticWheelsetRims> rims_;
+};
+
+}  // namespace railflex::wheelrail
