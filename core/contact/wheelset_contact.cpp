@@ -225,6 +225,9 @@ double WheelsetContact::minVerticalGap(const Frame& f, int side, ContactWorkspac
   return std::min({locus(f, side, u).gap_v, ws.coarse[best].gap_v});
 }
 
+// evaluateWheel and its phases: candidate minima of the coarse scan; per candidate the deepest point, the
+// patch window and the patch (geometry, normal problem); the interaction of the patches of one wheel; the
+// tangential problem of each patch.
 void WheelsetContact::evaluateWheel(const WheelsetPose& pose, int side, double extra_drop, const WheelsetMotion& motion,
                                     ContactWorkspace& ws, WheelResult& out) const {
   out.count = 0;
@@ -232,14 +235,21 @@ void WheelsetContact::evaluateWheel(const WheelsetPose& pose, int side, double e
   out.vertical_shift = extra_drop;
   const Frame fr = makeFrame(pose, side, extra_drop);
   scan(fr, side, ws);
+  std::array<int, kMaxCandidates> cand{};
+  const int nc = candidateMinima(ws, cand);
+  std::array<std::pair<double, double>, kMaxPatches> windows{};
+  for (int ci = 0; ci < nc && out.count < kMaxPatches; ++ci) addPatch(fr, side, cand[ci], ws, windows, out);
+  // Kik-Piotrowski patches of one wheel interact through the half-space.
+  if (settings_.normal == NormalMethod::KikPiotrowski && out.count > 1) interactPatches(out);
+  tangentialProblem(fr, motion, ws, out);
+}
+
+int WheelsetContact::candidateMinima(const ContactWorkspace& ws, std::array<int, kMaxCandidates>& cand) const {
   const int n = static_cast<int>(coarse_u_.size());
-  const Matrix3d A_track_plane = rotX(track_.cant);
-  const double eps = settings_.kp.reduction;
   // Candidate patches: local minima of the vertical gap (where wheel and rail slopes agree) with penetration, deepest
   // first; a candidate inside an accepted patch's window belongs to that patch.
-  std::array<int, 32> cand{};
   int nc = 0;
-  for (int k = 0; k < n && nc < 32; ++k) {
+  for (int k = 0; k < n && nc < kMaxCandidates; ++k) {
     const auto& s = ws.coarse[k];
     if (!s.valid) continue;
     const double left = (k > 0 && ws.coarse[k - 1].valid) ? ws.coarse[k - 1].gap_v : kInf;
@@ -255,210 +265,229 @@ void WheelsetContact::evaluateWheel(const WheelsetPose& pose, int side, double e
     if (bottom < 0.0) cand[nc++] = k;
   }
   std::sort(cand.begin(), cand.begin() + nc, [&](int a, int b) { return ws.coarse[a].gap_v < ws.coarse[b].gap_v; });
-  std::array<std::pair<double, double>, kMaxPatches> windows{};
-  for (int ci = 0; ci < nc && out.count < kMaxPatches; ++ci) {
-    const int k0 = cand[ci];
-    const double u0 = coarse_u_[k0];
-    bool inside = false;
-    for (int w = 0; w < out.count; ++w) inside |= (u0 >= windows[w].first && u0 <= windows[w].second);
-    if (inside) continue;
-    const double step_c = settings_.search_step;
-    auto gap = [&](double u) { return locus(fr, side, u, false).gap_v; };
-    // Deepest point: start at the vertex of the parabola through the coarse samples, then Newton on the
-    // exact gap (the result does not depend on the sampling, so the force is continuous in the approach).
-    double u_star = u0;
-    if (k0 > 0 && k0 + 1 < n && ws.coarse[k0 - 1].valid && ws.coarse[k0 + 1].valid) {
-      const double g0 = ws.coarse[k0 - 1].gap_v, g1 = ws.coarse[k0].gap_v, g2 = ws.coarse[k0 + 1].gap_v;
-      const double den = g0 - 2 * g1 + g2;
-      if (den > 0) u_star += std::clamp(0.5 * (g0 - g2) / den, -0.5, 0.5) * step_c;
+  return nc;
+}
+
+double WheelsetContact::deepestPoint(const Frame& fr, int side, int k0, const ContactWorkspace& ws,
+                                     double& u_star) const {
+  const int n = static_cast<int>(coarse_u_.size());
+  const double step_c = settings_.search_step;
+  auto gap = [&](double u) { return locus(fr, side, u, false).gap_v; };
+  // Start at the vertex of the parabola through the coarse samples, then Newton on the exact gap (the
+  // result does not depend on the sampling, so the force is continuous in the approach).
+  u_star = coarse_u_[k0];
+  if (k0 > 0 && k0 + 1 < n && ws.coarse[k0 - 1].valid && ws.coarse[k0 + 1].valid) {
+    const double g0 = ws.coarse[k0 - 1].gap_v, g1 = ws.coarse[k0].gap_v, g2 = ws.coarse[k0 + 1].gap_v;
+    const double den = g0 - 2 * g1 + g2;
+    if (den > 0) u_star += std::clamp(0.5 * (g0 - g2) / den, -0.5, 0.5) * step_c;
+  }
+  double g_star = gap(u_star);
+  for (int it = 0; it < 4; ++it) {
+    const double h = 0.05 * step_c;
+    const double gm = gap(u_star - h), gp = gap(u_star + h);
+    const double curv = gm - 2.0 * g_star + gp;
+    if (!(curv > 0.0) || !std::isfinite(curv)) break;
+    const double step = std::clamp(0.5 * h * (gm - gp) / curv, -0.5 * step_c, 0.5 * step_c);
+    const double g_new = gap(u_star + step);
+    if (!(g_new <= g_star)) break;
+    u_star += step;
+    g_star = g_new;
+    if (std::abs(step) < 1e-9) break;
+  }
+  return g_star;
+}
+
+double WheelsetContact::windowEdge(const Frame& fr, int side, int k0, const ContactWorkspace& ws, double u_star,
+                                   double g_star, double depth, int dir) const {
+  const int n = static_cast<int>(coarse_u_.size());
+  const double step_c = settings_.search_step;
+  auto gap = [&](double u) { return locus(fr, side, u, false).gap_v; };
+  int k = k0;
+  while (k + dir >= 0 && k + dir < n && ws.coarse[k + dir].valid && ws.coarse[k + dir].gap_v >= ws.coarse[k].gap_v &&
+         ws.coarse[k + dir].gap_v - g_star < depth)
+    k += dir;
+  const bool saddle =
+      k + dir >= 0 && k + dir < n && ws.coarse[k + dir].valid && ws.coarse[k + dir].gap_v < ws.coarse[k].gap_v;
+  double inner = u_star, outer = coarse_u_[k] + dir * step_c;
+  if (saddle) outer = coarse_u_[k];
+  if ((outer - u_star) * dir <= 0.0) outer = u_star + dir * 0.5 * step_c;
+  const double g_outer = gap(outer);
+  if (!(g_outer - g_star >= depth)) return outer;  // saddle or profile end before the depth is reached
+  // Illinois false position on h(u) - depth (smooth and monotone between inner and outer).
+  double f_in = -depth, f_out = g_outer - g_star - depth;
+  int last = 0;
+  for (int it = 0; it < 6; ++it) {
+    const double u = outer - f_out * (outer - inner) / (f_out - f_in);
+    const double f = gap(u) - g_star - depth;
+    if (std::abs(f) < 1e-3 * depth) {
+      outer = u;
+      break;
     }
-    double g_star = gap(u_star);
-    for (int it = 0; it < 4; ++it) {
-      const double h = 0.05 * step_c;
-      const double gm = gap(u_star - h), gp = gap(u_star + h);
-      const double curv = gm - 2.0 * g_star + gp;
-      if (!(curv > 0.0) || !std::isfinite(curv)) break;
-      const double step = std::clamp(0.5 * h * (gm - gp) / curv, -0.5 * step_c, 0.5 * step_c);
-      const double g_new = gap(u_star + step);
-      if (!(g_new <= g_star)) break;
-      u_star += step;
-      g_star = g_new;
-      if (std::abs(step) < 1e-9) break;
-    }
-    if (!(g_star < 0.0)) continue;
-    // Window: where the separation above the minimum stays below the virtual penetration (vertical gaps
-    // times the same cos(contact angle) on both sides of the test), bounded by the saddle toward a
-    // neighbouring minimum (each minimum is its own patch; lobes do not merge). Edges located on the exact
-    // gap by bisection, so narrow flange patches are not cut by the coarse sampling.
-    const double depth = std::max(eps, 0.5) * (-g_star) * 1.02 + 1e-9;
-    auto edge = [&](int dir) {
-      int k = k0;
-      while (k + dir >= 0 && k + dir < n && ws.coarse[k + dir].valid &&
-             ws.coarse[k + dir].gap_v >= ws.coarse[k].gap_v && ws.coarse[k + dir].gap_v - g_star < depth)
-        k += dir;
-      const bool saddle =
-          k + dir >= 0 && k + dir < n && ws.coarse[k + dir].valid && ws.coarse[k + dir].gap_v < ws.coarse[k].gap_v;
-      double inner = u_star, outer = coarse_u_[k] + dir * step_c;
-      if (saddle) outer = coarse_u_[k];
-      if ((outer - u_star) * dir <= 0.0) outer = u_star + dir * 0.5 * step_c;
-      const double g_outer = gap(outer);
-      if (!(g_outer - g_star >= depth)) return outer;  // saddle or profile end before the depth is reached
-      // Illinois false position on h(u) - depth (smooth and monotone between inner and outer).
-      double f_in = -depth, f_out = g_outer - g_star - depth;
-      int last = 0;
-      for (int it = 0; it < 6; ++it) {
-        const double u = outer - f_out * (outer - inner) / (f_out - f_in);
-        const double f = gap(u) - g_star - depth;
-        if (std::abs(f) < 1e-3 * depth) {
-          outer = u;
-          break;
-        }
-        if (f < 0) {
-          inner = u;
-          f_in = f;
-          if (last < 0) f_out *= 0.5;
-          last = -1;
-        } else {
-          outer = u;
-          f_out = f;
-          if (last > 0) f_in *= 0.5;
-          last = 1;
-        }
-      }
-      return outer;
-    };
-    const double ua = edge(-1), ub = edge(+1);
-    const int ns = settings_.strips;
-    const double du = (ub - ua) / ns;
-    if (!(du > 0.0)) continue;
-    std::array<Locus, kMaxStrips> fine;
-    for (int j = 0; j < ns; ++j) fine[j] = locus(fr, side, ua + (j + 0.5) * du);
-    // A second local minimum of the coarse scan may lead to the same deepest point: one patch only.
-    bool duplicate = false;
-    for (int w = 0; w < out.count; ++w)
-      duplicate |= (u_star >= windows[w].first - du && u_star <= windows[w].second + du);
-    if (duplicate) continue;
-    const Locus c = locus(fr, side, u_star);
-    if (!c.valid) continue;
-    const double slope = side * c.rail.dz;  // dZ/dY of the rail surface in the rail-plane frame
-    const Vector3d nrm = Vector3d(0.0, -slope, 1.0).normalized();
-    const double cos_d = nrm.z();
-    const double approach = -c.gap_v * cos_d;
-    if (approach <= 0.0) continue;
-    windows[out.count] = {ua, ub};
-    PatchResult& pr = out.patches[out.count++];
-    pr = PatchResult{};
-    const Vector3d tx(1.0, 0.0, 0.0);
-    const Vector3d ty = nrm.cross(tx);
-    pr.contact_angle = std::atan(c.rail.dz);
-    pr.rolling_radius = c.radius;
-    pr.approach = approach;
-    pr.wheel_lateral_curvature = c.wheel_curv;
-    pr.rail_lateral_curvature = -c.rail.d2z / std::pow(1.0 + c.rail.dz * c.rail.dz, 1.5);
-    pr.curvature_sum_x = 0.5 * c.cos_phi / c.radius;
-    pr.curvature_sum_y = 0.5 * (pr.wheel_lateral_curvature + pr.rail_lateral_curvature);
-    // Lead of the contact point ahead of its wheel circle's centre (zero without yaw; r tan(angle) sin(yaw)).
-    pr.yaw_shift = c.p.x() - (fr.centre + side * (taping_y_ + u_star) * fr.e).x();
-    pr.y_wheel = wheel_.file_map.toFile(u_star);
-    {
-      // Undo the inclination applied here to get the coordinate in the rail profile as given.
-      const double zr = c.rail.z;
-      const double y_src = std::cos(rail_incl_) * c.y_rail + std::sin(rail_incl_) * zr;
-      pr.y_rail = rail_.file_map.toFile(y_src);
-    }
-    pr.p_track = A_track_plane * c.p;
-    pr.n_track = A_track_plane * nrm;
-    pr.tx_track = A_track_plane * tx;
-    pr.ty_track = A_track_plane * ty;
-    // Normal problem.
-    if (settings_.normal == NormalMethod::Hertz) {
-      double B = pr.curvature_sum_y;
-      if (B < settings_.hertz_min_curvature) {
-        B = settings_.hertz_min_curvature;
-        pr.conformal_clamped = true;
-      }
-      const HertzContact h = hertzFromApproach(pr.curvature_sum_x, B, approach, settings_.material);
-      hertzStrips(h, settings_.strips, pr.normal);
+    if (f < 0) {
+      inner = u;
+      f_in = f;
+      if (last < 0) f_out *= 0.5;
+      last = -1;
     } else {
-      SeparationProfile sep;
-      sep.count = 0;
-      double s_prev = 0;
-      for (int j = 0; j < ns; ++j) {
-        if (!fine[j].valid) continue;
-        const Vector3d dp = fine[j].p - c.p;
-        const int k = sep.count++;
-        sep.s[k] = dp.dot(ty);
-        sep.x_c[k] = dp.dot(tx);
-        sep.h[k] = std::max(0.0, (fine[j].gap_v - c.gap_v) * cos_d);
-        sep.A[k] = 0.5 * fine[j].cos_phi / fine[j].radius;
-        s_prev = sep.s[k];
-      }
-      (void)s_prev;
-      sep.ds = sep.count > 1 ? std::abs(sep.s[sep.count - 1] - sep.s[0]) / (sep.count - 1) : du;
-      pr.normal = kikPiotrowskiFromApproach(sep, approach, settings_.material, settings_.kp);
-    }
-    // A penetration too shallow to leave any strip inside the virtual penetration carries nothing.
-    if (!(pr.normal.normal_force > 0.0)) --out.count;
-  }
-  // Kik-Piotrowski patches of one wheel interact through the half-space: solve the small system for their
-  // peak pressures so that each patch's deepest point moves by its own penetration.
-  if (settings_.normal == NormalMethod::KikPiotrowski && out.count > 1) {
-    const double e_star = contactModulus(settings_.material);
-    double Mfull[kMaxPatches][kMaxPatches];
-    bool ok = true;
-    for (int i = 0; i < out.count; ++i) {
-      const PatchResult& pi = out.patches[i];
-      ok &= pi.normal.self_influence > 0.0;
-      for (int j = 0; j < out.count; ++j) {
-        const PatchResult& pj = out.patches[j];
-        const Vector3d d = pi.p_track - pj.p_track;
-        Mfull[i][j] = (i == j) ? pi.normal.self_influence
-                               : patchInfluenceAt(pj.normal, d.dot(pj.tx_track), d.dot(pj.ty_track), d.dot(pj.n_track));
-      }
-    }
-    // Active set: a patch pushed open by its neighbours' pressure (p0 <= 0) leaves the contact.
-    std::array<bool, kMaxPatches> active{};
-    for (int i = 0; i < out.count; ++i) active[i] = true;
-    double p0[kMaxPatches] = {};
-    for (int pass = 0; pass < kMaxPatches && ok; ++pass) {
-      int idx[kMaxPatches], m = 0;
-      for (int i = 0; i < out.count; ++i)
-        if (active[i]) idx[m++] = i;
-      double M[kMaxPatches][kMaxPatches + 1];
-      for (int r = 0; r < m; ++r) {
-        for (int c = 0; c < m; ++c) M[r][c] = Mfull[idx[r]][idx[c]];
-        M[r][m] = std::numbers::pi * e_star * out.patches[idx[r]].approach;
-      }
-      for (int c = 0; c < m; ++c)  // Gaussian elimination (diagonally dominant: no pivoting)
-        for (int r = c + 1; r < m; ++r) {
-          const double f = M[r][c] / M[c][c];
-          for (int k = c; k <= m; ++k) M[r][k] -= f * M[c][k];
-        }
-      for (int r = m - 1; r >= 0; --r) {
-        double v = M[r][m];
-        for (int k = r + 1; k < m; ++k) v -= M[r][k] * p0[idx[k]];
-        p0[idx[r]] = v / M[r][r];
-      }
-      bool changed = false;
-      for (int r = 0; r < m; ++r)
-        if (p0[idx[r]] <= 0.0) {
-          active[idx[r]] = false;
-          p0[idx[r]] = 0.0;
-          changed = true;
-        }
-      if (!changed) break;
-    }
-    if (ok) {
-      int kept = 0;
-      for (int i = 0; i < out.count; ++i) {
-        if (!active[i]) continue;
-        rescalePressure(out.patches[i].normal, p0[i]);
-        if (kept != i) out.patches[kept] = out.patches[i];
-        ++kept;
-      }
-      out.count = kept;
+      outer = u;
+      f_out = f;
+      if (last > 0) f_in *= 0.5;
+      last = 1;
     }
   }
+  return outer;
+}
+
+void WheelsetContact::addPatch(const Frame& fr, int side, int k0, const ContactWorkspace& ws,
+                               std::array<std::pair<double, double>, kMaxPatches>& windows, WheelResult& out) const {
+  const double u0 = coarse_u_[k0];
+  bool inside = false;
+  for (int w = 0; w < out.count; ++w) inside |= (u0 >= windows[w].first && u0 <= windows[w].second);
+  if (inside) return;
+  double u_star = u0;
+  const double g_star = deepestPoint(fr, side, k0, ws, u_star);
+  if (!(g_star < 0.0)) return;
+  // Window: where the separation above the minimum stays below the virtual penetration (vertical gaps
+  // times the same cos(contact angle) on both sides of the test), bounded by the saddle toward a
+  // neighbouring minimum (each minimum is its own patch; lobes do not merge). Edges located on the exact
+  // gap by bisection, so narrow flange patches are not cut by the coarse sampling.
+  const double eps = settings_.kp.reduction;
+  const double depth = std::max(eps, 0.5) * (-g_star) * 1.02 + 1e-9;
+  const double ua = windowEdge(fr, side, k0, ws, u_star, g_star, depth, -1);
+  const double ub = windowEdge(fr, side, k0, ws, u_star, g_star, depth, +1);
+  const int ns = settings_.strips;
+  const double du = (ub - ua) / ns;
+  if (!(du > 0.0)) return;
+  std::array<Locus, kMaxStrips> fine;
+  for (int j = 0; j < ns; ++j) fine[j] = locus(fr, side, ua + (j + 0.5) * du);
+  // A second local minimum of the coarse scan may lead to the same deepest point: one patch only.
+  bool duplicate = false;
+  for (int w = 0; w < out.count; ++w)
+    duplicate |= (u_star >= windows[w].first - du && u_star <= windows[w].second + du);
+  if (duplicate) return;
+  const Locus c = locus(fr, side, u_star);
+  if (!c.valid) return;
+  const double slope = side * c.rail.dz;  // dZ/dY of the rail surface in the rail-plane frame
+  const Vector3d nrm = Vector3d(0.0, -slope, 1.0).normalized();
+  const double cos_d = nrm.z();
+  const double approach = -c.gap_v * cos_d;
+  if (approach <= 0.0) return;
+  windows[out.count] = {ua, ub};
+  PatchResult& pr = out.patches[out.count++];
+  pr = PatchResult{};
+  const Vector3d tx(1.0, 0.0, 0.0);
+  const Vector3d ty = nrm.cross(tx);
+  pr.contact_angle = std::atan(c.rail.dz);
+  pr.rolling_radius = c.radius;
+  pr.approach = approach;
+  pr.wheel_lateral_curvature = c.wheel_curv;
+  pr.rail_lateral_curvature = -c.rail.d2z / std::pow(1.0 + c.rail.dz * c.rail.dz, 1.5);
+  pr.curvature_sum_x = 0.5 * c.cos_phi / c.radius;
+  pr.curvature_sum_y = 0.5 * (pr.wheel_lateral_curvature + pr.rail_lateral_curvature);
+  // Lead of the contact point ahead of its wheel circle's centre (zero without yaw; r tan(angle) sin(yaw)).
+  pr.yaw_shift = c.p.x() - (fr.centre + side * (taping_y_ + u_star) * fr.e).x();
+  pr.y_wheel = wheel_.file_map.toFile(u_star);
+  {
+    // Undo the inclination applied here to get the coordinate in the rail profile as given.
+    const double zr = c.rail.z;
+    const double y_src = std::cos(rail_incl_) * c.y_rail + std::sin(rail_incl_) * zr;
+    pr.y_rail = rail_.file_map.toFile(y_src);
+  }
+  const Matrix3d A_track_plane = rotX(track_.cant);
+  pr.p_track = A_track_plane * c.p;
+  pr.n_track = A_track_plane * nrm;
+  pr.tx_track = A_track_plane * tx;
+  pr.ty_track = A_track_plane * ty;
+  // Normal problem.
+  if (settings_.normal == NormalMethod::Hertz) {
+    double B = pr.curvature_sum_y;
+    if (B < settings_.hertz_min_curvature) {
+      B = settings_.hertz_min_curvature;
+      pr.conformal_clamped = true;
+    }
+    const HertzContact h = hertzFromApproach(pr.curvature_sum_x, B, approach, settings_.material);
+    hertzStrips(h, settings_.strips, pr.normal);
+  } else {
+    SeparationProfile sep;
+    sep.count = 0;
+    for (int j = 0; j < ns; ++j) {
+      if (!fine[j].valid) continue;
+      const Vector3d dp = fine[j].p - c.p;
+      const int k = sep.count++;
+      sep.s[k] = dp.dot(ty);
+      sep.x_c[k] = dp.dot(tx);
+      sep.h[k] = std::max(0.0, (fine[j].gap_v - c.gap_v) * cos_d);
+      sep.A[k] = 0.5 * fine[j].cos_phi / fine[j].radius;
+    }
+    sep.ds = sep.count > 1 ? std::abs(sep.s[sep.count - 1] - sep.s[0]) / (sep.count - 1) : du;
+    pr.normal = kikPiotrowskiFromApproach(sep, approach, settings_.material, settings_.kp);
+  }
+  // A penetration too shallow to leave any strip inside the virtual penetration carries nothing.
+  if (!(pr.normal.normal_force > 0.0)) --out.count;
+}
+
+void WheelsetContact::interactPatches(WheelResult& out) const {
+  // Solve the small system for the patches' peak pressures so that each patch's deepest point moves by its
+  // own penetration.
+  const double e_star = contactModulus(settings_.material);
+  double Mfull[kMaxPatches][kMaxPatches];
+  bool ok = true;
+  for (int i = 0; i < out.count; ++i) {
+    const PatchResult& pi = out.patches[i];
+    ok &= pi.normal.self_influence > 0.0;
+    for (int j = 0; j < out.count; ++j) {
+      const PatchResult& pj = out.patches[j];
+      const Vector3d d = pi.p_track - pj.p_track;
+      Mfull[i][j] = (i == j) ? pi.normal.self_influence
+                             : patchInfluenceAt(pj.normal, d.dot(pj.tx_track), d.dot(pj.ty_track), d.dot(pj.n_track));
+    }
+  }
+  // Active set: a patch pushed open by its neighbours' pressure (p0 <= 0) leaves the contact.
+  std::array<bool, kMaxPatches> active{};
+  for (int i = 0; i < out.count; ++i) active[i] = true;
+  double p0[kMaxPatches] = {};
+  for (int pass = 0; pass < kMaxPatches && ok; ++pass) {
+    int idx[kMaxPatches], m = 0;
+    for (int i = 0; i < out.count; ++i)
+      if (active[i]) idx[m++] = i;
+    double M[kMaxPatches][kMaxPatches + 1];
+    for (int r = 0; r < m; ++r) {
+      for (int c = 0; c < m; ++c) M[r][c] = Mfull[idx[r]][idx[c]];
+      M[r][m] = std::numbers::pi * e_star * out.patches[idx[r]].approach;
+    }
+    for (int c = 0; c < m; ++c)  // Gaussian elimination (diagonally dominant: no pivoting)
+      for (int r = c + 1; r < m; ++r) {
+        const double f = M[r][c] / M[c][c];
+        for (int k = c; k <= m; ++k) M[r][k] -= f * M[c][k];
+      }
+    for (int r = m - 1; r >= 0; --r) {
+      double v = M[r][m];
+      for (int k = r + 1; k < m; ++k) v -= M[r][k] * p0[idx[k]];
+      p0[idx[r]] = v / M[r][r];
+    }
+    bool changed = false;
+    for (int r = 0; r < m; ++r)
+      if (p0[idx[r]] <= 0.0) {
+        active[idx[r]] = false;
+        p0[idx[r]] = 0.0;
+        changed = true;
+      }
+    if (!changed) break;
+  }
+  if (!ok) return;
+  int kept = 0;
+  for (int i = 0; i < out.count; ++i) {
+    if (!active[i]) continue;
+    rescalePressure(out.patches[i].normal, p0[i]);
+    if (kept != i) out.patches[kept] = out.patches[i];
+    ++kept;
+  }
+  out.count = kept;
+}
+
+void WheelsetContact::tangentialProblem(const Frame& fr, const WheelsetMotion& motion, ContactWorkspace& ws,
+                                        WheelResult& out) const {
+  const Matrix3d A_track_plane = rotX(track_.cant);
   for (int i = 0; i < out.count; ++i) {
     PatchResult& pr = out.patches[i];
     const Vector3d c_p = A_track_plane.transpose() * pr.p_track;

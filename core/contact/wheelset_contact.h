@@ -6,6 +6,7 @@
 // Per-step use: build a WheelsetContact once (allocates), then evaluate() with a ContactWorkspace
 // (allocation-free).
 #include <array>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -162,6 +163,16 @@ class WheelsetContact {
   double minVerticalGap(const Frame& f, int side, ContactWorkspace& ws, double* u_at = nullptr) const;
   void evaluateWheel(const WheelsetPose& pose, int side, double extra_drop, const WheelsetMotion& motion,
                      ContactWorkspace& ws, WheelResult& out) const;
+  // evaluateWheel's phases (wheelset_contact.cpp).
+  static constexpr int kMaxCandidates = 32;
+  int candidateMinima(const ContactWorkspace& ws, std::array<int, kMaxCandidates>& cand) const;
+  double deepestPoint(const Frame& fr, int side, int k0, const ContactWorkspace& ws, double& u_star) const;
+  double windowEdge(const Frame& fr, int side, int k0, const ContactWorkspace& ws, double u_star, double g_star,
+                    double depth, int dir) const;
+  void addPatch(const Frame& fr, int side, int k0, const ContactWorkspace& ws,
+                std::array<std::pair<double, double>, kMaxPatches>& windows, WheelResult& out) const;
+  void interactPatches(WheelResult& out) const;
+  void tangentialProblem(const Frame& fr, const WheelsetMotion& motion, ContactWorkspace& ws, WheelResult& out) const;
 
   profile::Profile wheel_, rail_;
   WheelsetDimensions dims_;

@@ -10,8 +10,9 @@
 #include <nlohmann/json.hpp>
 
 #include "core/engine/channel.h"
-#include "core/wheelrail/rail_vehicle_system.h"
+#include "core/engine/channel_table.h"
 #include "core/model/scenario.h"
+#include "core/wheelrail/rail_vehicle_system.h"
 
 namespace railflex::engine {
 
@@ -31,7 +32,7 @@ class Model {
   const model::Scenario& scenario() const { return scenario_; }
   const nlohmann::json& scenarioDocument() const { return document_; }
   const wheelrail::RailVehicleSystem& system() const { return *system_; }
-  const std::vector<Channel>& channels() const { return channels_; }
+  const std::vector<Channel>& channels() const { return channels_.channels(); }
 
   double startTime() const { return 0.0; }
   double endTime() const { return scenario_.simulation.end_time; }
@@ -40,8 +41,8 @@ class Model {
   // Values of every channel (in channels() order) at state x with the track model's run state (the rails as
   // the run has them; null: none, the elastic track at its initial static deflection); `out` must have
   // channels().size(). `ws` is the scratch of the evaluation (makeChannelWorkspace), reused sample to sample.
-  void evaluateChannels(double t, const Eigen::VectorXd& x, Eigen::VectorXd& out,
-                        const wheelrail::TrackRunState* run, ChannelWorkspace& ws) const;
+  void evaluateChannels(double t, const Eigen::VectorXd& x, Eigen::VectorXd& out, const wheelrail::TrackRunState* run,
+                        ChannelWorkspace& ws) const;
   // The same with a workspace of its own (one-off evaluations: snapshots, tests).
   void evaluateChannels(double t, const Eigen::VectorXd& x, Eigen::VectorXd& out,
                         const wheelrail::TrackRunState* run = nullptr) const;
@@ -52,7 +53,7 @@ class Model {
   model::Scenario scenario_;
   nlohmann::json document_;
   std::shared_ptr<const wheelrail::RailVehicleSystem> system_;
-  std::vector<Channel> channels_;
+  ChannelTable channels_;
 };
 
 }  // namespace railflex::engine

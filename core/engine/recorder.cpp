@@ -242,7 +242,8 @@ Recorder::Recorder(const std::filesystem::path& file, const Model& model, double
   H5Dclose(impl_->fixedText("/run/scenario", scenario.size(), scenario));
   impl_->wall = impl_->scalar("/run/wall_seconds", "s");
   for (const auto& s : kStats) impl_->stats.push_back(impl_->scalar(std::string("/solver/") + s.name, s.unit));
-  if (model.system().track().dynamics == wheelrail::TrackDynamics::Elastic) impl_->createTrackDatasets(model.system().track());
+  if (model.system().track().dynamics == wheelrail::TrackDynamics::Elastic)
+    impl_->createTrackDatasets(model.system().track());
 
   check(H5Fstart_swmr_write(impl_->fid), "start of SWMR writing", file);
   buffer_.reserve(kBufferSamples * (1 + model.channels().size()));

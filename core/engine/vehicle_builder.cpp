@@ -36,10 +36,9 @@ int motionIndex(const std::string& m) {
 // deflection of a massless or inertial track), roll from the cone radii at the initial lateral shift,
 // forward speed along the track and spin for pure rolling.
 mbs::Joint wheelsetJoint(int body, const model::WheelsetSpec& w, const model::Scenario& s,
-                         const wheelrail::ConicalWheelsetGeometry& geometry,
-                         const contact::WheelsetContact* profile, const wheelrail::WheelRailMaterial& contact,
-                         const track::TrackFrame& frame, double rail_deflection,
-                         const track::IrregularityPoint& irregularity) {
+                         const wheelrail::ConicalWheelsetGeometry& geometry, const contact::WheelsetContact* profile,
+                         const wheelrail::WheelRailMaterial& contact, const track::TrackFrame& frame,
+                         double rail_deflection, const track::IrregularityPoint& irregularity) {
   const double wheel_load = 0.5 * w.mass * s.simulation.gravity;
   // Height of the axle centre above the top of rail and roll on nominal rails, resting under its weight.
   double height = 0, roll = 0, rolling_radius = w.radius;
@@ -401,8 +400,7 @@ std::shared_ptr<const wheelrail::RailVehicleSystem> buildSystem(const model::Sce
   try {
     mbs::MultibodySystem multibody(mbs::MultibodyTree(std::move(bodies), std::move(joints), std::move(elastic)),
                                    std::move(elements), s.simulation.gravity);
-    return std::make_shared<wheelrail::RailVehicleSystem>(std::move(multibody), std::move(wheelsets),
-                                                          std::move(track));
+    return std::make_shared<wheelrail::RailVehicleSystem>(std::move(multibody), std::move(wheelsets), std::move(track));
   } catch (const InputError& e) {
     for (const auto& issue : e.issues()) issues.add("/vehicle/joints (" + issue.location + ")", issue.message);
     return nullptr;

@@ -1,12 +1,12 @@
 #pragma once
-// Compiles the vehicle of a scenario into the rail vehicle system (wheelrail/rail_vehicle_system.h): wheelsets and bodies become tree
-// bodies, scenario joints become tree joints (bodies without one get a free joint to the ground),
+// Compiles the vehicle of a scenario into the rail vehicle system (wheelrail/rail_vehicle_system.h): wheelsets and
+// bodies become tree bodies, scenario joints become tree joints (bodies without one get a free joint to the ground),
 // force elements are read from their JSON (one schema per type) and bound to their bodies.
 #include <memory>
 
 #include "core/base/error.h"
-#include "core/wheelrail/rail_vehicle_system.h"
 #include "core/model/scenario.h"
+#include "core/wheelrail/rail_vehicle_system.h"
 
 namespace railflex::engine {
 

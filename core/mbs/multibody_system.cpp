@@ -93,8 +93,8 @@ void MultibodySystem::finishEvaluation(const Eigen::Ref<const Eigen::VectorXd>& 
   tree_.accelerations(ws.wrenches, ws.tree, xdot.segment(n, n));
 }
 
-void MultibodySystem::derivative(double t, const Eigen::Ref<const Eigen::VectorXd>& x,
-                                 Eigen::Ref<Eigen::VectorXd> xdot, MultibodyWorkspace& ws) const {
+void MultibodySystem::derivative(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot,
+                                 MultibodyWorkspace& ws) const {
   beginEvaluation(t, x, ws);
   applyForceElements(t, x, xdot, ws);
   finishEvaluation(x, xdot, ws);

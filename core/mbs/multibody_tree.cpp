@@ -184,138 +184,171 @@ void MultibodyTree::initialState(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen
 void MultibodyTree::kinematics(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
                                const Eigen::Ref<const Eigen::VectorXd>& qdot, TreeWorkspace& ws) const {
   for (size_t ji = 0; ji < joints_.size(); ++ji) {
-    const auto& j = joints_[ji];
-    const int b = j.child, p = j.parent;
-    auto& Jv = ws.Jv[b];
-    auto& Jw = ws.Jw[b];
-    // The joint frame on the parent: origin o, axes B, its velocity, angular velocity, bias accelerations
-    // (at qddot = 0) and Jacobians (Jv, Jw of o and of the frame; the lever arm to the child follows below).
-    Vector3d o = j.p_parent, v_o = Vector3d::Zero(), w_o = Vector3d::Zero();
-    Vector3d a_o = Vector3d::Zero(), alpha_o = Vector3d::Zero();
-    Matrix3d B = j.A_parent_joint;
-    if (p >= 0) {
-      const auto& kp = ws.bodies[p];
-      const Matrix3d& A_p = kp.A_track_body;
-      Vector3d p_body = j.p_parent;
-      Matrix3d A_attach = A_p;
-      const int iface = attach_interface_[ji];
-      if (iface >= 0) {  // elastic parent: the interface moves and turns with the modal coordinates
-        const int e = elastic_of_[p];
-        const auto& f = elastic_[e].interfaces[static_cast<size_t>(iface)];
-        const int nm = elastic_[e].model->modes();
-        const auto w = q.segment(modal_offset_[e], nm);
-        const auto wd = qdot.segment(modal_offset_[e], nm);
-        Vector3d u, theta, u_dot, theta_dot;
-        u.noalias() = f.H_t * w;
-        theta.noalias() = f.H_r * w;
-        u_dot.noalias() = f.H_t * wd;
-        theta_dot.noalias() = f.H_r * wd;
-        p_body += u;
-        // The interface turns by R = exp(skew(theta)); its angular velocity (parent axes) is J_l(theta)
-        // theta_dot with the left Jacobian J_l of SO(3), whose rate enters the bias acceleration.
-        if (theta.squaredNorm() > 0)
-          A_attach = A_p * Eigen::AngleAxisd(theta.norm(), theta.normalized()).toRotationMatrix();
-        const Matrix3d Jl = leftJacobianSO3(theta);
-        const Vector3d u_rate = A_p * u_dot, theta_rate = A_p * (Jl * theta_dot);
-        v_o += u_rate;
-        w_o += theta_rate;
-        a_o += 2.0 * kp.omega_track.cross(u_rate);  // Coriolis of the interface's elastic velocity
-        alpha_o += kp.omega_track.cross(theta_rate) + A_p * (leftJacobianRate(theta, theta_dot) * theta_dot);
-        Jv = ws.Jv[p];
-        Jw = ws.Jw[p];
-        Jv.middleCols(modal_offset_[e], nm).noalias() = A_p * f.H_t;
-        Jw.middleCols(modal_offset_[e], nm).noalias() = (A_p * Jl) * f.H_r;
-      } else {
-        Jv = ws.Jv[p];
-        Jw = ws.Jw[p];
-      }
-      const Vector3d lever = A_p * p_body;
-      o = kp.r_track + lever;
-      B = A_attach * j.A_parent_joint;
-      v_o += kp.v_track + kp.omega_track.cross(lever);
-      w_o += kp.omega_track;
-      a_o += ws.bias_v[p] + ws.bias_w[p].cross(lever) + kp.omega_track.cross(kp.omega_track.cross(lever));
-      alpha_o += ws.bias_w[p];
-      for (int c : active_[p]) Jv.col(c) += Vector3d(ws.Jw[p].col(c)).cross(lever);
-    } else {
-      Jv.setZero();
-      Jw.setZero();
-    }
-
-    // Values, rates and accelerations of the six elementary motions.
-    double val[kJointMotions], rate[kJointMotions], acc[kJointMotions];
-    for (int m = 0; m < kJointMotions; ++m) {
-      const int k = index_[b][m];
-      switch (j.kind[m]) {
-        case MotionKind::Free:
-          val[m] = q[k], rate[m] = qdot[k], acc[m] = 0;
-          break;
-        case MotionKind::Prescribed:
-          val[m] = j.prescribed[m].value(t), rate[m] = j.prescribed[m].velocity(t);
-          acc[m] = j.prescribed[m].acceleration(t);
-          break;
-        case MotionKind::Locked:
-          val[m] = rate[m] = acc[m] = 0;
-          break;
-      }
-    }
-    // Translations along the joint frame axes.
-    const Vector3d tr(val[kTx], val[kTy], val[kTz]);
-    const Vector3d tr_rate = B * Vector3d(rate[kTx], rate[kTy], rate[kTz]);
-    const Vector3d tr_acc = B * Vector3d(acc[kTx], acc[kTy], acc[kTz]);
-    const Vector3d o_t = o + B * tr;  // centre of the rotations
-    // Rotations z, x, y: world axis of each and the frame's angular velocity before it.
-    Matrix3d R = B;
-    Vector3d w_frame = w_o, alpha_frame = alpha_o;
-    Vector3d rot_axis[3];
-    const int rot_motions[3] = {kRz, kRx, kRy};
-    Vector3d axis_dot_bias[3];
-    for (int i = 0; i < 3; ++i) {
-      const int m = rot_motions[i];
-      const Vector3d e = R * axisOf(m);
-      rot_axis[i] = e;
-      axis_dot_bias[i] = w_frame.cross(e);  // de/dt = (angular velocity of the frame carrying e) x e
-      alpha_frame += axis_dot_bias[i] * rate[m] + e * acc[m];
-      w_frame += e * rate[m];
-      R = R * Eigen::AngleAxisd(val[m], axisOf(m)).toRotationMatrix();
-    }
-    auto& k = ws.bodies[b];
-    k.A_track_body = R * j.A_child_joint.transpose();
-    k.r_track = o_t - k.A_track_body * j.p_child;
-    k.omega_track = w_frame;
-    k.omega_body = k.A_track_body.transpose() * w_frame;
-    k.angles = anglesFromRotation(k.A_track_body);
-
-    const Vector3d lever_o = k.r_track - o;      // from the joint frame origin on the parent
-    const Vector3d lever_rot = k.r_track - o_t;  // from the rotation centre
-    // Velocity: v = v_o + w_o x (r - o) + B tdot + sum e_k x (r - o_t) qdot_k.
-    Vector3d v = v_o + w_o.cross(lever_o) + tr_rate;
-    for (int i = 0; i < 3; ++i) v += rot_axis[i].cross(lever_rot) * rate[rot_motions[i]];
-    k.v_track = v;
-
-    // Jacobian columns: inherited ones get the lever arm; own free motions add theirs.
-    if (p >= 0) {
-      for (int c : active_[b]) Jv.col(c) += Vector3d(Jw.col(c)).cross(lever_o);  // own columns are still zero
-    }
-    for (int m = kTx; m <= kTz; ++m)
-      if (const int c = index_[b][m]; c >= 0) Jv.col(c) = B.col(m);
-    for (int i = 0; i < 3; ++i)
-      if (const int c = index_[b][rot_motions[i]]; c >= 0) {
-        Jw.col(c) = rot_axis[i];
-        Jv.col(c) = rot_axis[i].cross(lever_rot);
-      }
-
-    // Bias accelerations (all free qddot = 0; prescribed accelerations included).
-    const Vector3d v_ot = v_o + w_o.cross(o_t - o) + tr_rate;
-    Vector3d a = a_o + alpha_o.cross(lever_o) + w_o.cross(v - v_o) + w_o.cross(tr_rate) + tr_acc;
-    for (int i = 0; i < 3; ++i) {
-      const int m = rot_motions[i];
-      a += (axis_dot_bias[i].cross(lever_rot) + rot_axis[i].cross(v - v_ot)) * rate[m] +
-           rot_axis[i].cross(lever_rot) * acc[m];
-    }
-    ws.bias_v[b] = a;
-    ws.bias_w[b] = alpha_frame;
+    JointFrame f;
+    jointFrameOnParent(ji, q, qdot, ws, f);
+    JointMotions m;
+    jointMotions(joints_[ji], t, q, qdot, m);
+    childKinematics(joints_[ji], f, m, ws);
   }
+  elasticCoordinates(q, qdot, ws);
+}
+
+// The joint frame on the parent: origin o, axes B, its velocity, angular velocity, bias accelerations (at
+// qddot = 0) and the child's Jacobians inherited from the parent (Jv, Jw of o and of the frame; the lever arm
+// to the child follows in childKinematics).
+void MultibodyTree::jointFrameOnParent(size_t ji, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                       const Eigen::Ref<const Eigen::VectorXd>& qdot, TreeWorkspace& ws,
+                                       JointFrame& f) const {
+  const auto& j = joints_[ji];
+  const int b = j.child, p = j.parent;
+  auto& Jv = ws.Jv[b];
+  auto& Jw = ws.Jw[b];
+  f.o = j.p_parent;
+  f.v_o = f.w_o = f.a_o = f.alpha_o = Vector3d::Zero();
+  f.B = j.A_parent_joint;
+  if (p >= 0) {
+    const auto& kp = ws.bodies[p];
+    const Matrix3d& A_p = kp.A_track_body;
+    Vector3d p_body = j.p_parent;
+    Matrix3d A_attach = A_p;
+    const int iface = attach_interface_[ji];
+    if (iface >= 0) {  // elastic parent: the interface moves and turns with the modal coordinates
+      const int e = elastic_of_[p];
+      const auto& face = elastic_[e].interfaces[static_cast<size_t>(iface)];
+      const int nm = elastic_[e].model->modes();
+      const auto w = q.segment(modal_offset_[e], nm);
+      const auto wd = qdot.segment(modal_offset_[e], nm);
+      Vector3d u, theta, u_dot, theta_dot;
+      u.noalias() = face.H_t * w;
+      theta.noalias() = face.H_r * w;
+      u_dot.noalias() = face.H_t * wd;
+      theta_dot.noalias() = face.H_r * wd;
+      p_body += u;
+      // The interface turns by R = exp(skew(theta)); its angular velocity (parent axes) is J_l(theta)
+      // theta_dot with the left Jacobian J_l of SO(3), whose rate enters the bias acceleration.
+      if (theta.squaredNorm() > 0)
+        A_attach = A_p * Eigen::AngleAxisd(theta.norm(), theta.normalized()).toRotationMatrix();
+      const Matrix3d Jl = leftJacobianSO3(theta);
+      const Vector3d u_rate = A_p * u_dot, theta_rate = A_p * (Jl * theta_dot);
+      f.v_o += u_rate;
+      f.w_o += theta_rate;
+      f.a_o += 2.0 * kp.omega_track.cross(u_rate);  // Coriolis of the interface's elastic velocity
+      f.alpha_o += kp.omega_track.cross(theta_rate) + A_p * (leftJacobianRate(theta, theta_dot) * theta_dot);
+      Jv = ws.Jv[p];
+      Jw = ws.Jw[p];
+      Jv.middleCols(modal_offset_[e], nm).noalias() = A_p * face.H_t;
+      Jw.middleCols(modal_offset_[e], nm).noalias() = (A_p * Jl) * face.H_r;
+    } else {
+      Jv = ws.Jv[p];
+      Jw = ws.Jw[p];
+    }
+    const Vector3d lever = A_p * p_body;
+    f.o = kp.r_track + lever;
+    f.B = A_attach * j.A_parent_joint;
+    f.v_o += kp.v_track + kp.omega_track.cross(lever);
+    f.w_o += kp.omega_track;
+    f.a_o += ws.bias_v[p] + ws.bias_w[p].cross(lever) + kp.omega_track.cross(kp.omega_track.cross(lever));
+    f.alpha_o += ws.bias_w[p];
+    for (int c : active_[p]) Jv.col(c) += Vector3d(ws.Jw[p].col(c)).cross(lever);
+  } else {
+    Jv.setZero();
+    Jw.setZero();
+  }
+}
+
+// Values, rates and accelerations of the six elementary motions of joint j at t.
+void MultibodyTree::jointMotions(const Joint& j, double t, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                 const Eigen::Ref<const Eigen::VectorXd>& qdot, JointMotions& motions) const {
+  const int b = j.child;
+  double* val = motions.value;
+  double* rate = motions.rate;
+  double* acc = motions.acceleration;
+  for (int m = 0; m < kJointMotions; ++m) {
+    const int k = index_[b][m];
+    switch (j.kind[m]) {
+      case MotionKind::Free:
+        val[m] = q[k], rate[m] = qdot[k], acc[m] = 0;
+        break;
+      case MotionKind::Prescribed:
+        val[m] = j.prescribed[m].value(t), rate[m] = j.prescribed[m].velocity(t);
+        acc[m] = j.prescribed[m].acceleration(t);
+        break;
+      case MotionKind::Locked:
+        val[m] = rate[m] = acc[m] = 0;
+        break;
+    }
+  }
+}
+
+// The child body of joint j: its pose, velocities, Jacobian columns and bias accelerations.
+void MultibodyTree::childKinematics(const Joint& j, const JointFrame& f, const JointMotions& motions,
+                                    TreeWorkspace& ws) const {
+  const int b = j.child, p = j.parent;
+  auto& Jv = ws.Jv[b];
+  auto& Jw = ws.Jw[b];
+  const double* val = motions.value;
+  const double* rate = motions.rate;
+  const double* acc = motions.acceleration;
+  // Translations along the joint frame axes.
+  const Vector3d tr(val[kTx], val[kTy], val[kTz]);
+  const Vector3d tr_rate = f.B * Vector3d(rate[kTx], rate[kTy], rate[kTz]);
+  const Vector3d tr_acc = f.B * Vector3d(acc[kTx], acc[kTy], acc[kTz]);
+  const Vector3d o_t = f.o + f.B * tr;  // centre of the rotations
+  // Rotations z, x, y: world axis of each and the frame's angular velocity before it.
+  Matrix3d R = f.B;
+  Vector3d w_frame = f.w_o, alpha_frame = f.alpha_o;
+  Vector3d rot_axis[3];
+  const int rot_motions[3] = {kRz, kRx, kRy};
+  Vector3d axis_dot_bias[3];
+  for (int i = 0; i < 3; ++i) {
+    const int m = rot_motions[i];
+    const Vector3d e = R * axisOf(m);
+    rot_axis[i] = e;
+    axis_dot_bias[i] = w_frame.cross(e);  // de/dt = (angular velocity of the frame carrying e) x e
+    alpha_frame += axis_dot_bias[i] * rate[m] + e * acc[m];
+    w_frame += e * rate[m];
+    R = R * Eigen::AngleAxisd(val[m], axisOf(m)).toRotationMatrix();
+  }
+  auto& k = ws.bodies[b];
+  k.A_track_body = R * j.A_child_joint.transpose();
+  k.r_track = o_t - k.A_track_body * j.p_child;
+  k.omega_track = w_frame;
+  k.omega_body = k.A_track_body.transpose() * w_frame;
+  k.angles = anglesFromRotation(k.A_track_body);
+
+  const Vector3d lever_o = k.r_track - f.o;    // from the joint frame origin on the parent
+  const Vector3d lever_rot = k.r_track - o_t;  // from the rotation centre
+  // Velocity: v = v_o + w_o x (r - o) + B tdot + sum e_k x (r - o_t) qdot_k.
+  Vector3d v = f.v_o + f.w_o.cross(lever_o) + tr_rate;
+  for (int i = 0; i < 3; ++i) v += rot_axis[i].cross(lever_rot) * rate[rot_motions[i]];
+  k.v_track = v;
+
+  // Jacobian columns: inherited ones get the lever arm; own free motions add theirs.
+  if (p >= 0) {
+    for (int c : active_[b]) Jv.col(c) += Vector3d(Jw.col(c)).cross(lever_o);  // own columns are still zero
+  }
+  for (int m = kTx; m <= kTz; ++m)
+    if (const int c = index_[b][m]; c >= 0) Jv.col(c) = f.B.col(m);
+  for (int i = 0; i < 3; ++i)
+    if (const int c = index_[b][rot_motions[i]]; c >= 0) {
+      Jw.col(c) = rot_axis[i];
+      Jv.col(c) = rot_axis[i].cross(lever_rot);
+    }
+
+  // Bias accelerations (all free qddot = 0; prescribed accelerations included).
+  const Vector3d v_ot = f.v_o + f.w_o.cross(o_t - f.o) + tr_rate;
+  Vector3d a = f.a_o + f.alpha_o.cross(lever_o) + f.w_o.cross(v - f.v_o) + f.w_o.cross(tr_rate) + tr_acc;
+  for (int i = 0; i < 3; ++i) {
+    const int m = rot_motions[i];
+    a += (axis_dot_bias[i].cross(lever_rot) + rot_axis[i].cross(v - v_ot)) * rate[m] +
+         rot_axis[i].cross(lever_rot) * acc[m];
+  }
+  ws.bias_v[b] = a;
+  ws.bias_w[b] = alpha_frame;
+}
+
+void MultibodyTree::elasticCoordinates(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                       const Eigen::Ref<const Eigen::VectorXd>& qdot, TreeWorkspace& ws) const {
   // Elastic bodies: their model coordinates (root free joints: the joint coordinates themselves).
   for (size_t e = 0; e < elastic_.size(); ++e) {
     auto& ew = ws.elastic[e];

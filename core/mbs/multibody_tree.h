@@ -108,6 +108,21 @@ class MultibodyTree {
   Eigen::Vector3d angularMomentum(const TreeWorkspace& ws) const;  // about the track origin
 
  private:
+  // kinematics() by phase, joint by joint from the root (multibody_tree.cpp).
+  struct JointFrame {                           // the joint frame on the parent (track axes)
+    Eigen::Vector3d o, v_o, w_o, a_o, alpha_o;  // origin, its velocity, angular velocity, bias accelerations
+    Eigen::Matrix3d B;                          // axes
+  };
+  struct JointMotions {  // the six elementary motions
+    double value[kJointMotions], rate[kJointMotions], acceleration[kJointMotions];
+  };
+  void jointFrameOnParent(size_t joint, const Eigen::Ref<const Eigen::VectorXd>& q,
+                          const Eigen::Ref<const Eigen::VectorXd>& qdot, TreeWorkspace& ws, JointFrame& f) const;
+  void jointMotions(const Joint& j, double t, const Eigen::Ref<const Eigen::VectorXd>& q,
+                    const Eigen::Ref<const Eigen::VectorXd>& qdot, JointMotions& motions) const;
+  void childKinematics(const Joint& j, const JointFrame& f, const JointMotions& motions, TreeWorkspace& ws) const;
+  void elasticCoordinates(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qdot,
+                          TreeWorkspace& ws) const;
   void addElasticBody(int e, const Wrench& wrench, TreeWorkspace& ws) const;
   static int attachmentInterface(ElasticTreeBody& eb, const Eigen::Vector3d& p_body);
 

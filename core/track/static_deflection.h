@@ -12,9 +12,9 @@
 namespace railflex::track {
 
 struct StaticDeflection {
-  Eigen::VectorXd q;               // model DOFs [m, rad]
-  std::vector<double> rail_drop;   // per wheelset [m]
-  bool converged = true;           // false: the nonlinear pad iteration did not settle
+  Eigen::VectorXd q;              // model DOFs [m, rad]
+  std::vector<double> rail_drop;  // per wheelset [m]
+  bool converged = true;          // false: the nonlinear pad iteration did not settle
 };
 
 // A lumped track model (one rail point per wheel, at x = 0 of each wheelset's own DOFs); `wheel_load`

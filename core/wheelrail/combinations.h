@@ -15,9 +15,9 @@ enum class ContactKind { Conical, Profile };
 
 struct RefusedCombination {
   WheelsetKind wheelset;
-  std::optional<ContactKind> contact;   // empty: any contact model
-  std::optional<TrackDynamics> track;   // empty: any track model
-  const char* field;                    // the scenario field to change, relative to the wheelset or absolute
+  std::optional<ContactKind> contact;  // empty: any contact model
+  std::optional<TrackDynamics> track;  // empty: any track model
+  const char* field;                   // the scenario field to change, relative to the wheelset or absolute
   const char* reason;
 };
 

@@ -24,7 +24,8 @@ double staticApproach(const ConicalWheelsetGeometry& g, const WheelRailMaterial&
 }
 
 WheelContactState evaluateConicalContact(const ConicalWheelsetGeometry& g, const WheelRailMaterial& settings, Side side,
-                                         const mbs::BodyKinematics& k, const RailUnderWheel& rail, mbs::Wrench& wrench) {
+                                         const mbs::BodyKinematics& k, const RailUnderWheel& rail,
+                                         mbs::Wrench& wrench) {
   WheelContactState c;
   const double sigma = sideSign(side);
   const double cone = std::atan(g.conicity);

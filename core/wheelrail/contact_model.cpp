@@ -11,9 +11,8 @@ struct ProfileScratch final : ContactScratch {
 };
 }  // namespace
 
-WheelContactState ConicalContactModel::evaluate(Side side, const mbs::BodyKinematics& wheel,
-                                                const RailUnderWheel& rail, ContactScratch*,
-                                                mbs::Wrench& wrench) const {
+WheelContactState ConicalContactModel::evaluate(Side side, const mbs::BodyKinematics& wheel, const RailUnderWheel& rail,
+                                                ContactScratch*, mbs::Wrench& wrench) const {
   return evaluateConicalContact(geometry_, material_, side, wheel, rail, wrench);
 }
 
@@ -21,9 +20,8 @@ std::unique_ptr<ContactScratch> ProfileContactModel::makeScratch() const {
   return std::make_unique<ProfileScratch>(*contact_);
 }
 
-WheelContactState ProfileContactModel::evaluate(Side side, const mbs::BodyKinematics& wheel,
-                                                const RailUnderWheel& rail, ContactScratch* scratch,
-                                                mbs::Wrench& wrench) const {
+WheelContactState ProfileContactModel::evaluate(Side side, const mbs::BodyKinematics& wheel, const RailUnderWheel& rail,
+                                                ContactScratch* scratch, mbs::Wrench& wrench) const {
   return evaluateProfileContact(*contact_, material_, side, wheel, rail,
                                 static_cast<ProfileScratch*>(scratch)->workspace, wrench);
 }

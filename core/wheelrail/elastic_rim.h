@@ -83,7 +83,8 @@ WheelPose wheelPose(const ElasticWheelsetRims& rims, Side side, double pitch,
                     const Eigen::Ref<const Eigen::VectorXd>& w, const Eigen::Ref<const Eigen::VectorXd>& wdot);
 
 // Kinematics of the frame that carries the posed wheel (input of the conical contact).
-mbs::BodyKinematics posedWheelKinematics(const mbs::BodyKinematics& k, const ElasticWheelRim& rim, const WheelPose& pose);
+mbs::BodyKinematics posedWheelKinematics(const mbs::BodyKinematics& k, const ElasticWheelRim& rim,
+                                         const WheelPose& pose);
 
 // Modal generalized force of the contact (force and point in local track axes, as WheelContactState),
 // the transpose of the pose kinematics: Q_w += P(pitch)^T g with g = (F_y, F_z, moment about the posed

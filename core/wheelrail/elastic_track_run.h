@@ -140,7 +140,7 @@ struct ElasticContactScratch final : TrackScratch {
   Eigen::VectorXd F, a, b, u, v, slope_a, slope, phi, residual, delta;
   Eigen::MatrixXd D, J;  // D: 2m x 2 blocks dPhi_c/du_c; J = I - D G
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
-  int iterations = 0;          // of the last solve
+  int iterations = 0;  // of the last solve
 };
 
 // Solves F = Phi(u(F), u'(F)) over the contact points of the open step at time t:

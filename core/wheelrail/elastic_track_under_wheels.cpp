@@ -80,7 +80,8 @@ void ElasticTrackUnderWheels::closeStep(std::span<const RailPointState> rails, T
     run.setInitialForces(F);
 }
 
-void ElasticTrackUnderWheels::openStep(double t, std::span<const WheelsetFrame> frames, TrackRunState& run_state) const {
+void ElasticTrackUnderWheels::openStep(double t, std::span<const WheelsetFrame> frames,
+                                       TrackRunState& run_state) const {
   auto& run = static_cast<ElasticTrackRun&>(run_state);
   auto& s_contact = run.updateScratch().s_contact;
   s_contact.resize(2 * frames.size());

@@ -37,8 +37,8 @@ class LumpedTrackUnderWheels final : public TrackUnderWheels {
   bool inertial_;
   int dofs_;
   Eigen::VectorXd initial_q_;
-  Eigen::MatrixXd M_inv_, C_, K_;                        // dense (small lumped models)
-  std::vector<track::RailPointShape> shapes_;            // per wheel c
+  Eigen::MatrixXd M_inv_, C_, K_;              // dense (small lumped models)
+  std::vector<track::RailPointShape> shapes_;  // per wheel c
 };
 
 }  // namespace railflex::wheelrail

@@ -11,13 +11,14 @@ namespace railflex::wheelrail {
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
-WheelContactState evaluateProfileContact(const contact::WheelsetContact& c, const WheelRailMaterial& settings, Side side,
-                                         const mbs::BodyKinematics& k, const RailUnderWheel& rail,
+WheelContactState evaluateProfileContact(const contact::WheelsetContact& c, const WheelRailMaterial& settings,
+                                         Side side, const mbs::BodyKinematics& k, const RailUnderWheel& rail,
                                          contact::ContactWorkspace& ws, mbs::Wrench& wrench_on_wheelset) {
   const Matrix3d& A = rail.A_inertial_local;
   const double r0 = c.dimensions().nominal_radius;
   const Vector3d centre_local = A.transpose() * (k.r_track - rail.origin);
-  const Vector3d angles = mbs::anglesFromRotation(A.transpose() * k.A_track_body);  // yaw, roll, pitch in the local frame
+  const Vector3d angles =
+      mbs::anglesFromRotation(A.transpose() * k.A_track_body);  // yaw, roll, pitch in the local frame
   contact::WheelsetPose pose;
   pose.y = centre_local.y() - rail.y;
   pose.z = centre_local.z() - r0 - rail.z;

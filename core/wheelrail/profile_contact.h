@@ -18,8 +18,8 @@ namespace railflex::wheelrail {
 
 // Contact state of one wheel (channels from the patch carrying the largest normal force; forces and
 // normal force summed over all patches) and its wrench on the wheelset (inertial axes, added).
-WheelContactState evaluateProfileContact(const contact::WheelsetContact& c, const WheelRailMaterial& settings, Side side,
-                                         const mbs::BodyKinematics& k, const RailUnderWheel& rail,
+WheelContactState evaluateProfileContact(const contact::WheelsetContact& c, const WheelRailMaterial& settings,
+                                         Side side, const mbs::BodyKinematics& k, const RailUnderWheel& rail,
                                          contact::ContactWorkspace& ws, mbs::Wrench& wrench_on_wheelset);
 
 // The wheelset resting on rigid, nominal rails at lateral shift y and yaw, carrying `wheelset_load` [N]

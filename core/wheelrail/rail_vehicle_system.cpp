@@ -28,10 +28,10 @@ class RailVehicleSystem::ContactProbe final : public RailForceProbe {
     const auto& w = system_.wheelsets_[i];
     const auto& f = ws_.frames[i];
     mbs::Wrench unused;
-    const auto contact =
-        w.contact->evaluate(side, ws_.wheel_frames[static_cast<size_t>(c)],
-                            railUnderWheel(system_.track_.route, f.frame, w.contact_half_distance, side, f.s_rate, rail),
-                            ws_.contact_scratch[i].get(), unused);
+    const auto contact = w.contact->evaluate(
+        side, ws_.wheel_frames[static_cast<size_t>(c)],
+        railUnderWheel(system_.track_.route, f.frame, w.contact_half_distance, side, f.s_rate, rail),
+        ws_.contact_scratch[i].get(), unused);
     return {-contact.force_track.y(), -contact.force_track.z()};
   }
 
@@ -121,8 +121,7 @@ void RailVehicleSystem::wheelRailContacts(RailVehicleWorkspace& ws) const {
     for (Side side : {Side::Left, Side::Right}) {
       const auto c = static_cast<size_t>(wheelIndex(static_cast<int>(i), side));
       auto& rail = ws.rails[c];
-      const RailUnderWheel under =
-          railUnderWheel(track_.route, f.frame, w.contact_half_distance, side, f.s_rate, rail);
+      const RailUnderWheel under = railUnderWheel(track_.route, f.frame, w.contact_half_distance, side, f.s_rate, rail);
       mbs::Wrench scratch;
       mbs::Wrench& wrench = w.wheelset->contactWrench(ws.mbs, scratch);
       ws.contacts[c] = w.contact->evaluate(side, ws.wheel_frames[c], under, ws.contact_scratch[i].get(), wrench);

@@ -60,10 +60,10 @@ struct RailVehicleWorkspace {
   mbs::MultibodyWorkspace mbs;
   std::vector<WheelsetFrame> frames;  // per wheelset
   bool frames_valid = false;          // cache: frames hold a previous evaluation (the projection's first guess)
-  std::vector<mbs::BodyKinematics> wheel_frames;  // per wheel c = 2 i + side: the frame its contact sees
-  std::vector<WheelPose> wheel_poses;             // per wheel: elastic profile pose (zero when rigid)
-  std::vector<RailPointState> rails;              // per wheel
-  std::vector<WheelContactState> contacts;        // per wheel
+  std::vector<mbs::BodyKinematics> wheel_frames;                 // per wheel c = 2 i + side: the frame its contact sees
+  std::vector<WheelPose> wheel_poses;                            // per wheel: elastic profile pose (zero when rigid)
+  std::vector<RailPointState> rails;                             // per wheel
+  std::vector<WheelContactState> contacts;                       // per wheel
   std::vector<std::unique_ptr<ContactScratch>> contact_scratch;  // per wheelset
   std::unique_ptr<TrackScratch> track;
   Eigen::VectorXd xdot_update;  // the periodic update's evaluations

@@ -52,8 +52,8 @@ class ElasticWheelsetBody final : public WheelsetBody {
   void poseWheel(Side side, const mbs::MultibodyWorkspace& ws, WheelPose& pose,
                  mbs::BodyKinematics& posed) const override;
   mbs::Wrench& contactWrench(mbs::MultibodyWorkspace& ws, mbs::Wrench& scratch) const override;
-  void applyContact(Side side, const RailUnderWheel& rail, const WheelContactState& contact,
-                    const mbs::Wrench& scratch, const mbs::BodyKinematics& posed, const WheelPose& pose,
+  void applyContact(Side side, const RailUnderWheel& rail, const WheelContactState& contact, const mbs::Wrench& scratch,
+                    const mbs::BodyKinematics& posed, const WheelPose& pose,
                     mbs::MultibodyWorkspace& ws) const override;
 
  private:

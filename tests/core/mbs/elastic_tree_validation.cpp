@@ -10,8 +10,8 @@
 
 #include "core/mbs/elastic_interface.h"
 #include "core/mbs/force_elements/point_to_point.h"
-#include "core/mbs/multibody_tree.h"
 #include "core/mbs/multibody_system.h"
+#include "core/mbs/multibody_tree.h"
 #include "core/solver/integrator.h"
 #include "elastic_test_bodies.h"
 

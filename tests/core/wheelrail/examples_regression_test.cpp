@@ -21,7 +21,7 @@
 #include "core/engine/model.h"
 #include "core/engine/run.h"
 #include "core/model/json_file.h"
-#include "core/engine/elastic_wheelset_fixture.h"
+#include "core/wheelrail/elastic_wheelset_fixture.h"
 #include "test_support.h"
 
 namespace railflex::testing {
@@ -33,10 +33,14 @@ struct Example {
 };
 
 constexpr Example kExamples[] = {
-    {"wheelset-klingel", 0.5}, {"wheelset-s1002", 0.3}, {"bogie", 0.3},
-    {"curve-bogie", 0.3},      {"curve-bogie-irregular", 0.3}, {"two-bogie-car", 0.2},
-    {"elastic-track", 0.03},   {"elastic-wheelset", 0.05},
+    {"wheelset-klingel", 0.5},      {"wheelset-s1002", 0.3}, {"bogie", 0.3},          {"curve-bogie", 0.3},
+    {"curve-bogie-irregular", 0.3}, {"two-bogie-car", 0.2},  {"elastic-track", 0.03}, {"elastic-wheelset", 0.05},
 };
+
+// gtest prints a parameter by this (the ctest names stay readable).
+void PrintTo(const Example& example, std::ostream* os) {
+  *os << example.name;
+}
 
 class SampleCollector : public engine::RunObserver {
  public:

@@ -1,4 +1,5 @@
-// Validation of the elastic wheelset in the engine (core/mbs/elastic_wheelset.*, multibody_tree.*,
+// Validation of the elastic wheelset in the engine (core/wheelrail/elastic_rim.*, wheelset_body.*,
+// core/mbs/multibody_tree.*,
 // vehicle_builder.cpp; method: docs/methods/elastic-body.md, DESIGN.md section 6). The wheelset is the
 // coarse Craig-Bampton model of elastic_wheelset_fixture.h (6933 nodes, 15 deg sections, 18 modes from
 // 76 Hz to 4.3 kHz, journals as interfaces).
@@ -65,7 +66,7 @@ std::pair<double, Eigen::Vector3d> meshInertia(const std::filesystem::path& file
 
 // (1) With no modes the elastic wheelset is a rigid body of the mesh's mass and inertia: its run must
 // reproduce the rigid wheelset's (same mass, inertia) channel by channel. Reference: the rigid wheelset
-// model (conical_wheel_contact.h, validated against Klingel in klingel_validation.cpp). Tolerance: the
+// model (conical_contact.h, validated against Klingel in klingel_validation.cpp). Tolerance: the
 // two differ only in the path of the same equations (node sums of the mesh's invariants vs the principal
 // moments; rounding and integrator error at rtol 1e-6): 1e-6 m in y, 1e-3 N/N in the contact force
 // (measured 3.8e-10 m and 1e-5). Then with the 18 modes: the Klingel motion (0.5 s) must stay within 2 %

@@ -1,4 +1,4 @@
-// Validation of the rigid-wheelset simulation (core/mbs/conical_wheel_contact, core/engine):
+// Validation of the rigid-wheelset simulation (core/wheelrail/conical_contact, core/engine):
 // Klingel's kinematic oscillation of a free wheelset with conical treads.
 //
 // Reference: W. Klingel, "Ueber den Lauf der Eisenbahnwagen auf gerader Bahn", Organ fuer die

@@ -1,4 +1,4 @@
-// Validation of the wheelset-track coupling (core/mbs/system, core/engine/vehicle_builder): a rigid
+// Validation of the wheelset-track coupling (core/wheelrail, core/engine/vehicle_builder): a rigid
 // wheelset on the route of the scenario's track (curves with cant, irregularities) and on the massless and
 // inertial rail models.
 #include <cmath>
@@ -13,9 +13,9 @@
 #include "core/engine/model.h"
 #include "core/engine/simulation.h"
 #include "core/engine/state.h"
-#include "core/wheelrail/conical_contact.h"
 #include "core/model/json_file.h"
 #include "core/model/scenario.h"
+#include "core/wheelrail/conical_contact.h"
 #include "test_support.h"
 
 using namespace railflex;

@@ -1,4 +1,4 @@
-// Validation of the real-profile wheel-rail contact in the multibody engine (core/mbs/profile_wheel_contact,
+// Validation of the real-profile wheel-rail contact in the multibody engine (core/wheelrail/profile_contact,
 // contact "model": "profile"): a free S1002 wheelset on 60E1 rails inclined 1:40.
 //
 // References:

@@ -1,0 +1,211 @@
+#include "core/engine/channel_table.h"
+
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "core/fe/assembly.h"
+
+namespace railflex::engine {
+
+namespace {
+
+struct ChannelDef {
+  const char* name;
+  const char* unit;
+  const char* description;
+};
+
+// Body channels are relative to the track: the local track frame at the body's projected s.
+constexpr ChannelDef kBodyChannels[] = {
+    {"x", "m", "distance along the track (projected s)"},
+    {"y", "m", "lateral displacement from the centre line in the track plane, positive left"},
+    {"z", "m", "height of the centre of mass above the track plane"},
+    {"yaw", "rad", "yaw angle relative to the track heading"},
+    {"roll", "rad", "roll angle relative to the track plane (cant)"},
+    {"pitch", "rad", "rotation angle about the axle"},
+    {"vx", "m/s", "forward velocity (along the track)"},
+    {"vy", "m/s", "lateral velocity (track axes)"},
+    {"vz", "m/s", "vertical velocity (track axes)"},
+    {"spin_rate", "rad/s", "angular velocity about the axle"},
+};
+
+constexpr ChannelDef kRailChannels[] = {
+    {"y", "m", "lateral rail displacement under the contact by the track model (track axes)"},
+    {"z", "m", "vertical rail displacement under the contact by the track model (track axes)"},
+    {"fy", "N", "lateral force of the wheel on the rail (track axes)"},
+    {"fz", "N", "vertical force of the wheel on the rail (track axes, negative pushes down)"},
+};
+
+constexpr ChannelDef kContactChannels[] = {
+    {"fn", "N", "normal force"},
+    {"fx", "N", "longitudinal creep force on the wheel"},
+    {"fy", "N", "lateral creep force on the wheel (contact plane)"},
+    {"mz", "N m", "spin creep moment on the wheel"},
+    {"creepage_longitudinal", "", "longitudinal creepage"},
+    {"creepage_lateral", "", "lateral creepage"},
+    {"spin", "1/m", "spin creepage"},
+    {"rolling_radius", "m", "rolling radius"},
+    {"approach", "m", "normal approach (penetration)"},
+    {"a", "m", "contact ellipse semi-axis, rolling direction"},
+    {"b", "m", "contact ellipse semi-axis, lateral"},
+    {"p_max", "Pa", "maximum contact pressure"},
+    {"y", "m", "lateral position of the contact point in the track frame"},
+};
+constexpr int kBodyChannelCount = sizeof(kBodyChannels) / sizeof(kBodyChannels[0]);
+constexpr int kContactChannelCount = sizeof(kContactChannels) / sizeof(kContactChannels[0]);
+constexpr int kRailChannelCount = sizeof(kRailChannels) / sizeof(kRailChannels[0]);
+constexpr const char* kSideNames[] = {"left", "right"};
+
+constexpr ChannelDef kPoseChannels[] = {
+    {"dy", "m", "elastic lateral shift of the wheel profile at the contact section"},
+    {"dz", "m", "elastic vertical shift of the wheel profile at the contact section"},
+    {"droll", "rad", "elastic roll of the wheel profile at the contact section"},
+};
+constexpr const char* kAxisNames[] = {"ux", "uy", "uz"};
+
+// Channels of an elastic wheelset (docs/results.md): modal coordinates, the profile pose per wheel, the
+// elastic displacement of each interface (journals) and control node, von Mises stress where available.
+void addElasticChannels(const wheelrail::RailVehicleSystem& sys, size_t i, ChannelTable& table) {
+  const auto& w = sys.wheelsets()[i];
+  const int e = sys.tree().elasticIndex(w.body);
+  if (e < 0) return;
+  const auto& name = sys.tree().bodies()[w.body].name;
+  const auto& eb = sys.tree().elasticBodies()[static_cast<size_t>(e)];
+  const int nm = eb.model->modes();
+  // The body's modal coordinates at the sample.
+  auto modal = [e, nm](const ChannelSample& c) { return c.ws.mbs.tree.elastic[static_cast<size_t>(e)].q.tail(nm); };
+  std::vector<Channel> modes;
+  for (int m = 0; m < nm; ++m)
+    modes.push_back({fmt::format("/{}/elastic/modes/w{}", name, m + 1), "m kg^0.5",
+                     fmt::format("modal coordinate of mode {} ({:.1f} Hz)", m + 1,
+                                 eb.model->data().omega[m] / (2 * std::numbers::pi))});
+  table.add(std::move(modes), [modal, nm](const ChannelSample& c, std::span<double> out) {
+    const auto q = modal(c);
+    for (int m = 0; m < nm; ++m) out[static_cast<size_t>(m)] = q[m];
+  });
+  std::vector<Channel> poses;
+  for (const char* side : kSideNames)
+    for (const auto& c : kPoseChannels)
+      poses.push_back({fmt::format("/{}/elastic/{}/{}", name, side, c.name), c.unit,
+                       fmt::format("{} wheel: {}", side, c.description)});
+  table.add(std::move(poses), [i](const ChannelSample& c, std::span<double> out) {
+    size_t k = 0;
+    for (size_t side = 0; side < 2; ++side)
+      for (int d = 0; d < 3; ++d) out[k++] = c.ws.wheel_poses[2 * i + side].pose[d];
+  });
+  for (const auto& f : eb.interfaces) {
+    std::vector<Channel> axes;
+    for (const char* axis : kAxisNames)
+      axes.push_back({fmt::format("/{}/elastic/{}/{}", name, f.name, axis), "m",
+                      fmt::format("elastic displacement of interface {} along body {}", f.name, axis + 1)});
+    table.add(std::move(axes), [modal, H_t = f.H_t](const ChannelSample& c, std::span<double> out) {
+      const Eigen::Vector3d u = H_t * modal(c);
+      for (int d = 0; d < 3; ++d) out[static_cast<size_t>(d)] = u[d];
+    });
+  }
+  const auto* model = eb.model.get();  // owned by the system, which outlives the table's use
+  for (const auto& node : w.control_nodes) {
+    std::vector<Channel> group;
+    for (const char* axis : kAxisNames)
+      group.push_back({fmt::format("/{}/elastic/{}/{}", name, node.name, axis), "m",
+                       fmt::format("elastic displacement of control node {} (node {}) along body {}", node.name,
+                                   node.node, axis + 1)});
+    if (node.stress.cols() > 0)
+      group.push_back({fmt::format("/{}/elastic/{}/von_mises", name, node.name), "Pa",
+                       fmt::format("von Mises stress at control node {} (node {})", node.name, node.node)});
+    table.add(std::move(group), [modal, model, node](const ChannelSample& c, std::span<double> out) {
+      const auto q = modal(c);
+      const Eigen::Vector3d u = model->data().H.middleRows(3 * node.node, 3) * q;
+      for (int d = 0; d < 3; ++d) out[static_cast<size_t>(d)] = u[d];
+      if (node.stress.cols() > 0) out[3] = fe::vonMises((node.stress * q).transpose());
+    });
+  }
+}
+
+// The body channels of `names` (kBodyChannels, the first `count` of them) for tree body b, relative to the
+// track at its projected s (the wheelset's own frame as the first guess, else the first wheelset's).
+void addBodyChannels(const wheelrail::RailVehicleSystem& sys, int b, int wheelset, int count, ChannelTable& table) {
+  std::vector<Channel> group;
+  for (int k = 0; k < count; ++k) {
+    const auto& c = kBodyChannels[k];
+    group.push_back({fmt::format("/{}/{}", sys.tree().bodies()[b].name, c.name), c.unit, c.description});
+  }
+  table.add(std::move(group), [b, wheelset, count](const ChannelSample& c, std::span<double> out) {
+    const auto& body = c.ws.mbs.tree.bodies[b];
+    const double guess = wheelset >= 0         ? c.ws.frames[static_cast<size_t>(wheelset)].frame.s
+                         : c.ws.frames.empty() ? body.r_track.x()
+                                               : c.ws.frames[0].frame.s;
+    const auto rel = c.system.relativeToTrack(body, guess);
+    const double values[kBodyChannelCount] = {rel.s,           rel.r_local.y(),    rel.r_local.z(), rel.yaw,
+                                              rel.roll,        body.angles[2],     rel.v_local.x(), rel.v_local.y(),
+                                              rel.v_local.z(), body.omega_body.y()};
+    for (int k = 0; k < count; ++k) out[static_cast<size_t>(k)] = values[k];
+  });
+}
+
+}  // namespace
+
+ChannelTable ChannelTable::build(const wheelrail::RailVehicleSystem& sys) {
+  ChannelTable table;
+  for (size_t i = 0; i < sys.wheelsets().size(); ++i) {
+    const auto& w = sys.wheelsets()[i];
+    const auto& name = sys.tree().bodies()[w.body].name;
+    addBodyChannels(sys, w.body, static_cast<int>(i), kBodyChannelCount, table);
+    std::vector<Channel> contacts, rails;
+    for (const char* side : kSideNames)
+      for (const auto& c : kContactChannels)
+        contacts.push_back({fmt::format("/{}/contact/{}/{}", name, side, c.name), c.unit,
+                            fmt::format("{} wheel: {}", side, c.description)});
+    table.add(std::move(contacts), [i](const ChannelSample& s, std::span<double> out) {
+      size_t k = 0;
+      for (size_t wheel = 2 * i; wheel < 2 * i + 2; ++wheel) {
+        const auto& c = s.ws.contacts[wheel];
+        const double values[kContactChannelCount] = {
+            c.normal_force,     c.creep_force.fx, c.creep_force.fy, c.creep_force.mz, c.creepage.longitudinal,
+            c.creepage.lateral, c.creepage.spin,  c.rolling_radius, c.approach,       c.patch.a,
+            c.patch.b,          c.patch.p_max,    c.point_track.y()};
+        for (double v : values) out[k++] = v;
+      }
+    });
+    for (const char* side : kSideNames)
+      for (const auto& c : kRailChannels)
+        rails.push_back({fmt::format("/{}/rail/{}/{}", name, side, c.name), c.unit,
+                         fmt::format("{} rail: {}", side, c.description)});
+    table.add(std::move(rails), [i](const ChannelSample& s, std::span<double> out) {
+      size_t k = 0;
+      for (size_t wheel = 2 * i; wheel < 2 * i + 2; ++wheel) {
+        const auto& r = s.ws.rails[wheel];
+        const double values[kRailChannelCount] = {r.y, r.z, r.force_local.y(), r.force_local.z()};
+        for (double v : values) out[k++] = v;
+      }
+    });
+    addElasticChannels(sys, i, table);
+  }
+  // Other bodies: the body channels but the spin rate (the last).
+  for (int b = static_cast<int>(sys.wheelsets().size()); b < sys.tree().bodyCount(); ++b)
+    addBodyChannels(sys, b, -1, kBodyChannelCount - 1, table);
+  for (size_t i = 0; i < sys.forceElements().size(); ++i) {
+    const auto& e = *sys.forceElements()[i].element;
+    std::vector<Channel> group;
+    for (const auto& c : e.outputChannels())
+      group.push_back(
+          {fmt::format("/{}/{}", e.name(), c.name), c.unit, fmt::format("force element {}: {}", e.name(), c.name)});
+    const size_t count = group.size();
+    table.add(std::move(group), [i, count](const ChannelSample& s, std::span<double> out) {
+      for (size_t c = 0; c < count; ++c) out[c] = s.ws.mbs.elements[i].outputs[c];
+    });
+  }
+  return table;
+}
+
+void ChannelTable::add(std::vector<Channel> group, Evaluator evaluator) {
+  groups_.push_back({channels_.size(), group.size(), std::move(evaluator)});
+  channels_.insert(channels_.end(), std::make_move_iterator(group.begin()), std::make_move_iterator(group.end()));
+}
+
+void ChannelTable::evaluate(const ChannelSample& sample, Eigen::VectorXd& out) const {
+  for (const auto& g : groups_) g.evaluate(sample, std::span<double>(out.data() + g.first, g.count));
+}
+
+}  // namespace railflex::engine
