@@ -1,5 +1,6 @@
-// Allocation-free hot paths of the wheel-rail layer, counted by interposing malloc
-// (tests/allocation_counter.h, which one file of an executable may include).
+// The workspace of the wheel-rail layer: its hot paths allocate nothing (counted by interposing malloc,
+// tests/allocation_counter.h, which one file of an executable may include) and its caches leave only the
+// last bits of an evaluation.
 #include <gtest/gtest.h>
 
 #include "allocation_counter.h"
@@ -113,4 +114,28 @@ TEST(ElasticTrackAllocation, CoupledResidualAndTrackStepAllocateNothing) {
             }),
             0);
   EXPECT_EQ(run.stats().steps, 10);
+}
+
+// The caches of the workspace (the projection's first guess, the elastic track's last forces) leave only
+// the last bits: an evaluation after another state equals a fresh workspace's to 1e-12 of the state rate,
+// and exactly once the caches are cleared (as the channel evaluation does).
+TEST(WorkspaceCaches, AnEvaluationDoesNotDependOnTheOneBeforeIt) {
+  for (const char* example : {"curve-bogie-irregular.json", "elastic-track.json"}) {
+    const auto model = engine::Model::load(railflex::testing::sourceDir() / "examples" / example);
+    const auto& system = model->system();
+    engine::State state = engine::initialState(*model);
+    Monitor monitor;
+    engine::advance(*model, state, 0.02, monitor);  // a state away from the start (elastic track: a step open)
+    const Eigen::VectorXd x = state.x, x0 = system.initialState();
+    auto fresh = system.makeWorkspace(), used = system.makeWorkspace();
+    Eigen::VectorXd xdot_fresh(x.size()), xdot_used(x.size());
+    system.derivative(state.t, x, xdot_fresh, fresh, state.track.get());
+    system.derivative(0.0, x0, xdot_used, used, state.track.get());  // another state first
+    system.derivative(state.t, x, xdot_used, used, state.track.get());
+    EXPECT_LE((xdot_used - xdot_fresh).lpNorm<Eigen::Infinity>(), 1e-12 * xdot_fresh.lpNorm<Eigen::Infinity>())
+        << example;
+    used.clearCaches();
+    system.derivative(state.t, x, xdot_used, used, state.track.get());
+    EXPECT_EQ(xdot_used, xdot_fresh) << example;
+  }
 }
