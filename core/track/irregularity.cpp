@@ -13,6 +13,7 @@
 
 #include "core/base/error.h"
 #include "core/track/csv_table.h"
+#include "core/track/fftw_planner.h"
 
 namespace railflex::track {
 
@@ -26,10 +27,15 @@ size_t nextPowerOfTwo(size_t n) {
 // Inverse real FFT of a half spectrum X[0..N/2] into N samples: x_j = sum_k X_k e^{2 pi i j k / N} + c.c.
 std::vector<double> inverseRealFft(std::vector<std::complex<double>> half, size_t n) {
   std::vector<double> out(n);
-  fftw_plan plan = fftw_plan_dft_c2r_1d(static_cast<int>(n), reinterpret_cast<fftw_complex*>(half.data()), out.data(),
-                                        FFTW_ESTIMATE);
+  fftw_plan plan = nullptr;
+  {
+    const std::lock_guard lock(fftwPlannerMutex());
+    plan = fftw_plan_dft_c2r_1d(static_cast<int>(n), reinterpret_cast<fftw_complex*>(half.data()), out.data(),
+                                FFTW_ESTIMATE);
+  }
   if (!plan) throw std::runtime_error("FFTW: cannot create the inverse FFT plan");
   fftw_execute(plan);
+  const std::lock_guard lock(fftwPlannerMutex());
   fftw_destroy_plan(plan);
   return out;
 }

@@ -8,6 +8,7 @@
 
 #include <fftw3.h>
 
+#include "core/track/fftw_planner.h"
 #include "core/track/psd.h"
 
 namespace railflex::track {
@@ -23,8 +24,12 @@ Spectrum welchPsd(const std::vector<double>& x, double ds, size_t segment) {
     w2 += window[i] * window[i];
   }
   std::vector<std::complex<double>> out(n / 2 + 1);
-  fftw_plan plan = fftw_plan_dft_r2c_1d(static_cast<int>(n), buffer.data(), reinterpret_cast<fftw_complex*>(out.data()),
-                                        FFTW_ESTIMATE);
+  fftw_plan plan = nullptr;
+  {
+    const std::lock_guard lock(fftwPlannerMutex());
+    plan = fftw_plan_dft_r2c_1d(static_cast<int>(n), buffer.data(), reinterpret_cast<fftw_complex*>(out.data()),
+                                FFTW_ESTIMATE);
+  }
   if (!plan) throw std::runtime_error("FFTW: cannot create the FFT plan");
   Spectrum sp;
   sp.psd.assign(n / 2 + 1, 0.0);
@@ -38,7 +43,10 @@ Spectrum welchPsd(const std::vector<double>& x, double ds, size_t segment) {
     for (size_t k = 0; k <= n / 2; ++k) sp.psd[k] += std::norm(out[k]);
     ++sp.segments;
   }
-  fftw_destroy_plan(plan);
+  {
+    const std::lock_guard lock(fftwPlannerMutex());
+    fftw_destroy_plan(plan);
+  }
   // One-sided PSD per cycle/m is 2 ds |X|^2 / sum(w^2); per rad/m divide by 2 pi.
   sp.domega = 2 * std::numbers::pi / (static_cast<double>(n) * ds);
   sp.omega.resize(n / 2 + 1);

@@ -14,7 +14,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
-#include "ui/widgets/modal_background_job.h"
+#include "ui/widgets/background_job.h"
 
 namespace railflex::widgets {
 
@@ -29,7 +29,7 @@ QTableWidgetItem* number(const QString& text) {
 }  // namespace
 
 ModalFrequencyPage::ModalFrequencyPage(ModalSession& session, QWidget* parent)
-    : QWizardPage(parent), session_(session), job_(new ModalBackgroundJob(this)) {
+    : QWizardPage(parent), session_(session), job_(new BackgroundJob(this)) {
   setTitle(tr("Frequencies"));
   setSubTitle(tr("The source tool's frequencies next to RailFlex's eigen-solution of the same matrices."));
   auto* layout = new QVBoxLayout(this);
@@ -74,16 +74,16 @@ ModalFrequencyPage::ModalFrequencyPage(ModalSession& session, QWidget* parent)
 
   connect(compute_, &QPushButton::clicked, this, &ModalFrequencyPage::compute);
   connect(cancel_, &QPushButton::clicked, this, &ModalFrequencyPage::cancel);
-  connect(job_, &ModalBackgroundJob::finished, this, [this] {
+  connect(job_, &BackgroundJob::finished, this, [this] {
     setBusy(false);
     fillTable();
     emit computed();
   });
-  connect(job_, &ModalBackgroundJob::failed, this, [this](const QString& message) {
+  connect(job_, &BackgroundJob::failed, this, [this](const QString& message) {
     setBusy(false);
     status_->setText(tr("<span style='color:#a01010'>Eigen-solution failed: %1</span>").arg(message.toHtmlEscaped()));
   });
-  connect(job_, &ModalBackgroundJob::cancelled, this, [this] {
+  connect(job_, &BackgroundJob::cancelled, this, [this] {
     setBusy(false);
     status_->setText(tr("Cancelled (the solver finishes in the background; its result is discarded)."));
   });
@@ -134,7 +134,7 @@ void ModalFrequencyPage::compute() {
   timer->start();
   status_->setText(
       tr("Solving K φ = ω² M φ for %1 modes (%2 DOFs) on a worker thread...").arg(modes).arg(session_.statistics.dofs));
-  job_->start([this, snapshot, clamp, modes, revision, timer]() -> ModalBackgroundJob::Delivery {
+  job_->start([this, snapshot, clamp, modes, revision, timer]() -> BackgroundJob::Delivery {
     auto result = std::make_shared<const fe::EigenResult>(solveSession(snapshot, clamp, modes));
     return [this, result, clamp, revision, timer] {
       if (revision != session_.revision) return;  // files re-imported meanwhile

@@ -15,7 +15,7 @@ class QTableWidget;
 
 namespace railflex::widgets {
 
-class ModalBackgroundJob;
+class BackgroundJob;
 
 class ModalFrequencyPage : public QWizardPage {
   Q_OBJECT
@@ -42,7 +42,7 @@ class ModalFrequencyPage : public QWizardPage {
   void fillTable();
 
   ModalSession& session_;
-  ModalBackgroundJob* job_;
+  BackgroundJob* job_;
   QComboBox* clamp_;
   QSpinBox* modes_;
   QPushButton *compute_, *cancel_;

@@ -20,7 +20,7 @@
 #include <QVBoxLayout>
 
 #include "core/base/error.h"
-#include "ui/widgets/modal_background_job.h"
+#include "ui/widgets/background_job.h"
 #include "ui/widgets/modal_frequency_page.h"
 #include "ui/widgets/modal_reduction_page.h"
 #include "ui/widgets/modal_shape_page.h"
@@ -47,7 +47,7 @@ QDoubleSpinBox* spin(double lo, double hi, double value, int decimals, const QSt
 // ---------------------------------------------------------------------------------------------- files
 
 ModalFilesPage::ModalFilesPage(ModalSession& session, QWidget* parent)
-    : QWizardPage(parent), session_(session), job_(new ModalBackgroundJob(this)) {
+    : QWizardPage(parent), session_(session), job_(new BackgroundJob(this)) {
   setTitle(tr("Choose files"));
   setSubTitle(tr("The mesh of an FE tool and, optionally, its stiffness and mass matrices and its mode shapes."));
   auto* outer = new QVBoxLayout(this);
@@ -131,23 +131,23 @@ ModalFilesPage::ModalFilesPage(ModalSession& session, QWidget* parent)
   registerField("mesh*", mesh_);
 
   connect(cancel_, &QPushButton::clicked, this, &ModalFilesPage::cancelImport);
-  connect(job_, &ModalBackgroundJob::progress, this, [this](int percent, const QString& step) {
+  connect(job_, &BackgroundJob::progress, this, [this](int percent, const QString& step) {
     progress_->setValue(std::clamp(percent, 0, 100));
     status_->setText(tr("Importing: %1...").arg(step));
   });
-  connect(job_, &ModalBackgroundJob::finished, this, [this] {
+  connect(job_, &BackgroundJob::finished, this, [this] {
     setBusy(false);
     emit imported();
     accept_next_ = true;
     if (wizard() && wizard()->currentPage() == this) wizard()->next();
     accept_next_ = false;
   });
-  connect(job_, &ModalBackgroundJob::failed, this, [this](const QString& message) {
+  connect(job_, &BackgroundJob::failed, this, [this](const QString& message) {
     setBusy(false);
     status_->clear();
     showError(message);
   });
-  connect(job_, &ModalBackgroundJob::cancelled, this, [this] {
+  connect(job_, &BackgroundJob::cancelled, this, [this] {
     setBusy(false);
     status_->setText(
         tr("Import cancelled (a step that had begun finishes in the background; its result is "
@@ -210,7 +210,7 @@ void ModalFilesPage::startImport() {
     showError(toQ(InputError("", "mesh", "choose a mesh file").what()));
     return;
   }
-  job_->start([this, in](ModalJobControl& control) -> ModalBackgroundJob::Delivery {
+  job_->start([this, in](JobControl& control) -> BackgroundJob::Delivery {
     auto next = std::make_shared<ModalSession>(importSession(in, [&control](int percent, const std::string& step) {
       control.checkCancelled();
       control.report(percent, QString::fromStdString(step));

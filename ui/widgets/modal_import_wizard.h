@@ -3,7 +3,7 @@
 // shapes) from an FE tool into RailFlex: choose the files, see what was read, compare the tool's
 // frequencies with RailFlex's own, look at the mode shapes, reduce by Craig-Bampton and save the
 // reduced body as .rfmodal. The long steps (import, eigen-solution, reduction) run on worker threads
-// (ModalBackgroundJob) with a progress indication and Cancel; closing the wizard cancels them.
+// (BackgroundJob) with a progress indication and Cancel; closing the wizard cancels them.
 #include <QWizard>
 #include <QWizardPage>
 
@@ -21,7 +21,7 @@ class QTableWidget;
 
 namespace railflex::widgets {
 
-class ModalBackgroundJob;
+class BackgroundJob;
 class ModalFrequencyPage;
 class ModalShapePage;
 class ModalReductionPage;
@@ -53,7 +53,7 @@ class ModalFilesPage : public QWizardPage {
   void showError(const QString& message);
 
   ModalSession& session_;
-  ModalBackgroundJob* job_;
+  BackgroundJob* job_;
   QWidget* inputs_box_;
   QLineEdit *mesh_, *stiffness_, *mass_, *dof_map_, *shapes_;
   QComboBox *format_, *element_, *mass_type_;

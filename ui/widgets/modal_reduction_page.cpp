@@ -21,7 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/fe/model_input.h"
-#include "ui/widgets/modal_background_job.h"
+#include "ui/widgets/background_job.h"
 
 namespace railflex::widgets {
 
@@ -36,7 +36,7 @@ QTableWidgetItem* number(const QString& text) {
 }  // namespace
 
 ModalReductionPage::ModalReductionPage(ModalSession& session, QWidget* parent)
-    : QWizardPage(parent), session_(session), job_(new ModalBackgroundJob(this)) {
+    : QWizardPage(parent), session_(session), job_(new BackgroundJob(this)) {
   setTitle(tr("Craig-Bampton reduction"));
   setSubTitle(tr("Choose the band and the interface node sets, reduce, and save the reduced body (.rfmodal)."));
   auto* layout = new QHBoxLayout(this);
@@ -112,18 +112,18 @@ ModalReductionPage::ModalReductionPage(ModalSession& session, QWidget* parent)
   connect(reduce_, &QPushButton::clicked, this, &ModalReductionPage::reduce);
   connect(cancel_, &QPushButton::clicked, this, &ModalReductionPage::cancel);
   connect(save_, &QPushButton::clicked, this, &ModalReductionPage::save);
-  connect(job_, &ModalBackgroundJob::finished, this, [this] {
+  connect(job_, &BackgroundJob::finished, this, [this] {
     setBusy(false);
     fillTable();
     emit reduced();
   });
-  connect(job_, &ModalBackgroundJob::progress, this,
+  connect(job_, &BackgroundJob::progress, this,
           [this](int, const QString& step) { status_->setText(tr("Reducing on a worker thread: %1...").arg(step)); });
-  connect(job_, &ModalBackgroundJob::failed, this, [this](const QString& message) {
+  connect(job_, &BackgroundJob::failed, this, [this](const QString& message) {
     setBusy(false);
     status_->setText(tr("<span style='color:#a01010'>Reduction failed: %1</span>").arg(message.toHtmlEscaped()));
   });
-  connect(job_, &ModalBackgroundJob::cancelled, this, [this] {
+  connect(job_, &BackgroundJob::cancelled, this, [this] {
     setBusy(false);
     status_->setText(tr("Cancelled (the reduction finishes in the background; its result is discarded)."));
   });
@@ -205,7 +205,7 @@ void ModalReductionPage::reduce() {
                        .arg(session_.statistics.dofs)
                        .arg(settings.cb.interface_sets.size()));
   job_->start(
-      [this, settings, model, system, revision, timer](ModalJobControl& control) -> ModalBackgroundJob::Delivery {
+      [this, settings, model, system, revision, timer](JobControl& control) -> BackgroundJob::Delivery {
         control.report(-1, tr("hashing the source files"));
         auto in = std::make_shared<fe::ReductionInputs>(settings);
         in->mesh = model->mesh;

@@ -21,7 +21,7 @@ class QTableWidget;
 
 namespace railflex::widgets {
 
-class ModalBackgroundJob;
+class BackgroundJob;
 
 class ModalReductionPage : public QWizardPage {
   Q_OBJECT
@@ -56,7 +56,7 @@ class ModalReductionPage : public QWizardPage {
   void fillTable();
 
   ModalSession& session_;
-  ModalBackgroundJob* job_;
+  BackgroundJob* job_;
   QRadioButton *by_count_, *by_fmax_;
   QSpinBox* count_;
   QDoubleSpinBox *fmax_, *damping_;

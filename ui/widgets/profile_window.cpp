@@ -45,6 +45,7 @@
 #include "core/profile/profile_edit.h"
 #include "core/profile/profile_io.h"
 #include "core/profile/standard_profiles.h"
+#include "ui/widgets/background_job.h"
 #include "ui/widgets/vtk_opengl_widget.h"
 
 namespace railflex::widgets {
@@ -190,9 +191,7 @@ ProfileWindow::ProfileWindow(QWidget* parent) : QMainWindow(parent, Qt::Window),
 
   contact_label_ = new QLabel(this);
   statusBar()->addPermanentWidget(contact_label_);
-  sweep_poll_ = new QTimer(this);
-  sweep_poll_->setInterval(25);
-  connect(sweep_poll_, &QTimer::timeout, this, &ProfileWindow::collectSweep);
+  sweep_job_ = new BackgroundJob(this, BackgroundJob::Overlap::Serial);
   createActions();
 
   connect(shift_slider_, &QSlider::valueChanged, this, [this] { scheduleContact(); });
@@ -210,7 +209,6 @@ ProfileWindow::ProfileWindow(QWidget* parent) : QMainWindow(parent, Qt::Window),
 }
 
 ProfileWindow::~ProfileWindow() {
-  if (sweep_thread_.joinable()) sweep_thread_.join();
   scene_.removeFrom(scene_view_->renderWindow());
 }
 
@@ -614,8 +612,7 @@ void ProfileWindow::rebuildPair() {
     pair_.reset();
     workspace_.reset();
     functions_ = {};
-    ++sweep_generation_;  // a sweep still running belongs to the old pair
-    sweep_wanted_ = false;
+    sweep_job_->cancel();  // a sweep still running belongs to the old pair
     const QString text = tr("Cannot place the pair: %1").arg(QString::fromUtf8(e.what()));
     last_error_ = text;
     scene_.setMessage(text.toStdString());
@@ -632,18 +629,13 @@ void ProfileWindow::rebuildPair() {
 }
 
 void ProfileWindow::requestSweep() {
-  ++sweep_generation_;
-  if (!pair_) return;
-  conicity_label_->setText(tr("<span style='color:#666'>computing...</span>"));
-  if (sweep_running_) {
-    sweep_wanted_ = true;  // served when the running one ends
+  if (!pair_) {
+    sweep_job_->cancel();
     return;
   }
-  if (sweep_thread_.joinable()) sweep_thread_.join();
-  sweep_running_ = true;
-  sweep_wanted_ = false;
-  // The worker owns what it reads (the pair, shared and immutable) and writes only into the shared Sweep.
-  sweep_thread_ = std::thread([pair = pair_, sweep = sweep_, generation = sweep_generation_] {
+  conicity_label_->setText(tr("<span style='color:#666'>computing...</span>"));
+  // The worker reads only the pair (shared and immutable); the result comes back in the delivery.
+  sweep_job_->start([this, pair = pair_]() -> BackgroundJob::Delivery {
     const auto start = std::chrono::steady_clock::now();
     contact::ContactGeometryFunctions f;
     std::string error;
@@ -652,38 +644,22 @@ void ProfileWindow::requestSweep() {
     } catch (const std::exception& e) {
       error = e.what();
     }
-    const std::lock_guard lock(sweep->mutex);
-    sweep->functions = std::move(f);
-    sweep->error = std::move(error);
-    sweep->generation = generation;
-    sweep->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    sweep->done = true;
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return [this, f = std::move(f), error, seconds]() mutable { onSweep(std::move(f), error, seconds); };
   });
-  sweep_poll_->start();
 }
 
-void ProfileWindow::collectSweep() {
-  {
-    const std::lock_guard lock(sweep_->mutex);
-    if (!sweep_->done) return;
-    sweep_->done = false;
-    if (sweep_->generation == sweep_generation_) {
-      functions_ = std::move(sweep_->functions);
-      if (!sweep_->error.empty()) last_error_ = QString::fromStdString(sweep_->error);
-      statusBar()->showMessage(tr("Contact-geometry functions: %1 shifts in %2 ms (worker thread)")
-                                   .arg(functions_.points.size())
-                                   .arg(sweep_->seconds * 1e3, 0, 'f', 0),
-                               5000);
-    }
-  }
-  sweep_thread_.join();
-  sweep_running_ = false;
-  sweep_poll_->stop();
-  if (sweep_wanted_) {
-    --sweep_generation_;  // requestSweep counts it again
-    requestSweep();
-    return;
-  }
+bool ProfileWindow::geometryPending() const {
+  return sweep_job_->isRunning();
+}
+
+void ProfileWindow::onSweep(contact::ContactGeometryFunctions functions, const std::string& error, double seconds) {
+  functions_ = std::move(functions);
+  if (!error.empty()) last_error_ = QString::fromStdString(error);
+  statusBar()->showMessage(tr("Contact-geometry functions: %1 shifts in %2 ms (worker thread)")
+                               .arg(functions_.points.size())
+                               .arg(seconds * 1e3, 0, 'f', 0),
+                           5000);
   updateConicity();
 }
 

@@ -6,8 +6,6 @@
 // saving in every supported format. Non-modal; see docs/gui.md.
 #include <functional>
 #include <memory>
-#include <mutex>
-#include <thread>
 
 #include <QMainWindow>
 #include <QString>
@@ -26,6 +24,8 @@ class QTableWidget;
 class QUndoStack;
 
 namespace railflex::widgets {
+
+class BackgroundJob;
 
 class VtkOpenGLWidget;
 
@@ -53,7 +53,7 @@ class ProfileWindow : public QMainWindow {
   const contact::WheelsetResult& result() const { return result_; }
   bool hasContact() const { return static_cast<bool>(pair_); }
   // True while the contact-geometry functions (and so the plots and the conicity) are being computed.
-  bool geometryPending() const { return sweep_running_ || sweep_wanted_; }
+  bool geometryPending() const;
   double equivalentConicity() const { return conicity_; }
   double lateralShift() const;  // [m]
   QString lastError() const { return last_error_; }
@@ -86,7 +86,8 @@ class ProfileWindow : public QMainWindow {
   void evaluateContact();
   void updateConicity();
   void requestSweep();  // contact-geometry functions on a worker thread (about 0.1 s)
-  void collectSweep();  // GUI thread: takes a finished sweep
+  // GUI thread: takes a finished sweep.
+  void onSweep(contact::ContactGeometryFunctions functions, const std::string& error, double seconds);
   void updatePatchTable();
   void updateProfileLabels();
   void fillPointTable();
@@ -102,20 +103,8 @@ class ProfileWindow : public QMainWindow {
   double conicity_ = 0;
   double nominal_radius_ = 0.46;
   bool contact_pending_ = false;
-  // Sweep worker: one at a time; a request while it runs is served when it ends (stale results dropped).
-  struct Sweep {
-    std::mutex mutex;
-    bool done = false;
-    int generation = 0;
-    contact::ContactGeometryFunctions functions;
-    std::string error;
-    double seconds = 0;
-  };
-  std::shared_ptr<Sweep> sweep_ = std::make_shared<Sweep>();
-  std::thread sweep_thread_;
-  int sweep_generation_ = 0;
-  bool sweep_running_ = false, sweep_wanted_ = false;
-  class QTimer* sweep_poll_ = nullptr;
+  // Sweep worker: one at a time; a request while it runs supersedes it and runs when it ends.
+  BackgroundJob* sweep_job_ = nullptr;
   bool filling_table_ = false;
   QString last_error_;
 

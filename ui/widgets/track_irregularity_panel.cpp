@@ -15,6 +15,7 @@
 #include <vtkRenderer.h>
 
 #include "core/track/track_schema.h"
+#include "ui/widgets/background_job.h"
 #include "ui/widgets/track_document.h"
 #include "ui/widgets/track_property_panel.h"
 #include "ui/widgets/vtk_opengl_widget.h"
@@ -28,8 +29,7 @@ struct TrackIrregularityPanel::Result {
 };
 
 TrackIrregularityPanel::TrackIrregularityPanel(TrackDocument* document, QWidget* parent)
-    : QWidget(parent), document_(document) {
-  pool_.setMaxThreadCount(1);  // one synthesis at a time (FFTW planning is not thread-safe)
+    : QWidget(parent), document_(document), job_(new BackgroundJob(this, BackgroundJob::Overlap::Serial)) {
   const model::Field* field = track::trackSchema().find("irregularities");
   properties_ = new TrackPropertyPanel(document, "/irregularities", *field->object, this);
   // Only the fields the chosen source uses (a field that holds a value is always shown, so that a
@@ -105,8 +105,7 @@ TrackIrregularityPanel::TrackIrregularityPanel(TrackDocument* document, QWidget*
 }
 
 TrackIrregularityPanel::~TrackIrregularityPanel() {
-  ++generation_;  // a running synthesis finishes, its result is dropped
-  pool_.waitForDone();
+  // A running synthesis finishes on its own (job_ detaches it); its result is dropped.
   view_->renderWindow()->RemoveRenderer(plot_.renderer());
 }
 
@@ -126,12 +125,10 @@ void TrackIrregularityPanel::start() {
   const std::string key = document_->value("/route").dump() + document_->value("/irregularities").dump();
   if (key == computed_key_ && !busy_) return;
   computed_key_ = key;
-  const int generation = ++generation_;
   busy_ = true;
   status_->setText(tr("Synthesizing the irregularities..."));
   const track::TrackDescription d = *description;
-  pool_.start([this, d, generation] {
-    if (generation != generation_.load()) return;  // superseded before it started
+  job_->start([this, d]() -> BackgroundJob::Delivery {
     auto result = std::make_shared<Result>();
     const auto t0 = std::chrono::steady_clock::now();
     try {
@@ -140,13 +137,11 @@ void TrackIrregularityPanel::start() {
       result->error = e.what();
     }
     result->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    QMetaObject::invokeMethod(
-        this, [this, generation, result] { onResult(generation, result); }, Qt::QueuedConnection);
+    return [this, result] { onResult(result); };  // on the GUI thread, unless superseded meanwhile
   });
 }
 
-void TrackIrregularityPanel::onResult(int generation, const std::shared_ptr<Result>& result) {
-  if (generation != generation_.load()) return;  // the track changed meanwhile; a newer run follows
+void TrackIrregularityPanel::onResult(const std::shared_ptr<Result>& result) {
   busy_ = false;
   if (!result->error.empty()) {
     status_->setText(

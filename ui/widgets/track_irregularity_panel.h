@@ -3,11 +3,9 @@
 // and the synthesized irregularities against s with the PSD of one channel (Welch) against its target on
 // log-log axes. The synthesis of a long route takes a while, so it runs on a worker thread; the GUI thread
 // never waits for it and stale results (the track changed meanwhile) are dropped.
-#include <atomic>
 #include <memory>
 #include <string>
 
-#include <QThreadPool>
 #include <QTimer>
 #include <QWidget>
 
@@ -18,6 +16,7 @@ class QLabel;
 
 namespace railflex::widgets {
 
+class BackgroundJob;
 class TrackDocument;
 class TrackPropertyPanel;
 class VtkOpenGLWidget;
@@ -42,7 +41,7 @@ class TrackIrregularityPanel : public QWidget {
  private:
   struct Result;
   void start();
-  void onResult(int generation, const std::shared_ptr<Result>& result);
+  void onResult(const std::shared_ptr<Result>& result);
 
   TrackDocument* document_;
   TrackPropertyPanel* properties_;
@@ -53,8 +52,7 @@ class TrackIrregularityPanel : public QWidget {
   scene::RouteIrregularityPlot plot_;
   scene::IrregularityPlotData data_;
   QTimer timer_;
-  QThreadPool pool_;
-  std::atomic<int> generation_{0};
+  BackgroundJob* job_;  // one synthesis at a time; a newer one supersedes it
   std::string computed_key_;
   bool busy_ = false;
 };

@@ -15,6 +15,7 @@
 #include <vtkRenderer.h>
 
 #include "core/track/track_schema.h"
+#include "ui/widgets/background_job.h"
 #include "ui/widgets/track_document.h"
 #include "ui/widgets/track_property_panel.h"
 #include "ui/widgets/vtk_opengl_widget.h"
@@ -32,8 +33,7 @@ struct TrackStructurePanel::Result {
 };
 
 TrackStructurePanel::TrackStructurePanel(TrackDocument* document, QWidget* parent)
-    : QWidget(parent), document_(document) {
-  pool_.setMaxThreadCount(1);
+    : QWidget(parent), document_(document), job_(new BackgroundJob(this, BackgroundJob::Overlap::Serial)) {
   const model::Field* field = track::trackSchema().find("model");
   properties_ = new TrackPropertyPanel(document, "/model", *field->object, this);
   // Show the model type and the parameters of that type only.
@@ -150,8 +150,7 @@ TrackStructurePanel::TrackStructurePanel(TrackDocument* document, QWidget* paren
 }
 
 TrackStructurePanel::~TrackStructurePanel() {
-  ++generation_;
-  pool_.waitForDone();
+  // A running solve finishes on its own (job_ detaches it); its result is dropped.
   view_->renderWindow()->RemoveRenderer(scene_.renderer());
 }
 
@@ -177,8 +176,8 @@ void TrackStructurePanel::start() {
   origin_->setMaximum(std::max(0.0, alignment.length()));
   scene_.build(d.model.elastic, alignment, origin_->value(), d.route.rail_distance);
   const bool elastic = d.model.type == track::TrackModelType::Elastic;
-  const int generation = ++generation_;
   if (!elastic || !show_deflection_->isChecked()) {
+    job_->cancel();  // a preview still being solved is dropped
     busy_ = false;
     scene_.setCaption(elastic ? ""
                               : fmt::format("The {} track model has no elastic section; shown: the elastic "
@@ -196,8 +195,7 @@ void TrackStructurePanel::start() {
   status_->setText(tr("Solving the static deflection..."));
   view_->render();
   const double force = 1e3 * load_->value();
-  pool_.start([this, d, generation, force] {
-    if (generation != generation_.load()) return;
+  job_->start([this, d, force]() -> BackgroundJob::Delivery {
     auto result = std::make_shared<Result>();
     try {
       const track::ElasticTrack section(d.model.elastic, d.route.rail_distance);
@@ -210,8 +208,7 @@ void TrackStructurePanel::start() {
     } catch (const std::exception& e) {
       result->error = e.what();
     }
-    QMetaObject::invokeMethod(
-        this, [this, generation, result] { onResult(generation, result); }, Qt::QueuedConnection);
+    return [this, result] { onResult(result); };  // on the GUI thread, unless superseded meanwhile
   });
 }
 
@@ -219,7 +216,7 @@ void TrackStructurePanel::showRunDeflection(const scene::TrackStructureDeflectio
                                             double time) {
   const auto& description = document_->description();
   if (!description) return;
-  ++generation_;  // a preview still being solved is dropped
+  job_->cancel();  // a preview still being solved is dropped
   busy_ = false;
   timer_.stop();
   {
@@ -242,8 +239,7 @@ void TrackStructurePanel::showRunDeflection(const scene::TrackStructureDeflectio
   view_->render();
 }
 
-void TrackStructurePanel::onResult(int generation, const std::shared_ptr<Result>& result) {
-  if (generation != generation_.load()) return;
+void TrackStructurePanel::onResult(const std::shared_ptr<Result>& result) {
   busy_ = false;
   if (!result->error.empty()) {
     status_->setText(

@@ -3,11 +3,9 @@
 // the elastic track section in 3D (rails, pads, sleepers, ballast) on the route. A preview shows the
 // static deflection line under two wheel loads (solved on a worker thread); during a run the integrator
 // feeds the engine's rail and sleeper displacements to structureScene().setDeflection() instead.
-#include <atomic>
 #include <memory>
 #include <string>
 
-#include <QThreadPool>
 #include <QTimer>
 #include <QWidget>
 
@@ -18,6 +16,8 @@ class QDoubleSpinBox;
 class QLabel;
 
 namespace railflex::widgets {
+
+class BackgroundJob;
 
 class TrackDocument;
 class TrackPropertyPanel;
@@ -47,7 +47,7 @@ class TrackStructurePanel : public QWidget {
  private:
   struct Result;
   void start();
-  void onResult(int generation, const std::shared_ptr<Result>& result);
+  void onResult(const std::shared_ptr<Result>& result);
 
   TrackDocument* document_;
   TrackPropertyPanel* properties_;
@@ -60,8 +60,7 @@ class TrackStructurePanel : public QWidget {
   VtkOpenGLWidget* view_;
   scene::TrackStructureScene scene_;
   QTimer timer_;
-  QThreadPool pool_;
-  std::atomic<int> generation_{0};
+  BackgroundJob* job_;  // one static solve at a time; a newer one supersedes it
   std::string built_key_;
   bool busy_ = false;
 };

@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <mutex>
-#include <thread>
 
 #include <QAction>
 #include <QApplication>
@@ -35,6 +34,7 @@
 #include "core/fe/wheelset_mesh.h"
 #include "core/model/json_file.h"
 #include "core/profile/profile_io.h"
+#include "ui/widgets/background_job.h"
 #include "ui/widgets/track_property_panel.h"
 #include "ui/widgets/vtk_opengl_widget.h"
 #include "ui/widgets/wheelset_document.h"
@@ -74,7 +74,7 @@ struct WheelsetEditor::ReduceJob {
 };
 
 WheelsetEditor::WheelsetEditor(QWidget* parent)
-    : QMainWindow(parent, Qt::Window), document_(new WheelsetDocument(this)) {
+    : QMainWindow(parent, Qt::Window), document_(new WheelsetDocument(this)), worker_(new BackgroundJob(this)) {
   setObjectName("wheelset-editor");
   resize(1360, 860);
   createLayout();
@@ -336,7 +336,8 @@ bool WheelsetEditor::maybeSave() {
 
 void WheelsetEditor::closeEvent(QCloseEvent* event) {
   if (maybeSave()) {
-    job_.reset();  // a running worker finishes on its own; its result is dropped
+    worker_->cancel();  // a running worker finishes on its own; its result is dropped
+    job_.reset();
     reduce_job_.reset();
     event->accept();
   } else {
@@ -399,8 +400,7 @@ bool WheelsetEditor::startMesh() {
   job->geometry = *document_->geometry();
   job_ = job;
   setBusy(true);
-  QPointer<WheelsetEditor> self(this);
-  std::thread([job, self] {
+  worker_->start([this, job]() -> BackgroundJob::Delivery {
     const auto t0 = std::chrono::steady_clock::now();
     try {
       std::lock_guard lock(meshMutex());
@@ -409,19 +409,15 @@ bool WheelsetEditor::startMesh() {
       job->error = e.what();
     }
     job->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    QMetaObject::invokeMethod(
-        qApp,
-        [job, self] {
-          if (self) self->onMeshDone(job);
-        },
-        Qt::QueuedConnection);
-  }).detach();
+    return [this, job] { onMeshDone(job); };
+  });
   return true;
 }
 
 void WheelsetEditor::cancelMesh() {
   if (!isBusy()) return;
   const bool reducing = reduce_job_ != nullptr;
+  worker_->cancel();
   job_.reset();
   reduce_job_.reset();
   setBusy(false);
@@ -446,8 +442,7 @@ bool WheelsetEditor::startReduce(int modes, const std::filesystem::path& out) {
   reduce_job_ = job;
   setBusy(true);
   statistics_->setText(tr("Reducing (%1 modes) on the worker thread...").arg(modes));
-  QPointer<WheelsetEditor> self(this);
-  std::thread([job, self] {
+  worker_->start([this, job]() -> BackgroundJob::Delivery {
     const auto t0 = std::chrono::steady_clock::now();
     try {
       fe::ModalBody body;
@@ -457,13 +452,8 @@ bool WheelsetEditor::startReduce(int modes, const std::filesystem::path& out) {
       job->error = e.what();
     }
     job->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    QMetaObject::invokeMethod(
-        qApp,
-        [job, self] {
-          if (self) self->onReduceDone(job);
-        },
-        Qt::QueuedConnection);
-  }).detach();
+    return [this, job] { onReduceDone(job); };
+  });
   return true;
 }
 

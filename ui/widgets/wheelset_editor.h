@@ -23,6 +23,7 @@ class QPushButton;
 
 namespace railflex::widgets {
 
+class BackgroundJob;
 class TrackPropertyPanel;
 class VtkOpenGLWidget;
 class WheelsetDocument;
@@ -110,6 +111,7 @@ class WheelsetEditor : public QMainWindow {
   QAction* export_action_ = nullptr;
   scene::WheelsetSectionPlot section_;
   scene::WheelsetMeshScene mesh_scene_;
+  BackgroundJob* worker_;  // meshing and reduction (one at a time: isBusy)
   std::shared_ptr<Job> job_;
   std::shared_ptr<ReduceJob> reduce_job_;
   std::vector<double> reduced_hz_;

@@ -36,7 +36,7 @@
 #include "ui/gui_test_support.h"
 #include "ui/scene/modal_mode_view.h"
 #include "ui/widgets/main_window.h"
-#include "ui/widgets/modal_background_job.h"
+#include "ui/widgets/background_job.h"
 #include "ui/widgets/modal_frequency_page.h"
 #include "ui/widgets/modal_import_wizard.h"
 #include "ui/widgets/modal_reduction_page.h"
@@ -393,7 +393,7 @@ TEST(ModalImportWizard, CancelledImportLeavesTheSessionAlone) {
 TEST(ModalImportWizard, ClosingDuringWorkDoesNotWaitForIt) {
   testing::guiApplication();
   // Workers that earlier tests detached (a cancelled import still reading) come back first.
-  ASSERT_TRUE(QTest::qWaitFor([] { return widgets::ModalBackgroundJob::detachedThreadCount() == 0; }, 120000));
+  ASSERT_TRUE(QTest::qWaitFor([] { return widgets::BackgroundJob::detachedThreadCount() == 0; }, 120000));
   for (const bool during_import : {true, false}) {
     QPointer<ModalImportWizard> wizard = new ModalImportWizard;
     wizard->setAttribute(Qt::WA_DeleteOnClose);
@@ -416,11 +416,11 @@ TEST(ModalImportWizard, ClosingDuringWorkDoesNotWaitForIt) {
     // The eigen-solver cannot be interrupted: its worker is still running. The import stops at its next step
     // and may be done already.
     if (during_import)
-      EXPECT_LE(widgets::ModalBackgroundJob::detachedThreadCount(), 1);
+      EXPECT_LE(widgets::BackgroundJob::detachedThreadCount(), 1);
     else
-      EXPECT_EQ(widgets::ModalBackgroundJob::detachedThreadCount(), 1);
+      EXPECT_EQ(widgets::BackgroundJob::detachedThreadCount(), 1);
     EXPECT_LT(close_ms, 300) << (during_import ? "during the import" : "during the eigen-solution");
-    ASSERT_TRUE(QTest::qWaitFor([] { return widgets::ModalBackgroundJob::detachedThreadCount() == 0; }, 120000));
+    ASSERT_TRUE(QTest::qWaitFor([] { return widgets::BackgroundJob::detachedThreadCount() == 0; }, 120000));
     std::printf("closed %s in %lld ms; the worker was joined after it came back\n",
                 during_import ? "during the import" : "during the eigen-solution", static_cast<long long>(close_ms));
   }

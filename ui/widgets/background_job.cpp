@@ -1,4 +1,4 @@
-#include "ui/widgets/modal_background_job.h"
+#include "ui/widgets/background_job.h"
 
 #include <algorithm>
 #include <atomic>
@@ -10,14 +10,14 @@
 
 namespace railflex::widgets {
 
-void ModalJobControl::checkCancelled() const {
-  if (cancelRequested()) throw ModalJobCancelled{};
+void JobControl::checkCancelled() const {
+  if (cancelRequested()) throw JobCancelled{};
 }
 
-struct ModalBackgroundJob::Control final : ModalJobControl {
+struct BackgroundJob::Control final : JobControl {
   std::atomic<bool> cancel{false};
   std::mutex mutex;
-  ModalBackgroundJob* owner = nullptr;  // null once cancelled or detached: nothing more reaches the job
+  BackgroundJob* owner = nullptr;  // null once cancelled or detached: nothing more reaches the job
   int generation = 0;
 
   void report(int percent, const QString& step) override {
@@ -69,9 +69,9 @@ void joinDetached(QThread* thread) {
 
 }  // namespace
 
-ModalBackgroundJob::ModalBackgroundJob(QObject* parent) : QObject(parent) {}
+BackgroundJob::BackgroundJob(QObject* parent, Overlap overlap) : QObject(parent), overlap_(overlap) {}
 
-ModalBackgroundJob::~ModalBackgroundJob() {
+BackgroundJob::~BackgroundJob() {
   for (auto& r : threads_) {
     r.control->detach();
     QThread* thread = r.thread;
@@ -83,18 +83,27 @@ ModalBackgroundJob::~ModalBackgroundJob() {
   }
 }
 
-int ModalBackgroundJob::detachedThreadCount() {
+int BackgroundJob::detachedThreadCount() {
   return static_cast<int>(detachedThreads().threads.size());
 }
 
-void ModalBackgroundJob::start(std::function<Delivery()> work) {
-  start([work = std::move(work)](ModalJobControl&) { return work(); });
+void BackgroundJob::start(std::function<Delivery()> work) {
+  start([work = std::move(work)](JobControl&) { return work(); });
 }
 
-void ModalBackgroundJob::start(std::function<Delivery(ModalJobControl&)> work) {
+void BackgroundJob::start(std::function<Delivery(JobControl&)> work) {
   for (auto& r : threads_) r.control->detach();  // a newer start supersedes work still running
   const int generation = ++generation_;
   running_ = true;
+  if (overlap_ == Overlap::Serial && !threads_.empty()) {
+    pending_ = std::move(work);
+    pending_generation_ = generation;
+    return;
+  }
+  launch(std::move(work), generation);
+}
+
+void BackgroundJob::launch(std::function<Delivery(JobControl&)> work, int generation) {
   auto control = std::make_shared<Control>();
   control->owner = this;
   control->generation = generation;
@@ -104,7 +113,7 @@ void ModalBackgroundJob::start(std::function<Delivery(ModalJobControl&)> work) {
   QThread* thread = QThread::create([work = std::move(work), control, delivery, error, was_cancelled] {
     try {
       *delivery = work(*control);
-    } catch (const ModalJobCancelled&) {
+    } catch (const JobCancelled&) {
       *was_cancelled = true;
     } catch (const std::exception& e) {
       *error = QString::fromStdString(e.what());
@@ -118,6 +127,11 @@ void ModalBackgroundJob::start(std::function<Delivery(ModalJobControl&)> work) {
         std::remove_if(threads_.begin(), threads_.end(), [thread](const Running& r) { return r.thread == thread; }),
         threads_.end());
     thread->deleteLater();
+    if (pending_ && threads_.empty()) {  // Serial: the newest start runs now
+      auto next = std::move(pending_);
+      pending_ = nullptr;
+      launch(std::move(next), pending_generation_);
+    }
     if (generation != generation_ || *was_cancelled) return;  // cancelled, or superseded by a newer start
     running_ = false;
     if (!error->isEmpty()) {
@@ -130,8 +144,9 @@ void ModalBackgroundJob::start(std::function<Delivery(ModalJobControl&)> work) {
   thread->start();
 }
 
-void ModalBackgroundJob::cancel() {
+void BackgroundJob::cancel() {
   if (!running_) return;
+  pending_ = nullptr;
   for (auto& r : threads_) r.control->detach();
   ++generation_;
   running_ = false;
