@@ -83,8 +83,6 @@ class ProfileCommand : public QUndoCommand {
 
 constexpr int kSliderSteps = 240;          // slider positions either side of the centre
 constexpr double kSliderStep = 5e-5;       // [m] per position: +-12 mm in 0.05 mm steps
-constexpr double kFunctionRange = 0.010;   // contact-geometry functions over +-10 mm
-constexpr double kFunctionStep = 1e-4;     // every 0.1 mm
 constexpr double kFlangeAngle = 0.785398;  // contacts steeper than 45 degrees are flange contacts
 
 QDoubleSpinBox* spin(QWidget* parent, double lo, double hi, double value, int decimals, double step,
@@ -345,8 +343,8 @@ QWidget* ProfileWindow::createEditPanel() {
   connect(point_table_, &QTableWidget::cellChanged, this, &ProfileWindow::onPointEdited);
   connect(point_table_, &QTableWidget::currentCellChanged, this, [this](int row) {
     scene_.setHighlight(editedSide() == ProfileSide::Wheel, row);
-    if (!pair_) return;
-    scene_.update(*pair_, nominal_radius_, result_);
+    if (!study_.ready()) return;
+    scene_.update(*study_.pair(), nominal_radius_, study_.result());
     scene_view_->render();
   });
 
@@ -587,31 +585,22 @@ void ProfileWindow::onPointEdited(int row, int column) {
 }
 
 void ProfileWindow::rebuildPair() {
-  contact::TrackSection track;
-  track.gauge = gauge_->value() * 1e-3;
-  track.gauge_height = gauge_height_->value() * 1e-3;
-  track.rail_inclination = inclination_->currentIndex() == 0 ? 0.0
+  contact::PairSetup setup;
+  setup.nominal_radius = nominal_radius_;
+  setup.gauge = gauge_->value() * 1e-3;
+  setup.gauge_height = gauge_height_->value() * 1e-3;
+  setup.rail_inclination = inclination_->currentIndex() == 0 ? 0.0
                            : inclination_->currentIndex() == 1
                                ? profile::inclinationAngle(profile::RailInclination::OneIn40)
                                : profile::inclinationAngle(profile::RailInclination::OneIn20);
-  contact::WheelsetDimensions dims;
-  dims.flange_back = flange_back_->value() * 1e-3;
-  dims.nominal_radius = nominal_radius_;
-  dims.back_face_y = wheel_.back_face_y ? *wheel_.back_face_y : -0.070;
+  setup.flange_back = flange_back_->value() * 1e-3;
   QElapsedTimer clock;
   clock.start();
   try {
-    if (dims.back_face_y > wheel_.yMin() + 0.030 || dims.back_face_y < wheel_.yMin() - 0.030)
-      throw std::invalid_argument(
-          "the wheel's back face (70 mm from the taping line toward the flange) is far "
-          "from the profile's inner end: is the wheel profile mirrored?");
-    pair_ = std::make_shared<const contact::WheelsetContact>(wheel_, rail_, dims, track, contact::ContactSettings{});
-    workspace_ = std::make_unique<contact::ContactWorkspace>(*pair_);
+    study_.setUp(wheel_, rail_, setup);
     scene_.setMessage("");
   } catch (const std::exception& e) {
-    pair_.reset();
-    workspace_.reset();
-    functions_ = {};
+    study_.clear();
     sweep_job_->cancel();  // a sweep still running belongs to the old pair
     const QString text = tr("Cannot place the pair: %1").arg(QString::fromUtf8(e.what()));
     last_error_ = text;
@@ -629,18 +618,18 @@ void ProfileWindow::rebuildPair() {
 }
 
 void ProfileWindow::requestSweep() {
-  if (!pair_) {
+  if (!study_.ready()) {
     sweep_job_->cancel();
     return;
   }
   conicity_label_->setText(tr("<span style='color:#666'>computing...</span>"));
   // The worker reads only the pair (shared and immutable); the result comes back in the delivery.
-  sweep_job_->start([this, pair = pair_]() -> BackgroundJob::Delivery {
+  sweep_job_->start([this, pair = study_.pair()]() -> BackgroundJob::Delivery {
     const auto start = std::chrono::steady_clock::now();
     contact::ContactGeometryFunctions f;
     std::string error;
     try {
-      f = contact::contactGeometryFunctions(*pair, kFunctionRange, kFunctionStep);
+      f = contact::PairStudy::functionsOf(*pair);
     } catch (const std::exception& e) {
       error = e.what();
     }
@@ -654,29 +643,24 @@ bool ProfileWindow::geometryPending() const {
 }
 
 void ProfileWindow::onSweep(contact::ContactGeometryFunctions functions, const std::string& error, double seconds) {
-  functions_ = std::move(functions);
+  study_.setFunctions(std::move(functions));
   if (!error.empty()) last_error_ = QString::fromStdString(error);
   statusBar()->showMessage(tr("Contact-geometry functions: %1 shifts in %2 ms (worker thread)")
-                               .arg(functions_.points.size())
+                               .arg(study_.functions().points.size())
                                .arg(seconds * 1e3, 0, 'f', 0),
                            5000);
   updateConicity();
 }
 
 void ProfileWindow::updateConicity() {
-  if (!pair_ || geometryPending() || functions_.points.empty()) return;
-  const double amplitude = amplitude_->value() * 1e-3;
-  try {
-    conicity_ = contact::equivalentConicity(functions_, amplitude);
-  } catch (const std::exception&) {
-    conicity_ = std::nan("");
-  }
+  if (!study_.ready() || geometryPending() || study_.functions().points.empty()) return;
+  conicity_ = study_.equivalentConicity(amplitude_->value() * 1e-3);
   conicity_label_->setText(
       tr("<span style='font-size:15pt'>tan \u03b3<sub>e</sub> = <b>%1</b></span>").arg(conicity_, 0, 'f', 4));
-  plot_.setFunctions(functions_, QString("equivalent conicity %1 at %2 mm")
-                                     .arg(conicity_, 0, 'f', 3)
-                                     .arg(amplitude_->value(), 0, 'f', 1)
-                                     .toStdString());
+  plot_.setFunctions(study_.functions(), QString("equivalent conicity %1 at %2 mm")
+                                             .arg(conicity_, 0, 'f', 3)
+                                             .arg(amplitude_->value(), 0, 'f', 1)
+                                             .toStdString());
   plot_.setMarker(lateralShift());
   plot_view_->render();
 }
@@ -694,31 +678,27 @@ void ProfileWindow::scheduleContact() {
 
 void ProfileWindow::evaluateContact() {
   shift_label_->setText(QString("y = %1 mm").arg(lateralShift() * 1e3, 0, 'f', 2));
-  if (!pair_) return;
+  if (!study_.ready()) return;
   QElapsedTimer clock;
   clock.start();
-  contact::WheelsetMotion motion;
-  motion.speed = 20.0;
-  motion.omega = motion.speed / nominal_radius_;
   try {
-    const contact::WheelsetPose pose = pair_->rigidPose(lateralShift(), yaw_->value() * 1e-3, *workspace_);
-    pair_->evaluateLoaded(pose, load_->value() * 1e3, motion, *workspace_, result_);
+    study_.evaluate(lateralShift(), yaw_->value() * 1e-3, load_->value() * 1e3);
     scene_.setMessage("");
   } catch (const std::exception& e) {
-    result_ = {};
     scene_.setMessage(tr("No contact solution at this shift: %1").arg(QString::fromUtf8(e.what())).toStdString());
   }
   const double ms = clock.nsecsElapsed() * 1e-6;
-  scene_.update(*pair_, nominal_radius_, result_);
+  const auto& result = study_.result();
+  scene_.update(*study_.pair(), nominal_radius_, result);
   plot_.setMarker(lateralShift());
   updatePatchTable();
   int flange = 0;
-  for (const auto& p : scene::scenePatches(result_)) flange += std::abs(p.patch->contact_angle) > kFlangeAngle;
+  for (const auto& p : scene::scenePatches(result)) flange += std::abs(p.patch->contact_angle) > kFlangeAngle;
   contact_label_->setText(tr("y = %1 mm, yaw = %2 mrad, roll = %3 mrad: %4 patches%5   (contact %6 ms)")
                               .arg(lateralShift() * 1e3, 0, 'f', 2)
                               .arg(yaw_->value(), 0, 'f', 2)
-                              .arg(result_.pose.roll * 1e3, 0, 'f', 3)
-                              .arg(result_.left.count + result_.right.count)
+                              .arg(result.pose.roll * 1e3, 0, 'f', 3)
+                              .arg(result.left.count + result.right.count)
                               .arg(flange ? tr(", flange contact") : QString())
                               .arg(ms, 0, 'f', 2));
   scene_view_->render();
@@ -726,7 +706,7 @@ void ProfileWindow::evaluateContact() {
 }
 
 void ProfileWindow::updatePatchTable() {
-  const auto patches = scene::scenePatches(result_);
+  const auto patches = scene::scenePatches(study_.result());
   patch_table_->setRowCount(static_cast<int>(patches.size()));
   for (int i = 0; i < static_cast<int>(patches.size()); ++i) {
     const auto& sp = patches[static_cast<size_t>(i)];

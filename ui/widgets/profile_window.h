@@ -10,8 +10,7 @@
 #include <QMainWindow>
 #include <QString>
 
-#include "core/contact/conicity.h"
-#include "core/contact/wheelset_contact.h"
+#include "core/contact/pair_study.h"
 #include "core/profile/profile.h"
 #include "ui/scene/profile_plot.h"
 #include "ui/scene/profile_scene.h"
@@ -50,8 +49,8 @@ class ProfileWindow : public QMainWindow {
   void editProfile(profile::ProfileSide side, profile::Profile changed, const QString& what);
 
   const profile::Profile& profileOf(profile::ProfileSide side) const;
-  const contact::WheelsetResult& result() const { return result_; }
-  bool hasContact() const { return static_cast<bool>(pair_); }
+  const contact::WheelsetResult& result() const { return study_.result(); }
+  bool hasContact() const { return study_.ready(); }
   // True while the contact-geometry functions (and so the plots and the conicity) are being computed.
   bool geometryPending() const;
   double equivalentConicity() const { return conicity_; }
@@ -96,10 +95,7 @@ class ProfileWindow : public QMainWindow {
   profile::ProfileSide editedSide() const;
 
   profile::Profile wheel_, rail_;
-  std::shared_ptr<const contact::WheelsetContact> pair_;
-  std::unique_ptr<contact::ContactWorkspace> workspace_;
-  contact::WheelsetResult result_;
-  contact::ContactGeometryFunctions functions_;
+  contact::PairStudy study_;  // the pair, its contact and geometry functions (the window's logic, Qt-free)
   double conicity_ = 0;
   double nominal_radius_ = 0.46;
   bool contact_pending_ = false;
