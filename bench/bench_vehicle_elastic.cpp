@@ -13,13 +13,13 @@
 #include <nlohmann/json.hpp>
 
 #include "../tests/allocation_counter.h"
+#include "core/base/json_file.h"
 #include "core/base/monitor.h"
 #include "core/engine/model.h"
 #include "core/engine/simulation.h"
 #include "core/engine/state.h"
 #include "core/fe/model_input.h"
 #include "core/fe/wheelset_geometry.h"
-#include "core/model/json_file.h"
 
 namespace {
 
@@ -46,7 +46,7 @@ fs::path elasticModal() {
 }
 
 std::shared_ptr<const railflex::engine::Model> bogie(bool elastic) {
-  auto doc = railflex::model::readJsonFile(fs::path(RAILFLEX_SOURCE_DIR) / "examples" / "bogie.json");
+  auto doc = railflex::readJsonFile(fs::path(RAILFLEX_SOURCE_DIR) / "examples" / "bogie.json");
   if (elastic) {
     auto& w = doc["vehicle"]["wheelsets"][0];
     w["type"] = "elastic";

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli/command.h"
-#include "core/model/json_file.h"
+#include "core/base/json_file.h"
 #include "core/track/spectrum.h"
 #include "core/track/track_geometry.h"
 #include "core/track/track_schema.h"
@@ -125,7 +125,7 @@ void printCheck(const json& check) {
 }
 
 int run(const Options& o) {
-  const json document = model::readJsonFile(o.file);
+  const json document = railflex::readJsonFile(o.file);
   const bool scenario_like = document.is_object() && document.contains("track");
   const json& track_json = scenario_like ? document["track"] : document;
   const auto base = std::filesystem::path(o.file).parent_path();

@@ -2,8 +2,8 @@
 #include <iostream>
 
 #include "app/cli/command.h"
+#include "core/base/json_file.h"
 #include "core/engine/vehicle_builder.h"
-#include "core/model/json_file.h"
 #include "core/model/scenario.h"
 
 namespace railflex::cli {
@@ -14,7 +14,7 @@ int validateFiles(const std::vector<std::string>& files) {
   for (const auto& file : files) {
     std::vector<Issue> issues;
     try {
-      issues = engine::checkScenarioDocument(model::readJsonFile(file), file);
+      issues = engine::checkScenarioDocument(railflex::readJsonFile(file), file);
     } catch (const InputError& e) {
       issues = e.issues();
     }

@@ -1,7 +1,7 @@
 #include "core/engine/model.h"
 
+#include "core/base/json_file.h"
 #include "core/engine/vehicle_builder.h"
-#include "core/model/json_file.h"
 
 namespace railflex::engine {
 
@@ -12,7 +12,7 @@ int findChannel(const std::vector<Channel>& channels, const std::string& path) {
 }
 
 std::shared_ptr<const Model> Model::load(const std::filesystem::path& file) {
-  const auto document = model::readJsonFile(file);
+  const auto document = railflex::readJsonFile(file);
   const auto issues = checkScenarioDocument(document, file.string());
   if (!issues.empty()) throw InputError(issues);
   return finalize(model::scenarioFromJson(document, file.string()));

@@ -8,7 +8,7 @@ const std::vector<std::string>& forceElementTypes() {
   return mbs::forceElementTypes();
 }
 
-const model::ObjectSpec& forceElementSpec(const std::string& type) {
+const schema::ObjectSpec& forceElementSpec(const std::string& type) {
   return mbs::forceElementSpec(type);
 }
 

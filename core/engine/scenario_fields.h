@@ -4,12 +4,12 @@
 #include <string>
 #include <vector>
 
-#include "core/model/schema.h"
+#include "core/base/schema.h"
 
 namespace railflex::engine {
 
 // The force element "type" values and the schema of each (core/mbs/force_elements/force_element_schema.h).
 const std::vector<std::string>& forceElementTypes();
-const model::ObjectSpec& forceElementSpec(const std::string& type);  // throws std::out_of_range
+const schema::ObjectSpec& forceElementSpec(const std::string& type);  // throws std::out_of_range
 
 }  // namespace railflex::engine

@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "core/model/json_file.h"
+#include "core/base/json_file.h"
 
 namespace railflex::fe {
 namespace {
@@ -51,7 +51,7 @@ std::string inpText(const Mesh& mesh, const InpOptions& options) {
 }
 
 void writeInp(const std::filesystem::path& file, const Mesh& mesh, const InpOptions& options) {
-  model::writeTextFileAtomic(file, inpText(mesh, options));
+  railflex::writeTextFileAtomic(file, inpText(mesh, options));
 }
 
 void writeVtu(const std::filesystem::path& file, const Mesh& mesh) {
@@ -86,7 +86,7 @@ void writeVtu(const std::filesystem::path& file, const Mesh& mesh) {
     out += "</DataArray>\n</PointData>\n";
   }
   out += "</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
-  model::writeTextFileAtomic(file, out);
+  railflex::writeTextFileAtomic(file, out);
 }
 
 }  // namespace railflex::fe

@@ -7,12 +7,12 @@
 #include <fmt/format.h>
 
 #include "core/base/error.h"
-#include "core/model/json_file.h"
+#include "core/base/json_file.h"
 
 namespace railflex::fe {
 namespace {
 
-using namespace railflex::model;
+using namespace railflex::schema;
 using Spec = std::shared_ptr<const ObjectSpec>;
 using nlohmann::json;
 
@@ -136,7 +136,7 @@ double WheelsetGeometry::axleRadiusAt(double y) const {
   return axle.empty() ? 0.0 : axle.back().radius;
 }
 
-const model::ObjectSpec& wheelsetGeometrySchema() {
+const schema::ObjectSpec& wheelsetGeometrySchema() {
   static const ObjectSpec spec{
       "wheelset geometry",
       "Geometry, material and mesh parameters of an elastic wheelset (half cross-section revolved "

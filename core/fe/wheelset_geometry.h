@@ -11,8 +11,8 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "core/base/schema.h"
 #include "core/fe/material.h"
-#include "core/model/schema.h"
 
 namespace railflex::fe {
 
@@ -62,7 +62,7 @@ struct WheelsetGeometry {
 
 // Schema of the wheelset geometry object (what follows "wheelset" in a scenario, or a whole file
 // with "format": "railflex-wheelset").
-const model::ObjectSpec& wheelsetGeometrySchema();
+const schema::ObjectSpec& wheelsetGeometrySchema();
 
 // Validates `j` against the schema and the geometric consistency rules (wheel on a seat, web inside the
 // rim, profile above the rim...), all problems at once with JSON pointers below `pointer`; throws

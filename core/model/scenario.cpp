@@ -5,12 +5,14 @@
 
 #include <fmt/format.h>
 
-#include "core/model/json_file.h"
+#include "core/base/json_file.h"
 #include "core/model/scenario_schema.h"
 #include "core/model/subsystems.h"
 #include "core/model/track_schema.h"
 
 namespace railflex::model {
+
+using namespace railflex::schema;
 
 using nlohmann::json;
 

@@ -5,6 +5,8 @@
 
 namespace railflex::model {
 
+using namespace railflex::schema;
+
 namespace {
 using Spec = std::shared_ptr<const ObjectSpec>;
 
@@ -268,7 +270,7 @@ std::string scenarioReferenceMarkdown() {
          toMarkdown(scenarioSchema());
 }
 
-const ObjectSpec& scenarioSchema() {
+const schema::ObjectSpec& scenarioSchema() {
   static const auto schema = buildScenarioSchema();
   return *schema;
 }

@@ -3,11 +3,11 @@
 #include <memory>
 #include <string>
 
-#include "core/model/schema.h"
+#include "core/base/schema.h"
 
 namespace railflex::model {
 
-const ObjectSpec& scenarioSchema();
+const schema::ObjectSpec& scenarioSchema();
 // The field reference of the scenario format (docs/scenario-reference.md), generated from the schema.
 std::string scenarioReferenceMarkdown();
 

@@ -2,6 +2,8 @@
 
 namespace railflex::model {
 
+using namespace railflex::schema;
+
 using nlohmann::json;
 
 namespace {
@@ -184,7 +186,7 @@ Spec modelSpec() {
 
 }  // namespace
 
-std::shared_ptr<const ObjectSpec> trackObjectSpec() {
+std::shared_ptr<const schema::ObjectSpec> trackObjectSpec() {
   static const auto spec = std::make_shared<const ObjectSpec>(ObjectSpec{
       "track",
       "The track under the vehicle: route, irregularities and dynamic track model, and the rail crown radius of "

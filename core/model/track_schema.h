@@ -5,10 +5,10 @@
 // TrackDescription (track::readTrack) and checks what the schema cannot express.
 #include <memory>
 
-#include "core/model/schema.h"
+#include "core/base/schema.h"
 
 namespace railflex::model {
 
-std::shared_ptr<const ObjectSpec> trackObjectSpec();
+std::shared_ptr<const schema::ObjectSpec> trackObjectSpec();
 
 }  // namespace railflex::model

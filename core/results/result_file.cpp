@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 
 #include "core/base/error.h"
-#include "core/model/json_file.h"
+#include "core/base/json_file.h"
 
 namespace railflex::results {
 
@@ -174,7 +174,7 @@ void exportCsv(const ResultFile& results, const std::vector<std::string>& paths,
     for (size_t c = 0; c < columns.size(); ++c) out << (c ? "," : "") << (i < columns[c].size() ? columns[c][i] : 0.0);
     out << '\n';
   }
-  model::writeTextFileAtomic(csv, out.str());
+  railflex::writeTextFileAtomic(csv, out.str());
 }
 
 }  // namespace railflex::results

@@ -9,7 +9,7 @@
 
 namespace railflex::track {
 
-using namespace railflex::model;
+using namespace railflex::schema;
 using nlohmann::json;
 
 namespace {

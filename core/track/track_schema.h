@@ -6,12 +6,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/model/schema.h"
+#include "core/base/schema.h"
 #include "core/track/track_description.h"
 
 namespace railflex::track {
 
-const railflex::model::ObjectSpec& trackSchema();
+const railflex::schema::ObjectSpec& trackSchema();
 
 // Validates `track` (strict, defaults filled) and reads it, including the CSV files it names (relative
 // paths resolve against `base_dir`). Throws InputError listing every problem with its JSON pointer below

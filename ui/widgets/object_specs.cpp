@@ -23,15 +23,15 @@ bool splitElement(const std::string& pointer, const std::string& array, size_t& 
   return true;
 }
 
-const model::ObjectSpec* descend(const model::ObjectSpec& spec, const std::string& rest) {
+const schema::ObjectSpec* descend(const schema::ObjectSpec& spec, const std::string& rest) {
   if (rest.empty()) return &spec;
-  const model::Field* f = model::findField(spec, rest);
+  const schema::Field* f = schema::findField(spec, rest);
   return f ? f->object.get() : nullptr;
 }
 
 }  // namespace
 
-const model::ObjectSpec* externalElementSpec(const std::string& array_pointer, const nlohmann::json& element) {
+const schema::ObjectSpec* externalElementSpec(const std::string& array_pointer, const nlohmann::json& element) {
   if (array_pointer != kForceElements || !element.is_object() || !element.contains("type") ||
       !element["type"].is_string())
     return nullptr;
@@ -42,7 +42,7 @@ const model::ObjectSpec* externalElementSpec(const std::string& array_pointer, c
   }
 }
 
-const model::ObjectSpec* objectSpecAt(const nlohmann::json& document, const std::string& pointer) {
+const schema::ObjectSpec* objectSpecAt(const nlohmann::json& document, const std::string& pointer) {
   const auto& root = model::scenarioSchema();
   if (pointer.empty()) return &root;
   size_t index = 0;
@@ -51,10 +51,10 @@ const model::ObjectSpec* objectSpecAt(const nlohmann::json& document, const std:
     const nlohmann::json::json_pointer array(kForceElements);
     if (!document.contains(array) || !document.at(array).is_array() || index >= document.at(array).size())
       return nullptr;
-    const model::ObjectSpec* spec = externalElementSpec(kForceElements, document.at(array)[index]);
+    const schema::ObjectSpec* spec = externalElementSpec(kForceElements, document.at(array)[index]);
     return spec ? descend(*spec, rest) : nullptr;
   }
-  const model::Field* f = model::findField(root, pointer);
+  const schema::Field* f = schema::findField(root, pointer);
   return f ? f->object.get() : nullptr;
 }
 

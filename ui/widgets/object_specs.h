@@ -6,16 +6,16 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/model/schema.h"
+#include "core/base/schema.h"
 
 namespace railflex::widgets {
 
 // The schema of the object at `pointer` ("" = the scenario), or nullptr when the pointer names no object
 // (a plain value, an unknown key, a force element of unknown type).
-const model::ObjectSpec* objectSpecAt(const nlohmann::json& document, const std::string& pointer);
+const schema::ObjectSpec* objectSpecAt(const nlohmann::json& document, const std::string& pointer);
 
 // The schema of one element of the external array `field` (e.g. /vehicle/force_elements) as written in
 // `element`, or nullptr.
-const model::ObjectSpec* externalElementSpec(const std::string& array_pointer, const nlohmann::json& element);
+const schema::ObjectSpec* externalElementSpec(const std::string& array_pointer, const nlohmann::json& element);
 
 }  // namespace railflex::widgets

@@ -3,13 +3,13 @@
 #include <QFileDialog>
 #include <QToolButton>
 
-#include "core/model/schema.h"
+#include "core/base/schema.h"
 
 namespace railflex::widgets {
 
 namespace {
 
-QString dialogChoice(QWidget* parent, const model::Field& f, const QString& start) {
+QString dialogChoice(QWidget* parent, const schema::Field& f, const QString& start) {
   const QString title = QObject::tr("Choose %1").arg(QString::fromStdString(f.key));
   const QString filter = f.file_filter.empty() ? QObject::tr("All files (*)") : QString::fromStdString(f.file_filter);
   return f.written ? QFileDialog::getSaveFileName(parent, title, start, filter)
@@ -38,7 +38,7 @@ QString pathRelativeTo(const std::filesystem::path& file, const std::filesystem:
   return QString::fromStdString(absolute_file.generic_string());
 }
 
-QToolButton* makeBrowseButton(QWidget* parent, const model::Field& f, std::function<std::filesystem::path()> folder,
+QToolButton* makeBrowseButton(QWidget* parent, const schema::Field& f, std::function<std::filesystem::path()> folder,
                               std::function<QString()> current, std::function<void(const QString&)> commit) {
   auto* button = new QToolButton(parent);
   button->setText("...");

@@ -10,14 +10,14 @@
 class QToolButton;
 class QWidget;
 
-namespace railflex::model {
+namespace railflex::schema {
 struct Field;
-}
+}  // namespace railflex::schema
 
 namespace railflex::widgets {
 
 // Shows the dialog; returns the chosen absolute file or "" when cancelled. Replaceable for tests.
-using FileChooser = std::function<QString(QWidget* parent, const model::Field& field, const QString& start_folder)>;
+using FileChooser = std::function<QString(QWidget* parent, const schema::Field& field, const QString& start_folder)>;
 void setFileChooser(FileChooser chooser);  // an empty chooser restores the Qt file dialog
 
 // `file` relative to `folder` when it lies inside it, else absolute; with '/' separators.
@@ -25,7 +25,7 @@ QString pathRelativeTo(const std::filesystem::path& file, const std::filesystem:
 
 // The button for field `f` whose current value is `current` (may be relative to `folder()`); a choice
 // calls `commit` with the text to store.
-QToolButton* makeBrowseButton(QWidget* parent, const model::Field& f, std::function<std::filesystem::path()> folder,
+QToolButton* makeBrowseButton(QWidget* parent, const schema::Field& f, std::function<std::filesystem::path()> folder,
                               std::function<QString()> current, std::function<void(const QString&)> commit);
 
 }  // namespace railflex::widgets

@@ -5,15 +5,15 @@
 #include <QRegularExpression>
 #include <QToolButton>
 
+#include "core/base/schema.h"
 #include "core/model/scenario_schema.h"
-#include "core/model/schema.h"
 #include "ui/widgets/object_specs.h"
 #include "ui/widgets/path_field.h"
 #include "ui/widgets/scenario_document.h"
 
 namespace railflex::widgets {
 
-using model::ValueType;
+using schema::ValueType;
 
 namespace {
 
@@ -43,7 +43,7 @@ QString valueText(const nlohmann::json& v) {
   return QString::fromStdString(v.dump());
 }
 
-bool parseFieldText(const model::Field& f, const QString& text, nlohmann::json& value) {
+bool parseFieldText(const schema::Field& f, const QString& text, nlohmann::json& value) {
   if (text.isEmpty()) {
     value = nullptr;
     return true;
@@ -98,12 +98,12 @@ void PropertyEditor::emitHelp(int row) {
                          : QString());
     return;
   }
-  const model::Field& f = *fields_[static_cast<size_t>(row)];
+  const schema::Field& f = *fields_[static_cast<size_t>(row)];
   const std::string field_pointer = pointer_ + "/" + f.key;
   QString html = "<b>" + fieldTitle(f.key).toHtmlEscaped() + "</b>" +
                  (f.unit.empty() ? QString() : " [" + QString::fromStdString(f.unit).toHtmlEscaped() + "]") + "<br>" +
                  QString::fromStdString(f.description).toHtmlEscaped() + "<br><i>" + tr("Expected: ") +
-                 QString::fromStdString(model::describeType(f)).toHtmlEscaped() + "</i>";
+                 QString::fromStdString(schema::describeType(f)).toHtmlEscaped() + "</i>";
   if (!f.default_value.is_null()) html += "<br>" + tr("Default: ") + valueText(f.default_value).toHtmlEscaped();
   html += "<br><span style='color:#666'>" + QString::fromStdString(field_pointer).toHtmlEscaped() + "</span>";
   for (const auto& issue : document_->issues())
@@ -139,12 +139,12 @@ void PropertyEditor::refresh() {
   clearContents();
   setRowCount(static_cast<int>(fields_.size()));
   for (int row = 0; row < rowCount(); ++row) {
-    const model::Field& f = *fields_[static_cast<size_t>(row)];
+    const schema::Field& f = *fields_[static_cast<size_t>(row)];
     const std::string field_pointer = pointer_ + "/" + f.key;
     const nlohmann::json v = document_->value(field_pointer);
 
     QString tip = QString::fromStdString(f.description) + "\n" + tr("Expected: ") +
-                  QString::fromStdString(model::describeType(f));
+                  QString::fromStdString(schema::describeType(f));
     if (!f.default_value.is_null()) tip += "\n" + tr("Default: ") + valueText(f.default_value);
     if (f.required) tip += "\n" + tr("Required.");
     QStringList problems;
@@ -215,14 +215,14 @@ void PropertyEditor::onItemChanged(QTableWidgetItem* item) {
 
 void PropertyEditor::commit(int row, const QString& raw) {
   if (updating_ || row < 0 || row >= static_cast<int>(fields_.size())) return;
-  const model::Field& f = *fields_[static_cast<size_t>(row)];
+  const schema::Field& f = *fields_[static_cast<size_t>(row)];
   const std::string field_pointer = pointer_ + "/" + f.key;
   const QString text = raw.trimmed();
   nlohmann::json v;
   const bool ok = parseFieldText(f, text, v);
   if (!ok) {
     emit statusMessage(
-        tr("%1: \"%2\" is not %3").arg(fieldTitle(f.key), text, QString::fromStdString(model::describeType(f))));
+        tr("%1: \"%2\" is not %3").arg(fieldTitle(f.key), text, QString::fromStdString(schema::describeType(f))));
     refresh();  // back to the document's value
     return;
   }

@@ -11,10 +11,10 @@
 
 #include "core/base/error.h"
 
-namespace railflex::model {
+namespace railflex::schema {
 struct Field;
 struct ObjectSpec;
-}  // namespace railflex::model
+}  // namespace railflex::schema
 
 namespace railflex::widgets {
 
@@ -46,8 +46,8 @@ class PropertyEditor : public QTableWidget {
 
   ScenarioDocument* document_;
   std::string pointer_;
-  const model::ObjectSpec* spec_ = nullptr;
-  std::vector<const model::Field*> fields_;
+  const schema::ObjectSpec* spec_ = nullptr;
+  std::vector<const schema::Field*> fields_;
   bool updating_ = false;
 };
 
@@ -57,6 +57,6 @@ QString valueText(const nlohmann::json& v);
 QString fieldTitle(const std::string& key);
 // The value a user typed for field `f`: empty text is null (the field becomes absent, its default
 // applies); false when the text is not of the field's type (then `value` is unspecified).
-bool parseFieldText(const model::Field& f, const QString& text, nlohmann::json& value);
+bool parseFieldText(const schema::Field& f, const QString& text, nlohmann::json& value);
 
 }  // namespace railflex::widgets

@@ -3,8 +3,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/base/json_file.h"
 #include "core/engine/vehicle_builder.h"
-#include "core/model/json_file.h"
 #include "core/model/subsystems.h"
 
 namespace railflex::widgets {
@@ -28,7 +28,7 @@ void ScenarioDocument::reset(nlohmann::json document, std::filesystem::path file
 }
 
 void ScenarioDocument::open(const std::filesystem::path& file) {
-  nlohmann::json document = model::readJsonFile(file);
+  nlohmann::json document = railflex::readJsonFile(file);
   // A valid file is shown with every default filled in; an invalid one exactly as written.
   // A file with subsystems keeps its instances as written (filling defaults would expand them).
   if (!model::hasSubsystems(document) && model::validateScenario(document, file.string()).empty())

@@ -3,8 +3,8 @@
 #include <QHeaderView>
 #include <QStyle>
 
+#include "core/base/schema.h"
 #include "core/model/scenario_schema.h"
-#include "core/model/schema.h"
 #include "ui/widgets/object_specs.h"
 #include "ui/widgets/property_editor.h"
 #include "ui/widgets/scenario_document.h"
@@ -24,22 +24,22 @@ bool contains(const std::string& object_pointer, const std::string& pointer) {
   return object_pointer.empty() || pointer == object_pointer || pointer.rfind(object_pointer + "/", 0) == 0;
 }
 
-void addChildren(QTreeWidgetItem* parent, const model::ObjectSpec& spec, const std::string& pointer,
+void addChildren(QTreeWidgetItem* parent, const schema::ObjectSpec& spec, const std::string& pointer,
                  const nlohmann::json& document) {
   for (const auto& f : spec.fields) {
     const std::string child = pointer + "/" + f.key;
-    if (f.type == model::ValueType::Object) {
+    if (f.type == schema::ValueType::Object) {
       auto* item = new QTreeWidgetItem(parent, {fieldTitle(f.key)});
       item->setData(0, kPointerRole, QString::fromStdString(child));
       item->setToolTip(0, QString::fromStdString(f.description));
       addChildren(item, *f.object, child, document);
-    } else if (f.type == model::ValueType::ObjectArray || f.type == model::ValueType::ExternalArray) {
+    } else if (f.type == schema::ValueType::ObjectArray || f.type == schema::ValueType::ExternalArray) {
       const nlohmann::json::json_pointer p(child);
       if (!document.contains(p) || !document.at(p).is_array()) continue;
       const auto& array = document.at(p);
       for (size_t i = 0; i < array.size(); ++i) {
-        const model::ObjectSpec* element_spec =
-            f.type == model::ValueType::ObjectArray ? f.object.get() : externalElementSpec(child, array[i]);
+        const schema::ObjectSpec* element_spec =
+            f.type == schema::ValueType::ObjectArray ? f.object.get() : externalElementSpec(child, array[i]);
         const std::string element = child + "/" + std::to_string(i);
         const QString kind = QString::fromStdString(element_spec        ? element_spec->name
                                                     : f.choices.empty() ? std::string("item")

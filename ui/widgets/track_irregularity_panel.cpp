@@ -30,7 +30,7 @@ struct TrackIrregularityPanel::Result {
 
 TrackIrregularityPanel::TrackIrregularityPanel(TrackDocument* document, QWidget* parent)
     : QWidget(parent), document_(document), job_(new BackgroundJob(this, BackgroundJob::Overlap::Serial)) {
-  const model::Field* field = track::trackSchema().find("irregularities");
+  const schema::Field* field = track::trackSchema().find("irregularities");
   properties_ = new TrackPropertyPanel(document, "/irregularities", *field->object, this);
   // Only the fields the chosen source uses (a field that holds a value is always shown, so that a
   // problem in it stays visible).

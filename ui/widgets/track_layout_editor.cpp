@@ -113,7 +113,7 @@ bool TrackLayoutEditor::isBusy() const {
 
 void TrackLayoutEditor::createLayout() {
   table_ = new TrackRouteTable(document_, this);
-  const model::Field* route_field = track::trackSchema().find("route");
+  const schema::Field* route_field = track::trackSchema().find("route");
   route_properties_ = new TrackPropertyPanel(document_, "/route", *route_field->object, this);
   route_help_ = helpLabel(this);
   connect(route_properties_, &TrackPropertyPanel::fieldHelp, route_help_, &QLabel::setText);

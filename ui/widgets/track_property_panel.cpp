@@ -5,7 +5,7 @@
 #include <QMenu>
 #include <QToolButton>
 
-#include "core/model/schema.h"
+#include "core/base/schema.h"
 #include "ui/widgets/json_document.h"
 #include "ui/widgets/path_field.h"
 #include "ui/widgets/property_editor.h"
@@ -13,7 +13,7 @@
 
 namespace railflex::widgets {
 
-using model::ValueType;
+using schema::ValueType;
 
 namespace {
 
@@ -42,7 +42,7 @@ bool problemAt(const Issue& issue, const std::string& pointer) {
 
 }  // namespace
 
-TrackPropertyPanel::TrackPropertyPanel(TrackDocument* document, std::string pointer, const model::ObjectSpec& spec,
+TrackPropertyPanel::TrackPropertyPanel(TrackDocument* document, std::string pointer, const schema::ObjectSpec& spec,
                                        QWidget* parent)
     : TrackPropertyPanel(
           document, [document]() -> const std::vector<Issue>& { return document->issues(); },
@@ -52,7 +52,7 @@ TrackPropertyPanel::TrackPropertyPanel(TrackDocument* document, std::string poin
 }
 
 TrackPropertyPanel::TrackPropertyPanel(JsonDocument* document, IssueSource issues, PointerName describe,
-                                       std::string pointer, const model::ObjectSpec& spec, QWidget* parent)
+                                       std::string pointer, const schema::ObjectSpec& spec, QWidget* parent)
     : QTreeWidget(parent),
       document_(document),
       issues_(std::move(issues)),
@@ -86,7 +86,8 @@ void TrackPropertyPanel::refresh() {
   updating_ = false;
 }
 
-void TrackPropertyPanel::addObject(QTreeWidgetItem* parent, const std::string& pointer, const model::ObjectSpec& spec) {
+void TrackPropertyPanel::addObject(QTreeWidgetItem* parent, const std::string& pointer,
+                                   const schema::ObjectSpec& spec) {
   const auto& issues = issues_();
   for (const auto& f : spec.fields) {
     if (f.type == ValueType::ObjectArray && show_arrays_ && f.object && (!filter_ || filter_(pointer, f.key))) {
@@ -113,7 +114,7 @@ void TrackPropertyPanel::addObject(QTreeWidgetItem* parent, const std::string& p
       if (f.object) addObject(item, at, *f.object);
       continue;
     }
-    tip += "\n" + tr("Expected: ") + QString::fromStdString(model::describeType(f));
+    tip += "\n" + tr("Expected: ") + QString::fromStdString(schema::describeType(f));
     if (!f.default_value.is_null()) tip += "\n" + tr("Default: ") + valueText(f.default_value);
     if (!problems.isEmpty()) tip += "\n\n" + tr("Problem: ") + problems.join("\n");
     const nlohmann::json v = document_->value(at);
@@ -155,7 +156,7 @@ void TrackPropertyPanel::addObject(QTreeWidgetItem* parent, const std::string& p
   }
 }
 
-void TrackPropertyPanel::addArray(QTreeWidgetItem* parent, const std::string& pointer, const model::Field& f) {
+void TrackPropertyPanel::addArray(QTreeWidgetItem* parent, const std::string& pointer, const schema::Field& f) {
   const nlohmann::json array = document_->value(pointer);
   const int count = array.is_array() ? static_cast<int>(array.size()) : 0;
   auto* group = new QTreeWidgetItem(parent);
@@ -249,8 +250,8 @@ void TrackPropertyPanel::onItemChanged(QTreeWidgetItem* item, int column) {
 void TrackPropertyPanel::commit(const std::string& pointer, const QString& raw) {
   // Find the field of this pointer in the schema, below the panel's object.
   if (pointer.rfind(pointer_ + "/", 0) != 0) return;
-  const model::ObjectSpec* spec = &spec_;
-  const model::Field* field = nullptr;
+  const schema::ObjectSpec* spec = &spec_;
+  const schema::Field* field = nullptr;
   for (const QString& key : QString::fromStdString(pointer.substr(pointer_.size())).split('/', Qt::SkipEmptyParts)) {
     bool is_index = false;
     key.toInt(&is_index);
@@ -261,13 +262,13 @@ void TrackPropertyPanel::commit(const std::string& pointer, const QString& raw) 
     spec = field->object.get();
   }
   if (!field) return;
-  const model::Field& f = *field;
+  const schema::Field& f = *field;
   const QString text = raw.trimmed();
   nlohmann::json v;
   const bool ok = parseFieldText(f, text, v);
   const QString name = describe_(pointer);
   if (!ok) {
-    emit statusMessage(tr("%1: \"%2\" is not %3").arg(name, text, QString::fromStdString(model::describeType(f))));
+    emit statusMessage(tr("%1: \"%2\" is not %3").arg(name, text, QString::fromStdString(schema::describeType(f))));
     refresh();
     return;
   }

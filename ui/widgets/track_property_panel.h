@@ -14,10 +14,10 @@
 
 #include "core/base/error.h"
 
-namespace railflex::model {
+namespace railflex::schema {
 struct Field;
 struct ObjectSpec;
-}  // namespace railflex::model
+}  // namespace railflex::schema
 
 namespace railflex::widgets {
 
@@ -30,14 +30,14 @@ class TrackPropertyPanel : public QTreeWidget {
   // Shows the object at `pointer` ("/irregularities") described by `spec`. `show` decides which fields of
   // an object (given its pointer and the key) appear; by default all but arrays of objects.
   using FieldFilter = std::function<bool(const std::string& object_pointer, const std::string& key)>;
-  TrackPropertyPanel(TrackDocument* document, std::string pointer, const model::ObjectSpec& spec,
+  TrackPropertyPanel(TrackDocument* document, std::string pointer, const schema::ObjectSpec& spec,
                      QWidget* parent = nullptr);
   // Any JSON document: `issues` gives its current problems (JSON pointers), `describe` names a pointer
   // in status messages and undo labels ("Wheel > Hub > Radius").
   using IssueSource = std::function<const std::vector<Issue>&()>;
   using PointerName = std::function<QString(const std::string& pointer)>;
   TrackPropertyPanel(JsonDocument* document, IssueSource issues, PointerName describe, std::string pointer,
-                     const model::ObjectSpec& spec, QWidget* parent = nullptr);
+                     const schema::ObjectSpec& spec, QWidget* parent = nullptr);
   // Arrays of objects shown as one group per element ("Segments 3"); arrays longer than
   // `collapse_above` elements start collapsed. Off by default (the track editor edits them in tables).
   // Their context menu adds, duplicates and removes elements (undoable edits of the whole array).
@@ -66,9 +66,9 @@ class TrackPropertyPanel : public QTreeWidget {
   void fieldHelp(const QString& html);
 
  private:
-  void addObject(QTreeWidgetItem* parent, const std::string& pointer, const model::ObjectSpec& spec);
+  void addObject(QTreeWidgetItem* parent, const std::string& pointer, const schema::ObjectSpec& spec);
   void showContextMenu(const QPoint& at);
-  void addArray(QTreeWidgetItem* parent, const std::string& pointer, const model::Field& field);
+  void addArray(QTreeWidgetItem* parent, const std::string& pointer, const schema::Field& field);
   void onItemChanged(QTreeWidgetItem* item, int column);
   void emitHelp(QTreeWidgetItem* item);
 
@@ -76,7 +76,7 @@ class TrackPropertyPanel : public QTreeWidget {
   IssueSource issues_;
   PointerName describe_;
   std::string pointer_;
-  const model::ObjectSpec& spec_;
+  const schema::ObjectSpec& spec_;
   FieldFilter filter_;
   DefaultHint hint_;
   BaseFolder base_folder_;

@@ -34,7 +34,7 @@ struct TrackStructurePanel::Result {
 
 TrackStructurePanel::TrackStructurePanel(TrackDocument* document, QWidget* parent)
     : QWidget(parent), document_(document), job_(new BackgroundJob(this, BackgroundJob::Overlap::Serial)) {
-  const model::Field* field = track::trackSchema().find("model");
+  const schema::Field* field = track::trackSchema().find("model");
   properties_ = new TrackPropertyPanel(document, "/model", *field->object, this);
   // Show the model type and the parameters of that type only.
   properties_->setFieldFilter([this](const std::string& object, const std::string& key) {

@@ -28,11 +28,11 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkRenderer.h>
 
+#include "core/base/json_file.h"
 #include "core/fe/mesh_export.h"
 #include "core/fe/model_input.h"
 #include "core/fe/rfmodal.h"
 #include "core/fe/wheelset_mesh.h"
-#include "core/model/json_file.h"
 #include "core/profile/profile_io.h"
 #include "ui/widgets/background_job.h"
 #include "ui/widgets/track_property_panel.h"
@@ -285,7 +285,7 @@ void WheelsetEditor::newWheelset() {
 
 bool WheelsetEditor::openFile(const std::filesystem::path& file) {
   try {
-    const nlohmann::json j = model::readJsonFile(file);
+    const nlohmann::json j = railflex::readJsonFile(file);
     if (!j.is_object() || j.value("format", std::string()) != "railflex-wheelset")
       throw InputError(file.string(), "/format", "expected \"railflex-wheelset\" (a wheelset file)");
     file_ = file;
@@ -303,7 +303,7 @@ bool WheelsetEditor::saveTo(const std::filesystem::path& file) {
     nlohmann::json j = document_->json();
     j["format"] = "railflex-wheelset";
     j["version"] = 1;
-    model::writeJsonFile(file, j);
+    railflex::writeJsonFile(file, j);
     file_ = file;
     document_->undoStack()->setClean();
     updateTitle();

@@ -13,9 +13,9 @@
 
 namespace railflex::mbs {
 
-using model::Field;
-using model::ObjectSpec;
 using nlohmann::json;
+using schema::Field;
+using schema::ObjectSpec;
 
 namespace {
 
@@ -25,21 +25,21 @@ std::shared_ptr<const ObjectSpec> tableSpec(std::string name, std::string x_unit
       ObjectSpec{std::move(name),
                  "Piecewise-linear characteristic: " + what +
                      ". At least two points, x strictly increasing; linear between the points.",
-                 {model::vector("x", 0, std::move(x_unit), "Abscissae, strictly increasing.").defaults(json::array()),
-                  model::vector("y", 0, std::move(y_unit), "Values at the abscissae.").defaults(json::array()),
-                  model::choice("extrapolation", {"linear", "constant"},
-                                "Beyond the ends: continue the end segment (linear) or hold the end value (constant).")
+                 {schema::vector("x", 0, std::move(x_unit), "Abscissae, strictly increasing.").defaults(json::array()),
+                  schema::vector("y", 0, std::move(y_unit), "Values at the abscissae.").defaults(json::array()),
+                  schema::choice("extrapolation", {"linear", "constant"},
+                                 "Beyond the ends: continue the end segment (linear) or hold the end value (constant).")
                       .defaults("linear")}});
 }
 
 std::vector<Field> commonFields(const std::string& type) {
   return {
-      model::choice("type", {type}, "Element type.").isRequired(),
-      model::text("name", "Unique name; also the group of the element's result channels.").isRequired(),
-      model::text("body_a", "Body of end a, or \"ground\".").defaults(kGroundBody),
-      model::vector("point_a", 3, "m", "Attachment point in the frame of body a.").defaults(json::array({0, 0, 0})),
-      model::text("body_b", "Body of end b, or \"ground\".").defaults(kGroundBody),
-      model::vector("point_b", 3, "m", "Attachment point in the frame of body b.").defaults(json::array({0, 0, 0}))};
+      schema::choice("type", {type}, "Element type.").isRequired(),
+      schema::text("name", "Unique name; also the group of the element's result channels.").isRequired(),
+      schema::text("body_a", "Body of end a, or \"ground\".").defaults(kGroundBody),
+      schema::vector("point_a", 3, "m", "Attachment point in the frame of body a.").defaults(json::array({0, 0, 0})),
+      schema::text("body_b", "Body of end b, or \"ground\".").defaults(kGroundBody),
+      schema::vector("point_b", 3, "m", "Attachment point in the frame of body b.").defaults(json::array({0, 0, 0}))};
 }
 
 ObjectSpec makeSpec(const std::string& type, std::string description, std::vector<Field> own) {
@@ -56,32 +56,32 @@ const std::map<std::string, ObjectSpec>& specs() {
         makeSpec("point_to_point",
                  "Point-to-point (bipolar) spring and damper in parallel along the line a-b. Elongation = "
                  "length - free_length; force positive in tension.",
-                 {model::number("free_length", "m", "Length at which the spring force equals the preload.")
+                 {schema::number("free_length", "m", "Length at which the spring force equals the preload.")
                       .isRequired()
                       .nonNegative(),
-                  model::choice("spring", {"linear", "table"}, "Spring law.").defaults("linear"),
-                  model::number("stiffness", "N/m", "Linear spring stiffness.").defaults(0.0),
-                  model::number("preload", "N", "Linear spring force at zero elongation (tension > 0).").defaults(0.0),
-                  model::object("spring_table", tableSpec("spring_table", "m", "N", "force against elongation"),
-                                "Spring force against elongation (spring = \"table\")."),
-                  model::choice("damper", {"linear", "table"}, "Damper law.").defaults("linear"),
-                  model::number("damping", "N s/m", "Linear damping coefficient.").defaults(0.0).nonNegative(),
-                  model::object("damper_table", tableSpec("damper_table", "m/s", "N", "force against elongation rate"),
-                                "Damper force against elongation rate (damper = \"table\").")}));
+                  schema::choice("spring", {"linear", "table"}, "Spring law.").defaults("linear"),
+                  schema::number("stiffness", "N/m", "Linear spring stiffness.").defaults(0.0),
+                  schema::number("preload", "N", "Linear spring force at zero elongation (tension > 0).").defaults(0.0),
+                  schema::object("spring_table", tableSpec("spring_table", "m", "N", "force against elongation"),
+                                 "Spring force against elongation (spring = \"table\")."),
+                  schema::choice("damper", {"linear", "table"}, "Damper law.").defaults("linear"),
+                  schema::number("damping", "N s/m", "Linear damping coefficient.").defaults(0.0).nonNegative(),
+                  schema::object("damper_table", tableSpec("damper_table", "m/s", "N", "force against elongation rate"),
+                                 "Damper force against elongation rate (damper = \"table\").")}));
     m.emplace(
         "bushing",
         makeSpec(
             "bushing",
             "6-DOF bushing: linear stiffness and damping in the translations and rotations of a bushing "
             "frame fixed in body a (its copy in body b coincides with it when unloaded).",
-            {model::vector("orientation_a", 3, "rad", "Bushing frame in body a: yaw, roll, pitch.")
+            {schema::vector("orientation_a", 3, "rad", "Bushing frame in body a: yaw, roll, pitch.")
                  .defaults(json::array({0, 0, 0})),
-             model::vector("orientation_b", 3, "rad", "Bushing frame in body b: yaw, roll, pitch.")
+             schema::vector("orientation_b", 3, "rad", "Bushing frame in body b: yaw, roll, pitch.")
                  .defaults(json::array({0, 0, 0})),
-             model::vector("stiffness", 6, "", "kx, ky, kz [N/m] and krx, kry, krz [N m/rad] in the bushing frame.")
+             schema::vector("stiffness", 6, "", "kx, ky, kz [N/m] and krx, kry, krz [N m/rad] in the bushing frame.")
                  .isRequired()
                  .nonNegative(),
-             model::vector("damping", 6, "", "cx, cy, cz [N s/m] and crx, cry, crz [N m s/rad] in the bushing frame.")
+             schema::vector("damping", 6, "", "cx, cy, cz [N s/m] and crx, cry, crz [N m s/rad] in the bushing frame.")
                  .defaults(json::array({0, 0, 0, 0, 0, 0}))
                  .nonNegative()}));
     m.emplace(
@@ -90,29 +90,30 @@ const std::map<std::string, ObjectSpec>& specs() {
             "friction_damper",
             "Coulomb friction damper that can stick (elasto-plastic bristle model with a Stribeck drop), "
             "with a constant normal force or as the wedge of a three-piece freight bogie.",
-            {model::vector("direction", 3, "", "Sliding direction in the frame of body a (normalized).")
+            {schema::vector("direction", 3, "", "Sliding direction in the frame of body a (normalized).")
                  .defaults(json::array({0, 0, 1})),
-             model::number("mu_static", "", "Static friction coefficient.").isRequired().nonNegative(),
-             model::number("mu_kinetic", "", "Kinetic friction coefficient (default: mu_static).").nonNegative(),
-             model::number("stribeck_velocity", "m/s", "Velocity of the drop from static to kinetic.")
+             schema::number("mu_static", "", "Static friction coefficient.").isRequired().nonNegative(),
+             schema::number("mu_kinetic", "", "Kinetic friction coefficient (default: mu_static).").nonNegative(),
+             schema::number("stribeck_velocity", "m/s", "Velocity of the drop from static to kinetic.")
                  .defaults(1e-3)
                  .positive(),
-             model::number("stick_stiffness", "N/m", "Tangential stiffness of the contact in stick.")
+             schema::number("stick_stiffness", "N/m", "Tangential stiffness of the contact in stick.")
                  .isRequired()
                  .positive(),
-             model::number("stick_damping", "N s/m", "Damping of the stick spring.").defaults(0.0).nonNegative(),
-             model::number("presliding_ratio", "", "Share of the friction limit carried purely elastically, in [0, 1).")
+             schema::number("stick_damping", "N s/m", "Damping of the stick spring.").defaults(0.0).nonNegative(),
+             schema::number("presliding_ratio", "",
+                            "Share of the friction limit carried purely elastically, in [0, 1).")
                  .defaults(0.8)
                  .range(0.0, 1.0),
-             model::choice("normal_model", {"constant", "wedge"}, "How the normal force arises.").defaults("constant"),
-             model::number("normal_force", "N", "Constant normal force.").defaults(0.0).nonNegative(),
-             model::number("wedge_angle", "rad",
-                           "Wedge: angle between the sloping face and the sliding direction; tan > "
-                           "mu_static.")
+             schema::choice("normal_model", {"constant", "wedge"}, "How the normal force arises.").defaults("constant"),
+             schema::number("normal_force", "N", "Constant normal force.").defaults(0.0).nonNegative(),
+             schema::number("wedge_angle", "rad",
+                            "Wedge: angle between the sloping face and the sliding direction; tan > "
+                            "mu_static.")
                  .range(0.0, 1.5707963267948966),
-             model::number("spring_stiffness", "N/m", "Wedge: control spring stiffness.").defaults(0.0).nonNegative(),
-             model::number("spring_preload", "N",
-                           "Wedge: control spring force (compression) at zero sliding coordinate.")
+             schema::number("spring_stiffness", "N/m", "Wedge: control spring stiffness.").defaults(0.0).nonNegative(),
+             schema::number("spring_preload", "N",
+                            "Wedge: control spring force (compression) at zero sliding coordinate.")
                  .defaults(0.0)
                  .nonNegative()}));
     m.emplace(
@@ -121,26 +122,26 @@ const std::map<std::string, ObjectSpec>& specs() {
             "bump_stop",
             "Bump stop with clearance along a direction fixed in body a; force only in contact, damping "
             "only in contact, never pulling.",
-            {model::vector("direction", 3, "", "Direction in the frame of body a (normalized).")
+            {schema::vector("direction", 3, "", "Direction in the frame of body a (normalized).")
                  .defaults(json::array({0, 1, 0})),
-             model::number("clearance", "m", "Free travel on each side before contact.").defaults(0.0).nonNegative(),
-             model::choice("sides", {"both", "positive", "negative"}, "Which sides have a stop.").defaults("both"),
-             model::choice("spring", {"linear", "table"}, "Stop stiffness law.").defaults("linear"),
-             model::number("stiffness", "N/m", "Linear stop stiffness.").defaults(0.0).nonNegative(),
-             model::object("spring_table",
-                           tableSpec("stop_table", "m", "N", "force against penetration beyond the clearance"),
-                           "Stop force against penetration (spring = \"table\")."),
-             model::number("damping", "N s/m", "Damping in contact.").defaults(0.0).nonNegative()}));
+             schema::number("clearance", "m", "Free travel on each side before contact.").defaults(0.0).nonNegative(),
+             schema::choice("sides", {"both", "positive", "negative"}, "Which sides have a stop.").defaults("both"),
+             schema::choice("spring", {"linear", "table"}, "Stop stiffness law.").defaults("linear"),
+             schema::number("stiffness", "N/m", "Linear stop stiffness.").defaults(0.0).nonNegative(),
+             schema::object("spring_table",
+                            tableSpec("stop_table", "m", "N", "force against penetration beyond the clearance"),
+                            "Stop force against penetration (spring = \"table\")."),
+             schema::number("damping", "N s/m", "Damping in contact.").defaults(0.0).nonNegative()}));
     m.emplace(
         "series_spring_damper",
         makeSpec("series_spring_damper",
                  "Damper with its own stiffness in series (Maxwell element) along the line a-b.",
-                 {model::number("free_length", "m", "Length with the spring and the damper unloaded.")
+                 {schema::number("free_length", "m", "Length with the spring and the damper unloaded.")
                       .isRequired()
                       .nonNegative(),
-                  model::number("stiffness", "N/m", "Series spring stiffness.").isRequired().positive(),
-                  model::number("damping", "N s/m", "Damping coefficient.").isRequired().positive(),
-                  model::number("initial_damper_elongation", "m", "Damper elongation at the start.").defaults(0.0)}));
+                  schema::number("stiffness", "N/m", "Series spring stiffness.").isRequired().positive(),
+                  schema::number("damping", "N s/m", "Damping coefficient.").isRequired().positive(),
+                  schema::number("initial_damper_elongation", "m", "Damper elongation at the start.").defaults(0.0)}));
     return m;
   }();
   return all;
@@ -287,7 +288,7 @@ std::unique_ptr<ForceElement> readForceElement(const json& input, const std::str
   }
   const std::string type = type_it->get<std::string>();
   IssueList local(issues.file());
-  const json j = model::normalize(input, specs().at(type), pointer, local);
+  const json j = schema::normalize(input, specs().at(type), pointer, local);
   std::unique_ptr<ForceElement> element;
   if (local.empty()) {
     try {

@@ -10,14 +10,14 @@
 #include <nlohmann/json.hpp>
 
 #include "core/base/error.h"
+#include "core/base/schema.h"
 #include "core/mbs/force_elements/force_element.h"
-#include "core/model/schema.h"
 
 namespace railflex::mbs {
 
 // The "type" values and their schemas.
 const std::vector<std::string>& forceElementTypes();
-const model::ObjectSpec& forceElementSpec(const std::string& type);  // throws std::out_of_range
+const schema::ObjectSpec& forceElementSpec(const std::string& type);  // throws std::out_of_range
 
 // Validates `input` (an object with a "type") and builds the element. Problems go to `issues`
 // with pointers below `pointer`; returns nullptr if there was any.

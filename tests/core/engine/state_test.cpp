@@ -5,11 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include "core/base/json_file.h"
 #include "core/base/monitor.h"
 #include "core/engine/model.h"
 #include "core/engine/simulation.h"
 #include "core/engine/state.h"
-#include "core/model/json_file.h"
 #include "core/model/scenario.h"
 #include "test_support.h"
 
@@ -18,7 +18,7 @@ using namespace railflex;
 namespace {
 
 std::shared_ptr<const engine::Model> example(const char* name, double end_time) {
-  auto document = model::readJsonFile(railflex::testing::sourceDir() / "examples" / name);
+  auto document = railflex::readJsonFile(railflex::testing::sourceDir() / "examples" / name);
   document["simulation"]["end_time"] = end_time;
   return engine::Model::finalize(model::scenarioFromJson(document, name));
 }

@@ -5,12 +5,12 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/base/json_file.h"
 #include "core/base/monitor.h"
 #include "core/engine/model.h"
 #include "core/engine/simulation.h"
 #include "core/engine/state.h"
 #include "core/engine/vehicle_builder.h"
-#include "core/model/json_file.h"
 #include "core/model/subsystems.h"
 
 namespace railflex {
@@ -19,7 +19,7 @@ namespace {
 const std::filesystem::path kExample = RAILFLEX_SOURCE_DIR "/examples/two-bogie-car.json";
 
 TEST(SubsystemVehicle, RunsExactlyAsTheVehicleWrittenOut) {
-  const auto document = model::readJsonFile(kExample);
+  const auto document = railflex::readJsonFile(kExample);
   ASSERT_TRUE(model::hasSubsystems(document));
   IssueList issues;
   const auto flat = model::expandSubsystems(document, issues);
@@ -47,7 +47,7 @@ TEST(SubsystemVehicle, RunsExactlyAsTheVehicleWrittenOut) {
 }
 
 TEST(SubsystemVehicle, InstanceMistakesAreReportedWithTheirPointersInTheFile) {
-  auto document = model::readJsonFile(kExample);
+  auto document = railflex::readJsonFile(kExample);
   document["vehicle"]["instances"][1]["subsystem"] = "bogey";
   const auto issues = engine::checkScenarioDocument(document, "car.json");
   ASSERT_EQ(issues.size(), 1u);

@@ -6,9 +6,9 @@
 #include <numbers>
 
 #include "core/base/error.h"
+#include "core/base/json_file.h"
 #include "core/fe/assembly.h"
 #include "core/fe/wheelset_mesh.h"
-#include "core/model/json_file.h"
 
 namespace railflex::fe {
 namespace {
@@ -25,7 +25,7 @@ TEST(FeWheelsetGeometry, ReadsTheFileAndConvertsMillimetres) {
 }
 
 TEST(FeWheelsetGeometry, ReportsEveryProblemWithItsJsonPointer) {
-  auto j = model::readJsonFile(kCoarse);
+  auto j = railflex::readJsonFile(kCoarse);
   j["wheel"]["rim_inner_radius"] = 0.5;       // above the running surface
   j["axle"]["segments"][0]["radius"] = -1.0;  // not positive
   j["wheel"]["hub"]["colour"] = "red";        // unknown field
@@ -38,7 +38,7 @@ TEST(FeWheelsetGeometry, ReportsEveryProblemWithItsJsonPointer) {
     EXPECT_NE(all.find("/axle/segments/0/radius"), std::string::npos) << all;
     EXPECT_NE(all.find("/wheel/hub/colour"), std::string::npos) << all;
   }
-  j = model::readJsonFile(kCoarse);
+  j = railflex::readJsonFile(kCoarse);
   j["wheel"]["rim_inner_radius"] = 0.5;
   try {
     wheelsetGeometryFromJson(j, "w.json");

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/model/json_file.h"
+#include "core/base/json_file.h"
 #include "core/model/scenario.h"
 #include "core/model/scenario_schema.h"
 #include "test_support.h"
@@ -40,10 +40,10 @@ TEST(Scenario, DefaultsFilledAndRoundTripIsLossless) {
   EXPECT_DOUBLE_EQ(s.contact.nu, 0.28);
   const auto dir = railflex::testing::scratchDir();
   model::saveScenario(s, dir / "a.json");
-  const json saved = model::readJsonFile(dir / "a.json");
+  const json saved = railflex::readJsonFile(dir / "a.json");
   // Saved document = normalized input: every field present, and loading it again changes nothing.
   IssueList issues;
-  EXPECT_EQ(saved, model::normalize(minimal(), model::scenarioSchema(), "", issues));
+  EXPECT_EQ(saved, schema::normalize(minimal(), model::scenarioSchema(), "", issues));
   EXPECT_EQ(model::toJson(model::scenarioFromJson(saved)), saved);
   EXPECT_FALSE(std::filesystem::exists(dir / "a.json.tmp"));
 }

@@ -1,7 +1,7 @@
 // Unit tests of subsystem expansion (core/model/subsystems.h, docs/subsystems.md).
 #include <gtest/gtest.h>
 
-#include "core/model/json_file.h"
+#include "core/base/json_file.h"
 #include "core/model/scenario.h"
 #include "core/model/subsystems.h"
 
@@ -108,7 +108,7 @@ TEST(Subsystems, ElementsOnTheGroundMoveWithTheInstance) {
 
 TEST(Subsystems, MistakesAreReportedWithTheirPointers) {
   json doc = twoBogieDocument();
-  doc["vehicle"]["instances"][1]["name"] = "front";                        // duplicate
+  doc["vehicle"]["instances"][1]["name"] = "front";                          // duplicate
   doc["vehicle"]["instances"][1]["parameters"] = {{"primary_stifness", 1}};  // misspelt
   doc["vehicle"]["instances"].push_back({{"name", "c"}, {"subsystem", "bogy"}});
   doc["subsystems"]["bogie"]["vehicle"]["bodies"][0]["mass"] = "$box_mass";  // undeclared

@@ -14,12 +14,12 @@
 
 #include <gtest/gtest.h>
 
+#include "core/base/json_file.h"
 #include "core/base/monitor.h"
 #include "core/engine/model.h"
 #include "core/engine/simulation.h"
 #include "core/engine/state.h"
 #include "core/engine/vehicle_builder.h"
-#include "core/model/json_file.h"
 #include "test_support.h"
 
 using namespace railflex;
@@ -89,7 +89,7 @@ TEST(BogieIntegratorsValidation, AllIntegratorsGiveTheSameWheelsetLateralDisplac
 
 // The scenario file may name every integrator the factory knows, and nothing else.
 TEST(BogieIntegratorsValidation, ScenarioAcceptsTheIntegratorNames) {
-  auto doc = model::readJsonFile(railflex::testing::sourceDir() / "examples" / "bogie.json");
+  auto doc = railflex::readJsonFile(railflex::testing::sourceDir() / "examples" / "bogie.json");
   for (const char* name : {"cvode_bdf", "park", "ida_dense", "ida_klu"}) {
     doc["simulation"]["integrator"] = name;
     EXPECT_TRUE(engine::checkScenarioDocument(doc, "bogie.json").empty()) << name;

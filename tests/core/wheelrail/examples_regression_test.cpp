@@ -18,9 +18,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "core/base/json_file.h"
 #include "core/engine/model.h"
 #include "core/engine/run.h"
-#include "core/model/json_file.h"
 #include "core/wheelrail/elastic_wheelset_fixture.h"
 #include "test_support.h"
 
@@ -94,7 +94,7 @@ class ExamplesRegression : public ::testing::TestWithParam<Example> {};
 
 TEST_P(ExamplesRegression, ChannelsEqualTheReference) {
   const Example example = GetParam();
-  nlohmann::json scenario = model::readJsonFile(sourceDir() / "examples" / (std::string(example.name) + ".json"));
+  nlohmann::json scenario = railflex::readJsonFile(sourceDir() / "examples" / (std::string(example.name) + ".json"));
   scenario["simulation"]["end_time"] = example.end_time;
   for (auto& w : scenario["vehicle"]["wheelsets"])
     if (w.contains("elastic")) w["elastic"]["modal"] = coarseWheelsetModal().string();

@@ -10,11 +10,11 @@
 
 #include <gtest/gtest.h>
 
+#include "core/base/json_file.h"
 #include "core/base/monitor.h"
 #include "core/engine/model.h"
 #include "core/engine/simulation.h"
 #include "core/engine/state.h"
-#include "core/model/json_file.h"
 #include "core/model/scenario.h"
 #include "test_support.h"
 
@@ -24,7 +24,7 @@ using namespace railflex;
 // 5 m/s box rates: 11,679 failures in 20,636 steps over 0.1 s, 81 s wall). Tolerance: at most 1 % of the
 // steps fail, and the wheels stay in contact (normal force > 0 at every 5 ms sample).
 TEST(MasslessRailSpeed, BogieAt20MetresPerSecondRunsSmoothlyWithConsistentBoxSpin) {
-  auto document = model::readJsonFile(railflex::testing::sourceDir() / "examples" / "bogie.json");
+  auto document = railflex::readJsonFile(railflex::testing::sourceDir() / "examples" / "bogie.json");
   const double speed = 20.0, radius = document["vehicle"]["wheelsets"][0]["radius"];
   document["simulation"]["speed"] = speed;
   document["simulation"]["end_time"] = 0.3;

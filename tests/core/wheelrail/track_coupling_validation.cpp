@@ -9,11 +9,11 @@
 #include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
 
+#include "core/base/json_file.h"
 #include "core/base/monitor.h"
 #include "core/engine/model.h"
 #include "core/engine/simulation.h"
 #include "core/engine/state.h"
-#include "core/model/json_file.h"
 #include "core/model/scenario.h"
 #include "core/wheelrail/conical_contact.h"
 #include "test_support.h"
@@ -101,7 +101,7 @@ double sumOverWheels(const Probe& p, const char* quantity) {
 }
 
 CurveResult steadyBogieCurve(double radius, double cant, double speed) {
-  json doc = model::readJsonFile(railflex::testing::sourceDir() / "examples" / "bogie.json");
+  json doc = railflex::readJsonFile(railflex::testing::sourceDir() / "examples" / "bogie.json");
   doc["track"] = {
       {"route",
        {{"elements",

@@ -4,11 +4,11 @@
 #include <gtest/gtest.h>
 
 #include "allocation_counter.h"
+#include "core/base/json_file.h"
 #include "core/base/monitor.h"
 #include "core/engine/model.h"
 #include "core/engine/simulation.h"
 #include "core/engine/state.h"
-#include "core/model/json_file.h"
 #include "core/model/scenario.h"
 #include "core/wheelrail/elastic_wheelset_fixture.h"
 #include "test_support.h"
@@ -89,7 +89,7 @@ TEST(ElasticSystemAllocation, DerivativeOfTheElasticBogieAllocatesNothing) {
 // the vehicle's right-hand side and the track's prediction, flexibility and update (docs/track.md 9.5).
 TEST(ElasticTrackAllocation, CoupledResidualAndTrackStepAllocateNothing) {
   if (!railflex::testing::kAllocationCounting) GTEST_SKIP() << "malloc is the sanitizer's in this build";
-  auto document = model::readJsonFile(railflex::testing::sourceDir() / "examples" / "elastic-track.json");
+  auto document = railflex::readJsonFile(railflex::testing::sourceDir() / "examples" / "elastic-track.json");
   document["track"]["model"]["elastic"]["deformation_output_rate"] = 0;  // samples copy q by design
   const auto model = engine::Model::finalize(model::scenarioFromJson(document, "elastic-track.json"));
   const auto& system = model->system();

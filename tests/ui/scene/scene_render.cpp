@@ -8,11 +8,11 @@
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
+#include "core/base/json_file.h"
 #include "core/base/monitor.h"
 #include "core/engine/model.h"
 #include "core/engine/simulation.h"
 #include "core/engine/state.h"
-#include "core/model/json_file.h"
 #include "core/model/scenario.h"
 #include "ui/image_compare.h"
 #include "ui/scene/result_plot.h"
@@ -84,7 +84,7 @@ TEST(SceneRender, BogieExampleWithBodiesMatchesBaseline) {
 // (circle geometry), and a wheelset is posed at its track-relative channels on it.
 TEST(SceneRender, CurvedRouteIsDrawnAlongItsCircle) {
   ASSERT_TRUE(scene::haveDisplay()) << "render tests need an X display: run under xvfb-run";
-  nlohmann::json document = model::readJsonFile(kExample);
+  nlohmann::json document = railflex::readJsonFile(kExample);
   const double R = 100.0;
   document["track"] = {
       {"length", 200.0},

@@ -26,7 +26,7 @@
 #include <QToolButton>
 #include <QUndoStack>
 
-#include "core/model/schema.h"
+#include "core/base/schema.h"
 #include "core/track/elastic_track.h"
 #include "ui/gui_test_support.h"
 #include "ui/scene/snapshot.h"
@@ -303,7 +303,7 @@ TEST(TrackLayoutEditorGui, FileFieldsAreChosenWithTheBrowseButton) {
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&editor));
   QString offered_start;
   QString answer = QString::fromStdString((dir / "measured" / "run1.csv").string());
-  widgets::setFileChooser([&](QWidget*, const model::Field& f, const QString& start) {
+  widgets::setFileChooser([&](QWidget*, const schema::Field& f, const QString& start) {
     EXPECT_EQ(f.key, "file");
     offered_start = start;
     return answer;

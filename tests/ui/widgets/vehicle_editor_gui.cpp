@@ -18,8 +18,8 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkRenderer.h>
 
-#include "core/model/json_file.h"
-#include "core/model/schema.h"
+#include "core/base/json_file.h"
+#include "core/base/schema.h"
 #include "ui/gui_test_support.h"
 #include "ui/scene/snapshot.h"
 #include "ui/widgets/main_window.h"
@@ -172,7 +172,7 @@ TEST_F(VehicleEditorGui, VisualMeshFilesAreDrawnAndBadOnesFallBackToTheBox) {
     std::ofstream bad(dir / "broken.obj");
     bad << "this is not a mesh\n";
   }
-  auto doc = model::readJsonFile(RAILFLEX_SOURCE_DIR "/examples/bogie.json");
+  auto doc = railflex::readJsonFile(RAILFLEX_SOURCE_DIR "/examples/bogie.json");
   doc["vehicle"]["bodies"][4]["visual"] = "frame.obj";
   std::ofstream(dir / "bogie_visual.json") << doc.dump(2);
   doc["vehicle"]["bodies"][4]["visual"] = "broken.obj";
@@ -194,7 +194,7 @@ TEST_F(VehicleEditorGui, VisualMeshFileIsChosenWithTheBrowseButton) {
   w.scenarioTree()->selectPointer("/vehicle/bodies/4");
   settle();
   const auto folder = std::filesystem::path(RAILFLEX_SOURCE_DIR) / "examples";
-  widgets::setFileChooser([&](QWidget*, const model::Field& f, const QString& start) {
+  widgets::setFileChooser([&](QWidget*, const schema::Field& f, const QString& start) {
     EXPECT_EQ(f.key, "visual");
     EXPECT_EQ(std::filesystem::path(start.toStdString()), folder) << "starts in the scenario's folder";
     return QString::fromStdString((folder / "meshes" / "frame.obj").string());

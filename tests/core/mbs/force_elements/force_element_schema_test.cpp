@@ -128,6 +128,6 @@ TEST(ForceElementSchema, EveryTypeHasADocumentedSchema) {
     const auto& spec = forceElementSpec(type);
     EXPECT_FALSE(spec.description.empty()) << type;
     for (const auto& f : spec.fields) EXPECT_FALSE(f.description.empty()) << type << "/" << f.key;
-    EXPECT_NE(model::toMarkdown(spec).find("| `name` |"), std::string::npos);
+    EXPECT_NE(schema::toMarkdown(spec).find("| `name` |"), std::string::npos);
   }
 }

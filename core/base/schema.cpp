@@ -1,11 +1,11 @@
-#include "core/model/schema.h"
+#include "core/base/schema.h"
 
 #include <cmath>
 #include <set>
 
 #include <fmt/format.h>
 
-namespace railflex::model {
+namespace railflex::schema {
 
 using nlohmann::json;
 
@@ -318,4 +318,4 @@ std::string toMarkdown(const ObjectSpec& root) {
   return out;
 }
 
-}  // namespace railflex::model
+}  // namespace railflex::schema

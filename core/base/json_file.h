@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace railflex::model {
+namespace railflex {
 
 // Parses a JSON file; throws InputError ("file: line L, column C: ...") on unreadable or malformed input.
 nlohmann::json readJsonFile(const std::filesystem::path& file);
@@ -16,4 +16,4 @@ void writeJsonFile(const std::filesystem::path& file, const nlohmann::json& docu
 // Writes any text atomically.
 void writeTextFileAtomic(const std::filesystem::path& file, const std::string& text);
 
-}  // namespace railflex::model
+}  // namespace railflex

@@ -1,4 +1,4 @@
-#include "core/model/json_file.h"
+#include "core/base/json_file.h"
 
 #include <fstream>
 #include <sstream>
@@ -7,7 +7,7 @@
 
 #include "core/base/error.h"
 
-namespace railflex::model {
+namespace railflex {
 
 nlohmann::json parseJsonText(const std::string& text, const std::string& file) {
   try {
@@ -69,4 +69,4 @@ void writeJsonFile(const std::filesystem::path& file, const nlohmann::json& docu
   writeTextFileAtomic(file, document.dump(2) + "\n");
 }
 
-}  // namespace railflex::model
+}  // namespace railflex

@@ -1,10 +1,10 @@
 // Tests of core/model/schema.cpp: strict validation, defaults, pointers in messages.
 #include <gtest/gtest.h>
 
-#include "core/model/schema.h"
+#include "core/base/schema.h"
 
 using namespace railflex;
-using namespace railflex::model;
+using namespace railflex::schema;
 using nlohmann::json;
 
 namespace {

@@ -12,7 +12,7 @@
 
 #include "core/base/error.h"
 
-namespace railflex::model {
+namespace railflex::schema {
 
 // ExternalArray: an array of objects whose content a higher layer validates (e.g. force elements,
 // one schema per "type"); normalize() only checks that it is an array of objects.
@@ -112,4 +112,4 @@ std::string describeType(const Field& field);
 // Markdown reference of a schema tree (tables of fields with type, unit, default, description).
 std::string toMarkdown(const ObjectSpec& root);
 
-}  // namespace railflex::model
+}  // namespace railflex::schema
