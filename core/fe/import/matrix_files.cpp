@@ -112,7 +112,8 @@ SparseMatrix readAbaqusMtx(const std::filesystem::path& file, const Mesh& mesh, 
   while (in.next(line)) {
     const auto s = trimmed(line);
     if (s.empty() || s[0] == '*') continue;  // "**" comments, "*MATRIX" headers
-    const auto f = splitFields(s, ',');
+    // Abaqus/CAE writes the rows separated by commas or, for FORMAT=COORDINATE, by spaces ("1 1  8.2e+09").
+    const auto f = s.find(',') != std::string::npos ? splitFields(s, ',') : splitWhitespace(s);
     int r = -1, c = -1;
     double v = 0;
     if (f.size() == 5) {

@@ -108,6 +108,15 @@ TEST(FeImportMatrices, AbaqusCoordinateFormatOverSortedNodes) {
       if (it.row() >= c) text += fmt::format("{}, {}, {:.17g}\n", it.row() + 1, c + 1, it.value());
   const auto Kc = io::readAbaqusMtx(test::writeText(dir / "c.mtx", text), mesh, fixed);
   EXPECT_EQ((Kc - K).norm(), 0.0);
+  // As Abaqus/CAE writes it: space-separated rows ("1 1  8.238577604155140e+09"), both formats.
+  std::string spaced = "** coordinate format, space separated\n";
+  for (int c = 0; c < K.outerSize(); ++c)
+    for (SparseMatrix::InnerIterator it(K, c); it; ++it)
+      if (it.row() >= c) spaced += fmt::format("{} {}  {:.15e}\n", it.row() + 1, c + 1, it.value());
+  const auto Ks = io::readAbaqusMtx(test::writeText(dir / "s.mtx", spaced), mesh, fixed);
+  EXPECT_LE((Ks - K).norm(), 1e-14 * K.norm());
+  const auto Km = io::readAbaqusMtx(fixture("abaqus/bar_STIF1.mtx"), mesh, fixed);  // comma rows still read
+  EXPECT_EQ((Km - K).norm(), 0.0);
   std::filesystem::remove_all(dir);
 }
 
