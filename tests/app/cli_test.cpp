@@ -8,7 +8,10 @@
 #include <cstdio>
 #include <fstream>
 
+#include <cmath>
+
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "core/results/result_file.h"
 #include "test_support.h"
@@ -60,6 +63,45 @@ TEST(Cli, VersionAndHelp) {
     EXPECT_EQ(r.code, 0) << sub;
     EXPECT_NE(r.output.find("Usage"), std::string::npos) << sub;
   }
+}
+
+// railflex psd on a run of the Klingel example: the lateral motion's PSD peaks at Klingel's frequency
+// V / (2 pi sqrt(r0 s / lambda)) (5 m/s, r0 = 0.46 m, s = 0.75 m, lambda = 0.1: 0.428 Hz) within one bin, and
+// its rms is the rms of the time signal within 3 %: the 7 s window holds 3 periods, so the 5.12 s segment
+// (0.195 Hz bins) weights 2.2 periods by the Hann window (the estimator's Parseval consistency on
+// well-resolved signals, 1 %, is checked in tests/core/results/power_spectrum_validation.cpp).
+TEST(Cli, PsdOfARunPeaksAtTheKlingelFrequency) {
+  const auto dir = scratchDir();
+  ASSERT_EQ(runCli("run " + exampleScenario().string() + " --out " + dir.string()).code, 0);
+  const auto result = dir / "results.h5";
+  ASSERT_TRUE(fs::exists(result)) << "the example writes results.h5";
+  const auto r = runCli("psd " + result.string() + " --channel /wheelset1/y --from 1 --resolution 0.2 --json");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j["unit"], "m^2/Hz");
+  const std::vector<double> f = j["frequency"], psd = j["psd"];
+  size_t peak = 1;
+  for (size_t k = 1; k < psd.size(); ++k)
+    if (psd[k] > psd[peak]) peak = k;
+  const double klingel = 5.0 / (2 * M_PI * std::sqrt(0.46 * 0.75 / 0.1));
+  EXPECT_NEAR(f[peak], klingel, j["df"].get<double>()) << "peak at " << f[peak] << " Hz";
+  const railflex::results::ResultFile file(result);
+  const auto t = file.read("/time"), y = file.read("/wheelset1/y");
+  double mean = 0, square = 0, n = 0;
+  for (size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= 1 - 1e-12) mean += y[i], n += 1;
+  mean /= n;
+  for (size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= 1 - 1e-12) square += (y[i] - mean) * (y[i] - mean);
+  const double rms = std::sqrt(square / n);
+  EXPECT_NEAR(j["rms"].get<double>(), rms, 0.03 * rms);
+  // Bad input: an unknown channel and a window too short, each named.
+  const auto unknown = runCli("psd " + result.string() + " --channel /nope");
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_NE(unknown.output.find("/nope"), std::string::npos) << unknown.output;
+  const auto short_window = runCli("psd " + result.string() + " --channel /wheelset1/y --from 7.99");
+  EXPECT_EQ(short_window.code, 2);
+  EXPECT_NE(short_window.output.find("at least 16"), std::string::npos) << short_window.output;
 }
 
 TEST(Cli, RunWritesResultFileAndSaysWhere) {
