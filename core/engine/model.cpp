@@ -1,5 +1,9 @@
 #include "core/engine/model.h"
 
+#include <cmath>
+
+#include <fmt/format.h>
+
 #include "core/base/json_file.h"
 #include "core/engine/vehicle_builder.h"
 
@@ -28,6 +32,44 @@ std::shared_ptr<const Model> Model::finalize(const model::Scenario& scenario) {
   issues.throwIfAny();
   m->channels_ = ChannelTable::build(*m->system_);
   return m;
+}
+
+std::string Model::stateEntryName(int i) const {
+  static constexpr const char* kMotionNames[mbs::kJointMotions] = {"tx", "ty", "tz", "rz", "rx", "ry"};
+  const auto& tree = system_->tree();
+  const int n = tree.coordinateCount();
+  if (i >= 0 && i < 2 * n) {
+    const int k = i % n;
+    const char* rate = i < n ? "" : " rate";
+    for (int b = 0; b < tree.bodyCount(); ++b)
+      for (int m = 0; m < mbs::kJointMotions; ++m)
+        if (tree.coordinateIndex(b, static_cast<mbs::JointMotion>(m)) == k)
+          return fmt::format("{} {}{}", tree.bodies()[b].name, kMotionNames[m], rate);
+    for (size_t e = 0; e < tree.elasticBodies().size(); ++e) {
+      const int offset = tree.modalOffset(static_cast<int>(e));
+      if (k >= offset && k < offset + tree.elasticBodies()[e].model->modes())
+        return fmt::format("{} modal coordinate w{}{}", tree.bodies()[tree.elasticBodies()[e].body].name,
+                           k - offset + 1, rate);
+    }
+  }
+  for (const auto& slot : system_->forceElements())
+    if (i >= slot.state_offset && i < slot.state_offset + slot.element->stateSize())
+      return fmt::format("{} state {}", slot.element->name(), i - slot.state_offset + 1);
+  if (i >= system_->trackStateOffset() && i < system_->stateSize())
+    return fmt::format("track state {}", i - system_->trackStateOffset() + 1);
+  return fmt::format("state entry {}", i);
+}
+
+void Model::checkFinite(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& channel_values) const {
+  for (Eigen::Index i = 0; i < x.size(); ++i)
+    if (!std::isfinite(x[i]))
+      throw NumericalError(t, stateEntryName(static_cast<int>(i)),
+                           fmt::format("became {} (the results up to the previous sample are kept)", x[i]));
+  for (Eigen::Index i = 0; i < channel_values.size(); ++i)
+    if (!std::isfinite(channel_values[i]))
+      throw NumericalError(
+          t, channels()[static_cast<size_t>(i)].path,
+          fmt::format("became {} (the results up to the previous sample are kept)", channel_values[i]));
 }
 
 ChannelWorkspace Model::makeChannelWorkspace() const {

@@ -48,6 +48,12 @@ class Model {
                         const wheelrail::TrackRunState* run = nullptr) const;
   ChannelWorkspace makeChannelWorkspace() const;
 
+  // What state entry i is ("wheelset1 rx rate", "wheelset1 modal coordinate w3", "damper1 state 1",
+  // "track state 4"), for messages.
+  std::string stateEntryName(int i) const;
+  // Throws NumericalError at t naming the first state entry or channel that is NaN or infinite.
+  void checkFinite(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& channel_values) const;
+
  private:
   Model() = default;
   model::Scenario scenario_;

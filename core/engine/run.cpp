@@ -48,6 +48,7 @@ RunOutcome runModel(const Model& model, const std::filesystem::path& result_file
       recorder.recordTrackStats(run->stats());
     }
     model.evaluateChannels(state.t, state.x, values, state.track.get(), channel_ws);
+    model.checkFinite(state.t, state.x, values);  // a NaN stops the run before it reaches the file
     recorder.append(state.t, values, state.stats);
     observer.onSample(state.t, std::span<const double>(values.data(), static_cast<size_t>(values.size())));
     progress.time = state.t;

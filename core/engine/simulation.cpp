@@ -4,6 +4,9 @@
 #include <chrono>
 #include <cmath>
 
+#include <fmt/format.h>
+
+#include "core/base/error.h"
 #include "core/solver/integrator.h"
 #include "core/solver/park_integrator.h"
 #include "core/solver/sparsity_detection.h"
@@ -11,6 +14,32 @@
 namespace railflex::engine {
 
 namespace {
+
+// The step-size collapse check: every kStallWindow steps, the rate of the window projects the steps still
+// needed to the end time; two windows in a row that project more than kStallSteps stop the run. A
+// legitimate stiff run takes 10^4-10^5 steps per simulated second, so a run that needs 5e7 more steps has
+// met an absurd input (a spin of 1e18 rad/s, a body 1e12 m away) or an unresolvable stiffness.
+constexpr long kStallWindow = 20000;
+constexpr double kStallSteps = 5e7;
+
+void watchProgress(const Model& model, const solver::Integrator& integrator, StallWatch& watch) {
+  const auto stats = integrator.stats();
+  if (stats.steps - watch.steps < kStallWindow) return;
+  const double t = integrator.time();
+  const double advanced = t - watch.t;
+  const double steps = static_cast<double>(stats.steps - watch.steps);
+  const double projected = advanced > 0 ? steps * (model.endTime() - t) / advanced : HUGE_VAL;
+  watch.strikes = projected > kStallSteps ? watch.strikes + 1 : 0;
+  watch.steps = stats.steps;
+  watch.t = t;
+  if (watch.strikes >= 2)
+    throw NumericalError(t, "integrator",
+                         fmt::format("the step size has collapsed: the last {:.0f} steps advanced the run by {:.3g} s "
+                                     "(last step {:.3g} s), so it would need about {:.2g} more steps to reach {} s. "
+                                     "Look for an absurd value in the scenario (an initial velocity or spin, a "
+                                     "position or attachment far away, a stiffness) or a much too small max_step",
+                                     steps, advanced, stats.last_step, projected, model.endTime()));
+}
 
 // A track model with a periodic update (the elastic track, docs/track.md 9.5): the vehicle integrator is
 // Park's method at the update's fixed step, in lockstep with it; its end time is the last whole step at or
@@ -67,6 +96,7 @@ AdvanceStatus advance(const Model& model, State& state, double until, Monitor& m
       system->periodicUpdate(t, x, *state.track, *state.workspace);
     }
     integrator.step();
+    watchProgress(model, integrator, state.stall);
   }
   integrator.interpolate(until, state.x);
   state.t = until;

@@ -15,6 +15,14 @@ class Integrator;
 
 namespace railflex::engine {
 
+// Watches the integrator's progress over windows of steps (simulation.cpp): a run whose step size has
+// collapsed stops instead of running for days.
+struct StallWatch {
+  long steps = 0;   // integrator steps at the start of the window
+  double t = 0;     // simulated time there [s]
+  int strikes = 0;  // windows in a row that projected too many steps
+};
+
 struct StateSnapshot {
   double t = 0;
   Eigen::VectorXd x;
@@ -39,6 +47,7 @@ struct State {
   std::unique_ptr<solver::Integrator> integrator;
   // Scratch of the integrator's evaluations (recomputable; allocated once with the integrator).
   std::unique_ptr<wheelrail::RailVehicleWorkspace> workspace;
+  StallWatch stall;
 
   StateSnapshot snapshot() const { return {t, x, stats}; }
 };
