@@ -2,7 +2,7 @@
 file(GLOB RAILFLEX_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 if(NOT RAILFLEX_GUI)
   # Commands that render need the VTK scene layer.
-  list(FILTER RAILFLEX_CLI_SOURCES EXCLUDE REGEX "cmd_snapshot\\.cpp$|_scene\\.cpp$")
+  list(FILTER RAILFLEX_CLI_SOURCES EXCLUDE REGEX "cmd_snapshot\\.cpp$|cmd_plot\\.cpp$|_scene\\.cpp$")
 endif()
 add_executable(railflex ${RAILFLEX_CLI_SOURCES})
 target_link_libraries(railflex PRIVATE railflex_core CLI11::CLI11 railflex_warnings)

@@ -1,11 +1,11 @@
 // railflex snapshot SCENARIO --out PNG [--size WxH] [--time T]: renders the 3D scene offscreen.
 #include <filesystem>
 #include <iostream>
-#include <regex>
 
 #include <fmt/format.h>
 
 #include "app/cli/command.h"
+#include "app/cli/image_size.h"
 #include "core/base/monitor.h"
 #include "core/engine/model.h"
 #include "core/engine/simulation.h"
@@ -26,17 +26,6 @@ struct Options {
   std::string camera = "perspective";
 };
 
-std::pair<int, int> parseSize(const std::string& text) {
-  static const std::regex pattern(R"((\d{1,5})x(\d{1,5}))");
-  std::smatch m;
-  if (std::regex_match(text, m, pattern)) {
-    const int w = std::stoi(m[1]), h = std::stoi(m[2]);
-    if (w >= 16 && h >= 16 && w <= 8192 && h <= 8192) return {w, h};
-  }
-  throw InputError("", "--size",
-                   fmt::format("expected WIDTHxHEIGHT in pixels, each 16..8192 (e.g. 1280x720), got \"{}\"", text));
-}
-
 scene::CameraPreset parseCamera(const std::string& name) {
   if (name == "perspective") return scene::CameraPreset::Perspective;
   if (name == "front") return scene::CameraPreset::Front;
@@ -46,7 +35,7 @@ scene::CameraPreset parseCamera(const std::string& name) {
 }
 
 int run(const Options& o) {
-  const auto [width, height] = parseSize(o.size);
+  const auto [width, height] = parseImageSize(o.size);
   const auto preset = parseCamera(o.camera);
   if (!(o.scale > 0)) throw InputError("", "--scale", "expected a positive factor");
   const std::filesystem::path out(o.out);

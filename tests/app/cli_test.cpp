@@ -6,6 +6,7 @@
 #include <array>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 
 #include <cmath>
@@ -102,6 +103,34 @@ TEST(Cli, PsdOfARunPeaksAtTheKlingelFrequency) {
   const auto short_window = runCli("psd " + result.string() + " --channel /wheelset1/y --from 7.99");
   EXPECT_EQ(short_window.code, 2);
   EXPECT_NE(short_window.output.find("at least 16"), std::string::npos) << short_window.output;
+}
+
+// railflex plot: time series and PSD charts as PNG files of the size asked for (the picture itself is pinned
+// by tests/ui/scene/channel_chart_render.cpp).
+TEST(Cli, PlotWritesTimeAndPsdCharts) {
+  ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "plot renders: run under xvfb-run";
+  const auto dir = scratchDir();
+  ASSERT_EQ(runCli("run " + exampleScenario().string() + " --out " + dir.string()).code, 0);
+  const auto result = (dir / "results.h5").string();
+  auto pngSize = [](const fs::path& png) {  // width and height from the IHDR chunk
+    std::ifstream in(png, std::ios::binary);
+    std::array<unsigned char, 24> h{};
+    in.read(reinterpret_cast<char*>(h.data()), h.size());
+    auto be = [&](int i) { return (h[i] << 24) | (h[i + 1] << 16) | (h[i + 2] << 8) | h[i + 3]; };
+    return std::pair<int, int>{be(16), be(20)};
+  };
+  const auto time_png = dir / "y.png", psd_png = dir / "psd.png";
+  const auto t = runCli("plot " + result + " --channel /wheelset1/y --channel /wheelset1/z --size 640x400 --out " +
+                        time_png.string());
+  ASSERT_EQ(t.code, 0) << t.output;
+  EXPECT_EQ(pngSize(time_png), std::make_pair(640, 400));
+  const auto p = runCli("plot " + result + " --channel /wheelset1/y --psd --from 1 --out " + psd_png.string());
+  ASSERT_EQ(p.code, 0) << p.output;
+  EXPECT_EQ(pngSize(psd_png), std::make_pair(1200, 700));
+  const auto bad = runCli("plot " + result + " --channel /nope --out " + (dir / "x.png").string());
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.output.find("/nope"), std::string::npos) << bad.output;
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
 }
 
 TEST(Cli, RunWritesResultFileAndSaysWhere) {
