@@ -204,41 +204,40 @@ void ModalReductionPage::reduce() {
   status_->setText(tr("Reducing %1 DOFs with %2 interface set(s) on a worker thread...")
                        .arg(session_.statistics.dofs)
                        .arg(settings.cb.interface_sets.size()));
-  job_->start(
-      [this, settings, model, system, revision, timer](JobControl& control) -> BackgroundJob::Delivery {
-        control.report(-1, tr("hashing the source files"));
-        auto in = std::make_shared<fe::ReductionInputs>(settings);
-        in->mesh = model->mesh;
-        if (model->hasStiffness() || model->hasMass()) in->matrices = *system;
-        std::string hashes;
-        for (const auto& f : model->files) hashes += fe::hashFile(f) + ";";
-        in->source_hash = fe::hashText(hashes);
-        control.checkCancelled();
-        control.report(-1, tr("Craig-Bampton reduction"));
-        auto body = std::make_shared<const fe::ModalBody>(fe::reduce(*in));
-        return [this, body, revision, timer] {
-          if (revision != session_.revision) return;
-          body_ = body;
-          // The reduction's checks travel in the provenance (core/fe/model_input.cpp).
-          const auto p = nlohmann::json::parse(body->provenance, nullptr, false);
-          full_model_hz_.resize(0);
-          orthonormality_error_ = -1;
-          if (p.is_object()) {
-            if (p.contains("full_model_hz")) {
-              const auto f = p["full_model_hz"].get<std::vector<double>>();
-              full_model_hz_ = Eigen::Map<const Eigen::VectorXd>(f.data(), static_cast<Eigen::Index>(f.size()));
-            }
-            orthonormality_error_ = p.value("orthonormality_error", -1.0);
-          }
-          summary_ = tr("%1 modes (orthogonalized Craig-Bampton set, rigid-body modes removed), "
-                        "max |HᵀMH − I| = %2, mass %3 kg, reduced in %4 s.")
-                         .arg(body->frequencies_hz.size())
-                         .arg(orthonormality_error_, 0, 'g', 2)
-                         .arg(body->mass, 0, 'g', 6)
-                         .arg(timer->elapsed() / 1000.0, 0, 'f', 2);
-          status_->setText(summary_);
-        };
-      });
+  job_->start([this, settings, model, system, revision, timer](JobControl& control) -> BackgroundJob::Delivery {
+    control.report(-1, tr("hashing the source files"));
+    auto in = std::make_shared<fe::ReductionInputs>(settings);
+    in->mesh = model->mesh;
+    if (model->hasStiffness() || model->hasMass()) in->matrices = *system;
+    std::string hashes;
+    for (const auto& f : model->files) hashes += fe::hashFile(f) + ";";
+    in->source_hash = fe::hashText(hashes);
+    control.checkCancelled();
+    control.report(-1, tr("Craig-Bampton reduction"));
+    auto body = std::make_shared<const fe::ModalBody>(fe::reduce(*in));
+    return [this, body, revision, timer] {
+      if (revision != session_.revision) return;
+      body_ = body;
+      // The reduction's checks travel in the provenance (core/fe/model_input.cpp).
+      const auto p = nlohmann::json::parse(body->provenance, nullptr, false);
+      full_model_hz_.resize(0);
+      orthonormality_error_ = -1;
+      if (p.is_object()) {
+        if (p.contains("full_model_hz")) {
+          const auto f = p["full_model_hz"].get<std::vector<double>>();
+          full_model_hz_ = Eigen::Map<const Eigen::VectorXd>(f.data(), static_cast<Eigen::Index>(f.size()));
+        }
+        orthonormality_error_ = p.value("orthonormality_error", -1.0);
+      }
+      summary_ = tr("%1 modes (orthogonalized Craig-Bampton set, rigid-body modes removed), "
+                    "max |HᵀMH − I| = %2, mass %3 kg, reduced in %4 s.")
+                     .arg(body->frequencies_hz.size())
+                     .arg(orthonormality_error_, 0, 'g', 2)
+                     .arg(body->mass, 0, 'g', 6)
+                     .arg(timer->elapsed() / 1000.0, 0, 'f', 2);
+      status_->setText(summary_);
+    };
+  });
   setBusy(true);  // after start: isComplete() now sees the running job
 }
 
