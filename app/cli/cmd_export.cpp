@@ -22,11 +22,7 @@ int exportResults(const Options& o) {
     return kOk;
   }
   if (o.csv.empty()) throw InputError(o.result, "--csv", "expected an output file (--csv FILE) or --list");
-  for (const auto& p : o.channels) {
-    bool known = false;
-    for (const auto& c : file.channels()) known = known || c.path == p;
-    if (!known) throw InputError(o.result, p, "no such channel (see railflex export --list)");
-  }
+  for (const auto& p : o.channels) file.channel(p);  // throws for an unknown channel
   results::exportCsv(file, o.channels, o.csv);
   std::cout << "csv: " << o.csv << '\n';
   return kOk;

@@ -31,26 +31,23 @@ int plot(const Options& o) {
   const auto [width, height] = parseImageSize(o.size);
   const results::ResultFile file(o.result);
   const std::vector<double> time = file.read("/time");
-  size_t first = 0, last = time.size();
-  while (first < time.size() && o.from >= 0 && time[first] < o.from - 1e-12) ++first;
-  while (last > first && o.to >= 0 && time[last - 1] > o.to + 1e-12) --last;
-  if (last - first < (o.psd ? 16u : 2u))
-    throw InputError(o.result, "--from/--to", fmt::format("{} samples in the window", last - first));
+  const auto window = results::sampleWindow(time, o.from, o.to);
+  const size_t first = window.first, last = window.last;
+  if (window.size() < (o.psd ? 16u : 2u))
+    throw InputError(o.result, "--from/--to",
+                     fmt::format("{} samples in the window: a chart needs at least {}", window.size(), o.psd ? 16 : 2));
+  const double dt = o.psd ? results::uniformStep(time, window, o.result) : 0.0;
   scene::ChartSpec spec;
   std::string unit;
   bool one_unit = true;
   for (const auto& path : o.channels) {
-    const results::ChannelInfo* info = nullptr;
-    for (const auto& c : file.channels())
-      if (c.path == path) info = &c;
-    if (!info) throw InputError(o.result, path, "no such channel (see railflex export --list)");
+    const results::ChannelInfo* info = &file.channel(path);
     if (&path != &o.channels.front() && info->unit != unit) one_unit = false;
     unit = info->unit;
     const std::vector<double> values = file.read(path);
     scene::ChartCurve curve;
     curve.label = info->unit.empty() ? path : fmt::format("{} [{}]", path, info->unit);
     if (o.psd) {
-      const double dt = (time[last - 1] - time[first]) / static_cast<double>(last - first - 1);
       results::WelchSettings settings;
       settings.resolution = o.resolution;
       const auto s = results::welch(std::span<const double>(values.data() + first, last - first), dt, settings);

@@ -25,28 +25,17 @@ struct Options {
 
 int psd(const Options& o) {
   const results::ResultFile file(o.result);
-  const results::ChannelInfo* info = nullptr;
-  for (const auto& c : file.channels())
-    if (c.path == o.channel) info = &c;
-  if (!info) throw InputError(o.result, o.channel, "no such channel (see railflex export --list)");
+  const results::ChannelInfo* info = &file.channel(o.channel);
   if (o.csv && o.json) throw InputError("", "--csv", "choose one of --csv and --json");
   if (o.resolution < 0 || !std::isfinite(o.resolution))
     throw InputError("", "--resolution", fmt::format("expected a bin width >= 0 Hz, got {}", o.resolution));
   const std::vector<double> time = file.read("/time"), values = file.read(o.channel);
-  // The samples within [from, to].
-  size_t first = 0, last = time.size();
-  while (first < time.size() && o.from >= 0 && time[first] < o.from - 1e-12) ++first;
-  while (last > first && o.to >= 0 && time[last - 1] > o.to + 1e-12) --last;
-  if (last - first < 16)
+  const auto window = results::sampleWindow(time, o.from, o.to);
+  const size_t first = window.first, last = window.last;
+  if (window.size() < 16)
     throw InputError(o.result, "--from/--to",
-                     fmt::format("{} samples of {} in the window: a PSD needs at least 16", last - first, o.channel));
-  const double dt = (time[last - 1] - time[first]) / static_cast<double>(last - first - 1);
-  for (size_t i = first + 1; i < last; ++i)
-    if (std::abs(time[i] - time[i - 1] - dt) > 1e-6 * dt)
-      throw InputError(o.result, "/time",
-                       fmt::format("the samples are not uniform (step {} s at t = {} s against {} s): a PSD needs a "
-                                   "constant output rate",
-                                   time[i] - time[i - 1], time[i], dt));
+                     fmt::format("{} samples of {} in the window: a PSD needs at least 16", window.size(), o.channel));
+  const double dt = results::uniformStep(time, window, o.result);
   results::WelchSettings settings;
   settings.resolution = o.resolution;
   settings.window = o.window == "rectangular" ? results::SpectralWindow::Rectangular : results::SpectralWindow::Hann;

@@ -1,15 +1,15 @@
 #pragma once
-// Power spectral density of a uniformly sampled result channel by Welch's averaged periodogram: segments of
-// a power-of-two length with 50 % overlap, each with its mean removed and windowed (Hann by default), FFT
-// (FFTW), averaged. One-sided, in unit^2/Hz, scaled so that the integral over frequency is the mean square
-// of the signal (Parseval): rms = sqrt(sum psd df). Reference: P.D. Welch, "The use of fast Fourier
-// transform for the estimation of power spectra", IEEE Trans. Audio Electroacoust. 15 (1967) 70-73.
+// Power spectral density of a uniformly sampled result channel: Welch's averaged periodogram
+// (core/base/welch.h) with the segment chosen from a wanted resolution. One-sided, in unit^2/Hz, scaled so
+// that the integral over frequency is the mean square of the signal (Parseval): rms = sqrt(sum psd df).
 #include <span>
 #include <vector>
 
+#include "core/base/welch.h"
+
 namespace railflex::results {
 
-enum class SpectralWindow { Hann, Rectangular };
+using railflex::SpectralWindow;
 
 struct WelchSettings {
   // Wanted bin width [Hz]: the shortest power-of-two segment that reaches it (at most the signal). 0: the

@@ -2,6 +2,7 @@
 
 #include <hdf5.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -151,6 +152,31 @@ TrackDeformationLayout ResultFile::trackDeformationLayout() const {
   layout.sleeper_y = ints("sleeper_y");
   layout.sleeper_roll = ints("sleeper_roll");
   return layout;
+}
+
+const ChannelInfo& ResultFile::channel(const std::string& path) const {
+  for (const auto& c : channels_)
+    if (c.path == path) return c;
+  throw InputError(file_.string(), path, "no such channel (see railflex export --list)");
+}
+
+SampleWindow sampleWindow(const std::vector<double>& time, double from, double to) {
+  SampleWindow w{0, time.size()};
+  while (w.first < time.size() && from >= 0 && time[w.first] < from - 1e-12) ++w.first;
+  while (w.last > w.first && to >= 0 && time[w.last - 1] > to + 1e-12) --w.last;
+  return w;
+}
+
+double uniformStep(const std::vector<double>& time, const SampleWindow& w, const std::string& file) {
+  if (w.size() < 2) return 0.0;
+  const double dt = (time[w.last - 1] - time[w.first]) / static_cast<double>(w.size() - 1);
+  for (size_t i = w.first + 1; i < w.last; ++i)
+    if (std::abs(time[i] - time[i - 1] - dt) > 1e-6 * dt)
+      throw InputError(file, "/time",
+                       fmt::format("the samples are not uniform (step {} s at t = {} s against {} s): a PSD needs a "
+                                   "constant output rate",
+                                   time[i] - time[i - 1], time[i], dt));
+  return dt;
 }
 
 void exportCsv(const ResultFile& results, const std::vector<std::string>& paths, const std::filesystem::path& csv) {

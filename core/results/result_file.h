@@ -46,6 +46,8 @@ class ResultFile {
   ResultFile& operator=(const ResultFile&) = delete;
 
   const std::vector<ChannelInfo>& channels() const { return channels_; }
+  // The channel with `path`; throws InputError (file, path) naming the way to list them when there is none.
+  const ChannelInfo& channel(const std::string& path) const;
   std::vector<double> read(const std::string& path) const;  // "/time" or a channel path
   RunInfo runInfo() const;
   double solverStatistic(const std::string& name) const;  // "/solver/<name>"
@@ -62,6 +64,16 @@ class ResultFile {
   long long fid_ = -1;
   std::vector<ChannelInfo> channels_;
 };
+
+// The samples [first, last) of a run's times within [from, to] (a negative bound leaves that side open).
+struct SampleWindow {
+  size_t first = 0, last = 0;
+  size_t size() const { return last - first; }
+};
+SampleWindow sampleWindow(const std::vector<double>& time, double from, double to);
+// The constant sampling interval of the window; throws InputError (file, "/time") at the first step that
+// differs from it by more than 1e-6 of it.
+double uniformStep(const std::vector<double>& time, const SampleWindow& window, const std::string& file);
 
 // Writes the selected channels (all when `paths` is empty) as CSV with a header of path [unit].
 void exportCsv(const ResultFile& results, const std::vector<std::string>& paths, const std::filesystem::path& csv);

@@ -13,7 +13,7 @@
 
 #include "core/base/error.h"
 #include "core/track/csv_table.h"
-#include "core/track/fftw_planner.h"
+#include "core/base/fftw_planner.h"
 
 namespace railflex::track {
 

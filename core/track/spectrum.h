@@ -1,6 +1,6 @@
 #pragma once
-// Spectral check of sampled irregularities: Welch's averaged periodogram (Hann window, 50 % overlap,
-// FFTW) as a one-sided PSD in m^2/(rad/m), and the RMS in wavelength bands against a target PSD.
+// Spectral check of sampled irregularities: Welch's averaged periodogram (core/base/welch.h, Hann window)
+// as a one-sided PSD in m^2/(rad/m), and the RMS in wavelength bands against a target PSD.
 #include <cstddef>
 #include <vector>
 

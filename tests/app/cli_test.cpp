@@ -103,6 +103,12 @@ TEST(Cli, PsdOfARunPeaksAtTheKlingelFrequency) {
   const auto short_window = runCli("psd " + result.string() + " --channel /wheelset1/y --from 7.99");
   EXPECT_EQ(short_window.code, 2);
   EXPECT_NE(short_window.output.find("at least 16"), std::string::npos) << short_window.output;
+  const auto both = runCli("psd " + result.string() + " --channel /wheelset1/y --csv --json");
+  EXPECT_EQ(both.code, 2);
+  EXPECT_NE(both.output.find("--csv"), std::string::npos) << both.output;
+  const auto negative = runCli("psd " + result.string() + " --channel /wheelset1/y --resolution -1");
+  EXPECT_EQ(negative.code, 2);
+  EXPECT_NE(negative.output.find("--resolution"), std::string::npos) << negative.output;
 }
 
 // railflex plot: time series and PSD charts as PNG files of the size asked for (the picture itself is pinned

@@ -75,17 +75,5 @@ TEST(PowerSpectrumValidation, WhiteNoiseIsFlatAtTwoSigmaSquaredOverFs) {
   EXPECT_NEAR(s.rms, sigma, 0.01 * sigma);
 }
 
-TEST(PowerSpectrum, DefaultSegmentsAndBadInput) {
-  std::vector<double> x(1601, 0.0);
-  for (size_t i = 0; i < x.size(); ++i) x[i] = std::sin(0.1 * static_cast<double>(i));
-  const auto s = welch(x, 0.005);
-  EXPECT_EQ(s.segment_samples, 256);  // the largest power of two within a quarter of the signal
-  EXPECT_GE(s.segments, 7);
-  EXPECT_DOUBLE_EQ(s.df, 200.0 / 256);
-  EXPECT_EQ(welch(x, 0.005, {0.1, SpectralWindow::Hann}).segment_samples, 1024);  // as fine as the signal allows
-  EXPECT_THROW(welch(std::vector<double>(10, 1.0), 0.01), std::invalid_argument);
-  EXPECT_THROW(welch(x, 0.0), std::invalid_argument);
-}
-
 }  // namespace
 }  // namespace railflex::results

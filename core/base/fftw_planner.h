@@ -4,8 +4,8 @@
 // thread may run at once.
 #include <mutex>
 
-namespace railflex::track {
+namespace railflex {
 
 std::mutex& fftwPlannerMutex();
 
-}  // namespace railflex::track
+}  // namespace railflex
