@@ -42,6 +42,10 @@ struct WheelsetMotion {
   double speed = 0;  // forward speed V [m/s]
   double omega = 0;  // wheelset spin about its axle, positive for forward rolling [rad/s]
   double lateral_velocity = 0, yaw_rate = 0;
+  // Roll rate about the track's x and vertical velocity (track plane normal) of the wheelset centre: small
+  // for a rigid wheelset, but an elastic wheel's profile rolls and bounces with its modes, and leaving
+  // them out of the contact point's velocity couples the modes non-conservatively (they flutter).
+  double roll_rate = 0, vertical_velocity = 0;
 };
 
 enum class NormalMethod { Hertz, KikPiotrowski };

@@ -330,7 +330,8 @@ std::shared_ptr<const wheelrail::RailVehicleSystem> buildSystem(const model::Sce
       w.mass = built->mass, w.inertia = built->inertia;
       built->tree_body.body = body;
       on_track.wheelset = std::make_shared<const wheelrail::ElasticWheelsetBody>(
-          body, static_cast<int>(elastic.size()), built->tree_body.model->modes(), built->rims);
+          body, static_cast<int>(elastic.size()), built->tree_body.model, built->rims,
+          wheelrail::rimLoadRuleFromName(w.elastic.contact_forces).value_or(wheelrail::RimLoadRule::ShapeFunctions));
       elastic.push_back(std::move(built->tree_body));
       on_track.control_nodes = std::move(built->control_nodes);
     } else {

@@ -9,8 +9,8 @@ namespace {
 
 using Mat3 = Eigen::Matrix3d;
 using Vec3 = Eigen::Vector3d;
-using Deriv = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 8>;  // dN/d(natural) or dN/dx, 3 x n
-using Shape = Eigen::Matrix<double, 1, Eigen::Dynamic, 1, 1, 8>;  // N, 1 x n
+using Deriv = ShapeDerivatives;
+using Shape = ShapeValues;
 using BMat = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 24>;  // strain-displacement, 6 x 3n
 
 constexpr double kHexSign[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
@@ -21,8 +21,9 @@ struct IntegrationPoint {
   double weight;
 };
 
-// Shape functions and their natural derivatives at xi.
-void shape(ElementType type, const Vec3& xi, Shape& N, Deriv& dN) {
+}  // namespace
+
+void shapeFunctions(ElementType type, const Vec3& xi, Shape& N, Deriv& dN) {
   if (type == ElementType::Hex8) {
     N.resize(8);
     dN.resize(3, 8);
@@ -53,6 +54,8 @@ void shape(ElementType type, const Vec3& xi, Shape& N, Deriv& dN) {
     }
   }
 }
+
+namespace {
 
 // Integration points. Hex8: 2x2x2 Gauss ordered like the nodes (needed by the stress extrapolation).
 // Wedge6: 3-point triangle rule (exact for quadratics) times 2-point Gauss.
@@ -104,7 +107,7 @@ void pointData(ElementType type, const ElementCoords& X, const Vec3& xi, bool in
                double detJ0, PointData& p) {
   Shape N;
   Deriv dN;
-  shape(type, xi, N, dN);
+  shapeFunctions(type, xi, N, dN);
   const Mat3 J = dN * X;  // J(i, j) = d x_j / d xi_i
   p.detJ = J.determinant();
   const Deriv dNdx = J.inverse() * dN;
@@ -122,7 +125,7 @@ void pointData(ElementType type, const ElementCoords& X, const Vec3& xi, bool in
 void centreJacobian(ElementType type, const ElementCoords& X, Mat3& J0inv, double& detJ0) {
   Shape N;
   Deriv dN;
-  shape(type, type == ElementType::Hex8 ? Vec3::Zero() : Vec3(1.0 / 3, 1.0 / 3, 0), N, dN);
+  shapeFunctions(type, type == ElementType::Hex8 ? Vec3::Zero() : Vec3(1.0 / 3, 1.0 / 3, 0), N, dN);
   const Mat3 J0 = dN * X;
   detJ0 = J0.determinant();
   J0inv = J0.inverse();
@@ -146,7 +149,7 @@ double minJacobian(ElementType type, const ElementCoords& X) {
   Shape N;
   Deriv dN;
   for (const auto& ip : integrationPoints(type)) {
-    shape(type, ip.xi, N, dN);
+    shapeFunctions(type, ip.xi, N, dN);
     m = std::min(m, (dN * X).determinant());
   }
   return m;
@@ -174,7 +177,7 @@ Hex8iBlocks hex8iBlocks(const ElementCoords& X, const IsotropicMaterial& materia
     b.Kuu.noalias() += w * p.B.transpose() * DB;
     b.Kua.noalias() += w * DB.transpose() * p.G;
     b.Kaa.noalias() += w * p.G.transpose() * D * p.G;
-    shape(ElementType::Hex8, ip.xi, N, dN);
+    shapeFunctions(ElementType::Hex8, ip.xi, N, dN);
     const Vec3 P = Vec3::Ones() - ip.xi.cwiseProduct(ip.xi);  // bubble values 1 - xi_i^2
     const double wm = w * material.rho;
     m_uu.noalias() += wm * N.transpose() * N;
@@ -238,7 +241,7 @@ void elementMass(ElementType type, const ElementCoords& X, double rho, MassType 
   Shape N;
   Deriv dN;
   for (const auto& ip : integrationPoints(type)) {
-    shape(type, ip.xi, N, dN);
+    shapeFunctions(type, ip.xi, N, dN);
     const double w = ip.weight * (dN * X).determinant() * rho;
     m.noalias() += w * N.transpose() * N;
   }
@@ -308,7 +311,7 @@ void elementNodalStress(ElementType type, const ElementCoords& X, const Isotropi
       const int k = a % 3;
       at = Vec3(2.0 * (rs[k][0] - 1.0 / 6), 2.0 * (rs[k][1] - 1.0 / 6), a < 3 ? -s3 : s3);
     }
-    shape(type, at, N, dN);
+    shapeFunctions(type, at, N, dN);
     stress.row(a) = N * gauss;
   }
 }

@@ -33,7 +33,15 @@ using ElementVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 24, 1>;
 // Stress at the element nodes (rows = nodes, Voigt columns xx yy zz xy yz zx).
 using ElementStress = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 8, 6>;
 
+// Shape functions N (1 x nodes) and their derivatives by the natural coordinates (3 x nodes).
+using ShapeValues = Eigen::Matrix<double, 1, Eigen::Dynamic, 1, 1, 8>;
+using ShapeDerivatives = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 8>;
+
 ElementCoords elementCoords(const Mesh& mesh, const Element& element);
+
+// The element's shape functions at natural coordinates xi: hex8 N_a = 1/8 (1 + xi xi_a)(1 + eta eta_a)
+// (1 + zeta zeta_a) on [-1, 1]^3; wedge6 area coordinates (1 - r - s, r, s) times (1 -+ t) / 2.
+void shapeFunctions(ElementType type, const Eigen::Vector3d& xi, ShapeValues& N, ShapeDerivatives& dN);
 
 void elementStiffness(ElementType type, const ElementCoords& X, const IsotropicMaterial& material,
                       HexFormulation formulation, ElementMatrix& K);

@@ -121,6 +121,7 @@ WheelsetSpec wheelsetFromJson(const json& j) {
   w.elastic.max_modes = el["max_modes"];
   w.elastic.fmax = el["fmax"];
   w.elastic.damping_ratio = el["damping_ratio"];
+  w.elastic.contact_forces = el["contact_forces"];
   for (const auto& node : el["control_nodes"]) w.elastic.control_nodes.push_back({node["name"], vec3(node["point"])});
   return w;
 }
@@ -227,6 +228,7 @@ static json elasticToJson(const ElasticWheelsetSpec& e) {
           {"max_modes", e.max_modes},
           {"fmax", e.fmax},
           {"damping_ratio", e.damping_ratio},
+          {"contact_forces", e.contact_forces},
           {"control_nodes", nodes}};
 }
 

@@ -48,6 +48,7 @@ struct ElasticWheelsetSpec {
   int max_modes = -1;         // -1: all
   double fmax = 0;            // [Hz], 0: no limit
   double damping_ratio = -1;  // -1: the file's
+  std::string contact_forces = "shape_functions";  // shape_functions | inverse_distance | pose_transpose
   std::vector<ControlNodeSpec> control_nodes;
 };
 

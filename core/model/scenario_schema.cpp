@@ -80,6 +80,12 @@ Spec elasticWheelsetSpec() {
           number("damping_ratio", "", "Modal damping of every mode (fraction of critical); -1: the file's.")
               .defaults(-1.0)
               .range(-1.0, 1.0),
+          choice("contact_forces", {"shape_functions", "inverse_distance", "pose_transpose"},
+                 "How each contact patch's force reaches the mesh: the shape functions of the element under "
+                 "the patch (the paper's second algorithm), the two-stage inverse-distance split over the "
+                 "face's nodes (its first), or the transpose of the profile pose fit "
+                 "(docs/methods/elastic-body.md section 9.3).")
+              .defaults("shape_functions"),
           objectArray("control_nodes", controlNodeSpec(), "Output points (displacement, von Mises stress)."),
       }});
 }

@@ -3,13 +3,9 @@
 namespace railflex::wheelrail {
 
 namespace {
-// Why each one is refused: the elastic rim's pose fit has been validated with the conical contact only (the
-// multipoint profile contact on the posed profile needs the rim check and its own validation), and the
-// elastic track's implicit force solve does not yet take the wheel's own flexibility under the contact.
+// Why it is refused: the elastic track's implicit force solve does not yet take the wheel's own
+// flexibility under the contact.
 constexpr RefusedCombination kRefused[] = {
-    {WheelsetKind::Elastic, ContactKind::Profile, std::nullopt, "contact/model",
-     "an elastic wheelset rolls on the conical contact of its fitted rim pose; the profile contact is for rigid "
-     "wheelsets (use \"conical\" here)"},
     {WheelsetKind::Elastic, std::nullopt, TrackDynamics::Elastic, "/track/model/type",
      "elastic wheelsets on the elastic track are not coupled yet: use a rigid wheelset or another track model"},
 };

@@ -73,6 +73,8 @@ WheelContactState evaluateConicalContact(const ConicalWheelsetGeometry& g, const
   c.force_track = c.normal_force * c.normal_track + c.creep_force.fx * t_x + c.creep_force.fy * t_y;
   wrench.addForceAt(A * c.force_track, p_inertial, k.r_track);
   wrench.moment += c.creep_force.mz * (A * c.normal_track);
+  c.patch_loads[0] = {c.point_track, c.normal_track, c.force_track, c.creep_force.mz};
+  c.patch_count = 1;
   return c;
 }
 

@@ -1,11 +1,13 @@
 #include "core/wheelrail/elastic_rim.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
 #include <utility>
 
 #include <fmt/format.h>
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 
 #include "core/base/error.h"
@@ -14,6 +16,45 @@ namespace railflex::wheelrail {
 
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
+
+namespace {
+
+// The solid element under each face of a running surface: the one element holding the face's four nodes
+// (i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1).
+std::vector<RimFaceElement> faceElements(const fe::Mesh& mesh, const std::vector<std::vector<int>>& nodes) {
+  const int sections = static_cast<int>(nodes.size()), count = static_cast<int>(nodes[0].size());
+  std::vector<std::vector<int>> elements_of(static_cast<size_t>(mesh.nodeCount()));
+  for (int e = 0; e < static_cast<int>(mesh.elements.size()); ++e)
+    for (int a = 0; a < fe::nodeCount(mesh.elements[e].type); ++a)
+      elements_of[static_cast<size_t>(mesh.elements[e].nodes[a])].push_back(e);
+  std::vector<RimFaceElement> faces;
+  faces.reserve(static_cast<size_t>(sections * (count - 1)));
+  for (int j = 0; j < sections; ++j)
+    for (int i = 0; i + 1 < count; ++i) {
+      const int j1 = (j + 1) % sections;
+      const std::array<int, 4> corner{nodes[j][i], nodes[j][i + 1], nodes[j1][i + 1], nodes[j1][i]};
+      int found = -1;
+      for (int e : elements_of[static_cast<size_t>(corner[0])]) {
+        const auto& el = mesh.elements[static_cast<size_t>(e)];
+        const auto end = el.nodes.begin() + fe::nodeCount(el.type);
+        if (std::all_of(corner.begin() + 1, corner.end(),
+                        [&](int k) { return std::find(el.nodes.begin(), end, k) != end; })) {
+          found = e;
+          break;
+        }
+      }
+      if (found < 0)
+        throw InputError("", "revolved/profile_nodes_2d",
+                         fmt::format("no element under the running surface between profile nodes {} and {} of "
+                                     "section {}",
+                                     i, i + 1, j));
+      const auto& el = mesh.elements[static_cast<size_t>(found)];
+      faces.push_back({el.type, el.nodes, fe::elementCoords(mesh, el)});
+    }
+  return faces;
+}
+
+}  // namespace
 
 ElasticWheelsetRims::ElasticWheelsetRims(const fe::Mesh& mesh, const mbs::ElasticBodyData& body) {
   const auto& rs = mesh.revolved;
@@ -55,28 +96,33 @@ ElasticWheelsetRims::ElasticWheelsetRims(const fe::Mesh& mesh, const mbs::Elasti
       rim.r.push_back(std::hypot(p.x(), p.z()));
       rim.centroid += Eigen::Vector2d(p.y(), -rim.r.back()) / count;
     }
-    // Least squares of the pose: rows (1, 0, -(z - c_z)) and (0, 1, y - c_y) per node.
-    Eigen::MatrixXd D = Eigen::MatrixXd::Zero(2 * count, 3);
+    // Least squares of the pose (dy, dz, dphi, dx): rows (1, 0, -(z - c_z), 0), (0, 1, y - c_y, 0) and
+    // (0, 0, 0, 1) per node (axial, vertical, tangential).
+    Eigen::MatrixXd D = Eigen::MatrixXd::Zero(3 * count, 4);
     for (int i = 0; i < count; ++i) {
-      D.row(2 * i) << 1, 0, -(-rim.r[i] - rim.centroid.y());
-      D.row(2 * i + 1) << 0, 1, rim.y[i] - rim.centroid.x();
+      D.row(3 * i) << 1, 0, -(-rim.r[i] - rim.centroid.y()), 0;
+      D.row(3 * i + 1) << 0, 1, rim.y[i] - rim.centroid.x(), 0;
+      D.row(3 * i + 2) << 0, 0, 0, 1;
     }
-    const Eigen::Matrix3d DtD = D.transpose() * D;
+    const Eigen::Matrix4d DtD = D.transpose() * D;
     if (std::abs(DtD.determinant()) < 1e-18)
       throw InputError("", "revolved/profile_nodes_2d", "the running-surface nodes do not determine a profile pose");
-    const Eigen::MatrixXd F = DtD.inverse() * D.transpose();  // 3 x 2 count
+    const Eigen::MatrixXd F = DtD.inverse() * D.transpose();  // 4 x 3 count
     rim.pose_modes.resize(sections_);
     for (int j = 0; j < sections_; ++j) {
       const double a = j * d_alpha_;
-      const Vector3d e_r(std::sin(a), 0, std::cos(a));
-      Eigen::MatrixXd d(2 * count, nm);  // (axial, -radial) displacement per mode
+      // Section j's radial and tangential directions; turned to the bottom (the contact), they are -z and -x.
+      const Vector3d e_r(std::sin(a), 0, std::cos(a)), e_t(std::cos(a), 0, -std::sin(a));
+      Eigen::MatrixXd d(3 * count, nm);  // (axial, -radial, -tangential) displacement per mode
       for (int i = 0; i < count; ++i) {
         const auto Hk = body.H.middleRows(3 * static_cast<Eigen::Index>(rim.nodes[j][i]), 3);
-        d.row(2 * i) = Hk.row(1);
-        d.row(2 * i + 1) = -(e_r.transpose() * Hk);
+        d.row(3 * i) = Hk.row(1);
+        d.row(3 * i + 1) = -(e_r.transpose() * Hk);
+        d.row(3 * i + 2) = -(e_t.transpose() * Hk);
       }
       rim.pose_modes[j] = F * d;
     }
+    rim.face_elements = faceElements(mesh, rim.nodes);
   }
   // Left is +y (the track frame's convention); the mesh's own order of the running surfaces may differ.
   if (wheels_[0].centroid.x() < wheels_[1].centroid.x()) std::swap(wheels_[0], wheels_[1]);
@@ -105,7 +151,7 @@ WheelPose wheelPose(const ElasticWheelsetRims& rims, Side side, double pitch,
   const auto& P0 = rim.pose_modes[static_cast<size_t>(p.sections.j0)];
   const auto& P1 = rim.pose_modes[static_cast<size_t>(p.sections.j1)];
   const double t = p.sections.t;
-  Vector3d a, b;
+  Eigen::Vector4d a, b;
   a.noalias() = P0 * w;
   b.noalias() = P1 * w;
   p.pose = (1 - t) * a + t * b;
@@ -117,9 +163,7 @@ WheelPose wheelPose(const ElasticWheelsetRims& rims, Side side, double pitch,
 
 mbs::BodyKinematics posedWheelKinematics(const mbs::BodyKinematics& k, const ElasticWheelRim& rim, const WheelPose& p) {
   const Matrix3d A_ns = mbs::rotationYawRoll(k.angles[0], k.angles[1]);
-  const double cy = rim.centroid.x(), cz = rim.centroid.y();
-  const Vector3d d0(0, p.pose[0] + p.pose[2] * cz, p.pose[1] - p.pose[2] * cy);
-  const Vector3d d0_rate(0, p.pose_rate[0] + p.pose_rate[2] * cz, p.pose_rate[1] - p.pose_rate[2] * cy);
+  const Vector3d d0 = poseOffset(rim, p.pose), d0_rate = poseOffset(rim, p.pose_rate);
   mbs::BodyKinematics e = k;
   const Vector3d offset = A_ns * d0;
   e.r_track = k.r_track + offset;
@@ -131,21 +175,13 @@ mbs::BodyKinematics posedWheelKinematics(const mbs::BodyKinematics& k, const Ela
   return e;
 }
 
-void addContactModalForce(const ElasticWheelsetRims& rims, Side side, const WheelPose& pose, const WheelContactState& c,
-                          const Matrix3d& A_inertial_local, const Vector3d& origin, const mbs::BodyKinematics& k,
-                          Eigen::Ref<Eigen::VectorXd> Q_modal) {
-  if (!c.in_contact || Q_modal.size() == 0) return;
-  const auto& rim = rims.wheel(side);
-  const Matrix3d A_ns = mbs::rotationYawRoll(k.angles[0], k.angles[1]);
-  const Vector3d F = A_ns.transpose() * (A_inertial_local * c.force_track);
-  const Vector3d p = A_ns.transpose() * (origin + A_inertial_local * c.point_track - k.r_track);
-  const Vector3d M = A_ns.transpose() * (c.creep_force.mz * (A_inertial_local * c.normal_track));
-  // The profile centroid where the pose has put it; g_phi is the moment about it (axis x).
-  const double cy = rim.centroid.x() + pose.pose[0], cz = rim.centroid.y() + pose.pose[1];
-  const Vector3d g(F.y(), F.z(), (p.y() - cy) * F.z() - (p.z() - cz) * F.y() + M.x());
-  const double t = pose.sections.t;
-  Q_modal.noalias() += (1 - t) * (rim.pose_modes[static_cast<size_t>(pose.sections.j0)].transpose() * g);
-  Q_modal.noalias() += t * (rim.pose_modes[static_cast<size_t>(pose.sections.j1)].transpose() * g);
+Vector3d poseOffset(const ElasticWheelRim& rim, const Eigen::Vector4d& pose) {
+  const double cy = rim.centroid.x(), cz = rim.centroid.y();
+  return {pose[3], pose[0] + pose[2] * cz, pose[1] - pose[2] * cy};
+}
+
+Vector3d undoPose(const ElasticWheelRim& rim, const Eigen::Vector4d& pose, const Vector3d& p_posed) {
+  return Eigen::AngleAxisd(-pose[2], Vector3d::UnitX()) * (p_posed - poseOffset(rim, pose));
 }
 
 }  // namespace railflex::wheelrail

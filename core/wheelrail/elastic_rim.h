@@ -4,28 +4,27 @@
 //  1. the rim section at the contact: the lowest point of the wheel is at section angle
 //     a_c = pi - pitch (section j lies at j d_alpha about +y); the two neighbouring sections j0, j1 and
 //     the interpolation weight t = a_c / d_alpha - j0;
-//  2. the elastic pose of the wheel profile there: shift (dy, dz) in the section plane and roll dphi
-//     about the tangential axis (x of the non-spinning frame at the bottom), fitted by least squares to
-//     the axial and radial elastic displacements of the section's profile nodes,
-//       min sum_i |d_i - (dy, dz) - dphi e_x x (p_i - c)|^2,  p_i = (y_i, -r_i), c their centroid,
+//  2. the elastic pose of the wheel profile there (the paper's fit): shift (dx, dy, dz) and roll dphi about
+//     the tangential axis (x of the non-spinning frame at the bottom), fitted by least squares to the
+//     elastic displacements of the section's profile nodes,
+//       min sum_i |d_i - (dx, dy, dz) - dphi e_x x (p_i - c)|^2,  p_i = (0, y_i, -r_i), c their centroid,
 //     interpolated linearly between j0 and j1. The fit is linear in w, so it is precomputed per section
-//     as a 3 x nm matrix ("pose modes");
+//     as a 4 x nm matrix ("pose modes"). Its rate is the material rate (from wdot): the wheel particles at
+//     the contact, whose velocity the creepages need;
 //  3. the wheel-rail contact model (contact_model.h) is evaluated for the wheel's frame displaced by
-//     that pose: origin r + A_ns (0, dy + dphi c_z, dz - dphi c_y), roll + dphi, its velocity from wdot;
-//  4. the contact force goes back onto the rim through the transpose of the same map (virtual work of
-//     the posed profile): the in-plane force and the moment about the profile centroid, weighted
-//     (1 - t) and t on the two sections, spread over the section's profile nodes by the least-squares
-//     weights D (D^T D)^-1 (they sum to that force and moment); the whole contact wrench acts on the
-//     frame as for a rigid wheelset. Kinematics and forces are then one consistent (conservative) map;
-//     spreading onto the few nodes next to the contact point instead makes the coupling stiffness
-//     non-symmetric, and the coarse wheelset fluttered (lifted off its rails) that way.
+//     that pose: origin r + A_ns (dx, dy + dphi c_z, dz - dphi c_y), roll + dphi, its velocity from wdot;
+//  4. the contact forces go to the rim's nodes by one of the rules of rim_loads.h (the paper's shape
+//     functions of the element under each patch by default); the whole contact wrench acts on the frame as
+//     for a rigid wheelset.
 // The Euler (non-rotating mesh) approach is not implemented.
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "core/fe/element.h"
 #include "core/fe/mesh.h"
 #include "core/mbs/elastic_body.h"
 #include "core/mbs/rigid_body.h"
@@ -33,11 +32,23 @@
 
 namespace railflex::wheelrail {
 
+// The solid element under a face of the running surface and its undeformed node positions.
+struct RimFaceElement {
+  fe::ElementType type = fe::ElementType::Hex8;
+  std::array<int, 8> nodes{};
+  fe::ElementCoords X;  // body frame [m]
+};
+
 struct ElasticWheelRim {
   std::vector<double> y, r;                 // profile node coordinates in the section plane [m] (axial, radial)
   Eigen::Vector2d centroid;                 // of (y, -r)
   std::vector<std::vector<int>> nodes;      // per section: the 3D node of each profile node
-  std::vector<Eigen::MatrixXd> pose_modes;  // per section: 3 x nm, (dy, dz, dphi) per unit w
+  std::vector<Eigen::MatrixXd> pose_modes;  // per section: 4 x nm, (dy, dz, dphi, dx) per unit w
+  // The element under the face between profile nodes i, i + 1 and sections j, j + 1: [j * (count - 1) + i].
+  std::vector<RimFaceElement> face_elements;
+  // The inverse-distance rule's weights of the face corners and the faces' order along the profile are
+  // those of this structure: corners (i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1).
+  int segments() const { return static_cast<int>(y.size()) - 1; }
 };
 
 // The rim structure of an elastic wheelset (immutable).
@@ -74,8 +85,8 @@ struct ElasticControlNode {
 
 // The profile pose of one wheel at the contact section (non-spinning frame at the bottom).
 struct WheelPose {
-  Eigen::Vector3d pose = Eigen::Vector3d::Zero();       // dy, dz [m], dphi [rad]
-  Eigen::Vector3d pose_rate = Eigen::Vector3d::Zero();  // its material rate from wdot
+  Eigen::Vector4d pose = Eigen::Vector4d::Zero();       // dy, dz [m], dphi [rad], dx [m]
+  Eigen::Vector4d pose_rate = Eigen::Vector4d::Zero();  // its material rate from wdot
   ElasticWheelsetRims::SectionPair sections;
 };
 
@@ -86,13 +97,9 @@ WheelPose wheelPose(const ElasticWheelsetRims& rims, Side side, double pitch,
 mbs::BodyKinematics posedWheelKinematics(const mbs::BodyKinematics& k, const ElasticWheelRim& rim,
                                          const WheelPose& pose);
 
-// Modal generalized force of the contact (force and point in local track axes, as WheelContactState),
-// the transpose of the pose kinematics: Q_w += P(pitch)^T g with g = (F_y, F_z, moment about the posed
-// profile centroid along x) in the non-spinning frame; k: the wheelset frame's kinematics. Equivalent to
-// nodal forces f = D (D^T D)^-1 g on the section's profile nodes (they sum to g's force and moment). The
-// rigid part of the contact wrench acts on the frame as for a rigid wheelset.
-void addContactModalForce(const ElasticWheelsetRims& rims, Side side, const WheelPose& pose, const WheelContactState& c,
-                          const Eigen::Matrix3d& A_inertial_local, const Eigen::Vector3d& origin_inertial,
-                          const mbs::BodyKinematics& k, Eigen::Ref<Eigen::VectorXd> Q_modal);
+// The posed profile's rigid map (non-spinning frame, wheelset centre origin): a point p0 of the undeformed
+// profile is at d0 + R_x(dphi) p0 on the posed one. undoPose maps a point of the posed profile back.
+Eigen::Vector3d poseOffset(const ElasticWheelRim& rim, const Eigen::Vector4d& pose);
+Eigen::Vector3d undoPose(const ElasticWheelRim& rim, const Eigen::Vector4d& pose, const Eigen::Vector3d& p_posed);
 
 }  // namespace railflex::wheelrail

@@ -8,6 +8,8 @@
 
 namespace railflex::wheelrail {
 
+static_assert(kMaxPatchLoads >= contact::kMaxPatches);
+
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
@@ -30,15 +32,16 @@ WheelContactState evaluateProfileContact(const contact::WheelsetContact& c, cons
   const Vector3d v_creep = A.transpose() * (k.v_track - rail.v_material);
   const Vector3d v_normal = A.transpose() * (k.v_track - rail.v_point);
   const Vector3d axle_local = (A.transpose() * k.A_track_body).col(1);
-  // The contact takes the angular velocity as spin about the (rolled, yawed) axle plus a yaw rate about
-  // the vertical: omega = spin e + yaw_rate z (+ a roll rate about x, which it ignores). Splitting by the
-  // y components keeps the spin's own vertical part (spin e_z, nonzero once the axle rolls) out of the
-  // yaw rate.
+  // The contact takes the angular velocity as spin about the (rolled, yawed) axle plus a roll rate about
+  // x and a yaw rate about the vertical: omega = spin e + roll_rate x + yaw_rate z. Splitting by the y
+  // components keeps the spin's own x and z parts (nonzero once the axle yaws or rolls) out of the rates.
   contact::WheelsetMotion motion;
   motion.speed = v_creep.x();
   motion.lateral_velocity = v_creep.y();
+  motion.vertical_velocity = v_creep.z();
   // (A wheelset yawed or rolled far out of the track axes, e.g. derailing, falls back to the projection.)
   motion.omega = std::abs(axle_local.y()) > 0.5 ? omega_local.y() / axle_local.y() : omega_local.dot(axle_local);
+  motion.roll_rate = omega_local.x() - motion.omega * axle_local.x();
   motion.yaw_rate = omega_local.z() - motion.omega * axle_local.z();
 
   contact::WheelResult wheel;
@@ -59,6 +62,7 @@ WheelContactState evaluateProfileContact(const contact::WheelsetContact& c, cons
     force += f;
     moment += lever.cross(f) + p.tangential.force.mz * p.n_track;
     state.normal_force += p.normal.normal_force + damping;
+    state.patch_loads[static_cast<size_t>(i)] = {p.p_track + rail_shift, p.n_track, f, p.tangential.force.mz};
     if (p.normal.normal_force > largest) {
       largest = p.normal.normal_force;
       state.point_track = p.p_track + rail_shift;
@@ -75,6 +79,7 @@ WheelContactState evaluateProfileContact(const contact::WheelsetContact& c, cons
     }
   }
   state.in_contact = wheel.count > 0;
+  state.patch_count = wheel.count;
   state.force_track = force;
   wrench_on_wheelset.force += A * force;
   wrench_on_wheelset.moment += A * moment;

@@ -3,6 +3,8 @@
 // the state of its contact, the rail's motion and load there. Frame suffixes: _inertial (the ground frame
 // the bodies move in, x y horizontal, z up), _track / _local (the local track frame at the wheelset's s:
 // x along the track, y left in the canted track plane, z normal to it), _body (body axes).
+#include <array>
+
 #include <Eigen/Core>
 
 #include "core/contact/hertz.h"
@@ -32,6 +34,16 @@ struct RailUnderWheel {
   Eigen::Vector3d v_point = Eigen::Vector3d::Zero();
 };
 
+// One contact patch's load on the wheel: its force (normal damping included) at the patch point and the
+// spin creep moment about its normal. Local track frame, as WheelContactState.
+struct PatchLoad {
+  Eigen::Vector3d point_track = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal_track = Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d force_track = Eigen::Vector3d::Zero();
+  double spin_moment = 0;  // [N m] about normal_track
+};
+inline constexpr int kMaxPatchLoads = 4;  // per wheel (contact::kMaxPatches)
+
 // Everything known about one wheel's contact at one instant (also the output channels).
 struct WheelContactState {
   bool in_contact = false;
@@ -44,6 +56,9 @@ struct WheelContactState {
   contact::HertzContact patch;
   contact::Creepage creepage;
   contact::CreepForce creep_force;  // in the contact frame (x rolling, y lateral, z normal)
+  // Every patch's load (an elastic wheel takes them onto its mesh patch by patch).
+  std::array<PatchLoad, kMaxPatchLoads> patch_loads;
+  int patch_count = 0;
 };
 
 // What every wheel-rail contact model of a run shares: the elastic material of wheel and rail and the

@@ -11,9 +11,14 @@ mbs::Wrench& RigidWheelsetBody::contactWrench(mbs::MultibodyWorkspace& ws, mbs::
   return ws.wrenches[body()];
 }
 
-ElasticWheelsetBody::ElasticWheelsetBody(int body, int elastic, int modes,
-                                         std::shared_ptr<const ElasticWheelsetRims> rims)
-    : WheelsetBody(body), elastic_(elastic), modes_(modes), rims_(std::move(rims)) {}
+ElasticWheelsetBody::ElasticWheelsetBody(int body, int elastic, std::shared_ptr<const mbs::ElasticBodyModel> model,
+                                         std::shared_ptr<const ElasticWheelsetRims> rims, RimLoadRule rule)
+    : WheelsetBody(body),
+      elastic_(elastic),
+      modes_(model->modes()),
+      model_(std::move(model)),
+      rims_(std::move(rims)),
+      rule_(rule) {}
 
 void ElasticWheelsetBody::poseWheel(Side side, const mbs::MultibodyWorkspace& ws, WheelPose& pose,
                                     mbs::BodyKinematics& posed) const {
@@ -35,7 +40,7 @@ void ElasticWheelsetBody::applyContact(Side side, const RailUnderWheel& rail, co
   // Rigid part: the wrench about the posed frame's origin, moved to the body frame origin.
   ws.wrenches[body()].force += on_posed.force;
   ws.wrenches[body()].moment += on_posed.moment + (posed.r_track - k.r_track).cross(on_posed.force);
-  addContactModalForce(*rims_, side, pose, contact, rail.A_inertial_local, rail.origin, k, ew.Q_applied.tail(modes_));
+  addRimContactLoads(rule_, *rims_, model_->data().H, side, pose, contact, rail, k, ew.Q_applied.tail(modes_));
 }
 
 }  // namespace railflex::wheelrail

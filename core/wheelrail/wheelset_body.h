@@ -7,7 +7,9 @@
 #include <memory>
 
 #include "core/mbs/multibody_system.h"
+#include "core/mbs/elastic_body.h"
 #include "core/wheelrail/elastic_rim.h"
+#include "core/wheelrail/rim_loads.h"
 #include "core/wheelrail/wheel_rail.h"
 
 namespace railflex::wheelrail {
@@ -46,9 +48,12 @@ class RigidWheelsetBody final : public WheelsetBody {
 // A floating-frame elastic wheelset (Lagrange approach: the mesh turns with the wheel).
 class ElasticWheelsetBody final : public WheelsetBody {
  public:
-  // `elastic`: the body's index among the tree's elastic bodies; `modes` its modal coordinates.
-  ElasticWheelsetBody(int body, int elastic, int modes, std::shared_ptr<const ElasticWheelsetRims> rims);
+  // `elastic`: the body's index among the tree's elastic bodies, `model` its reduced body; `rule`: how the
+  // contact forces reach the mesh (rim_loads.h).
+  ElasticWheelsetBody(int body, int elastic, std::shared_ptr<const mbs::ElasticBodyModel> model,
+                      std::shared_ptr<const ElasticWheelsetRims> rims, RimLoadRule rule);
   const ElasticWheelsetRims& rims() const { return *rims_; }
+  RimLoadRule rimLoadRule() const { return rule_; }
   void poseWheel(Side side, const mbs::MultibodyWorkspace& ws, WheelPose& pose,
                  mbs::BodyKinematics& posed) const override;
   mbs::Wrench& contactWrench(mbs::MultibodyWorkspace& ws, mbs::Wrench& scratch) const override;
@@ -58,7 +63,9 @@ class ElasticWheelsetBody final : public WheelsetBody {
 
  private:
   int elastic_, modes_;
+  std::shared_ptr<const mbs::ElasticBodyModel> model_;
   std::shared_ptr<const ElasticWheelsetRims> rims_;
+  RimLoadRule rule_;
 };
 
 }  // namespace railflex::wheelrail

@@ -5,6 +5,7 @@
 // 76 Hz to 4.3 kHz, journals as interfaces).
 #include <cmath>
 #include <fstream>
+#include <map>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -62,6 +63,31 @@ std::pair<double, Eigen::Vector3d> meshInertia(const std::filesystem::path& file
   return {b.mass, b.inertia};
 }
 
+// The wheelset at rest (creeping at 1 cm/s) carrying two axle boxes on its journals, 30 % modal damping.
+nlohmann::json staticScenario(const std::string& rule, double box_mass, double y_journal) {
+  nlohmann::json s = railflex::testing::singleWheelsetScenario(
+      {{"type", "elastic"},
+       {"initial", {{"y", 0.0}}},
+       {"elastic",
+        {{"modal", "ws.rfmodal"},
+         {"contact_forces", rule},
+         {"damping_ratio", 0.3},
+         {"control_nodes", {{{"name", "axle_mid_bottom"}, {"point", {0.0, 0.0, -0.085}}}}}}}},
+      1.0);
+  s["simulation"]["speed"] = 0.01;  // > 0 (the scenario requires it); the wheel turns 1.2 deg in 1 s
+  for (int side : {1, -1}) {
+    const std::string name = side > 0 ? "box_left" : "box_right";
+    s["vehicle"]["bodies"].push_back({{"name", name}, {"mass", box_mass}, {"inertia", {20.0, 20.0, 20.0}}});
+    s["vehicle"]["joints"].push_back({{"name", name + "_bearing"},
+                                      {"type", "revolute"},
+                                      {"parent", "ws"},
+                                      {"child", name},
+                                      {"axis", "y"},
+                                      {"position_parent", {0.0, side * y_journal, 0.0}}});
+  }
+  return s;
+}
+
 }  // namespace
 
 // (1) With no modes the elastic wheelset is a rigid body of the mesh's mass and inertia: its run must
@@ -104,6 +130,68 @@ TEST(ElasticWheelsetValidation, RigidLimitReproducesTheRigidWheelset) {
   EXPECT_LT(dy_el, 0.02 * y_max);
 }
 
+// (1b) The same on real profiles (S1002 on 60E1 1:40, Kik-Piotrowski + FASTSIM): with no modes the
+// elastic wheelset is the rigid one (reference: the rigid wheelset on the profile contact,
+// profile_contact_validation.cpp; tolerance as in (1)). With the 18 modes and each nodal force rule the
+// lateral motion stays within 2 % of the rigid one and the wheel never loses contact; the normal force
+// follows the rigid one with the rim's elastic vibration on top: in RMS after the start-up ringing
+// (50 ms) within 2 % (measured 1.1 %). Its largest deviation (9 %) comes where the S1002 contact point jumps on the
+// profile and both models take a small impact, each with its own stiffness. This failed before the profile
+// contact took the roll rate into the contact point's velocity: the posed profile's elastic roll then fed
+// a lateral creepage of the wrong lever, and the 87 and 134 Hz modes fluttered (normal force 0 to 90 kN
+// from t = 5 ms). Measured: rigid limit 3e-10 m; 18 modes 1.1e-5 m of 3e-3 m, see the printed values.
+TEST(ElasticWheelsetValidation, OnRealProfilesTheRigidLimitAndEveryForceRuleFollowTheRigidWheelset) {
+  const auto dir = withModal(railflex::testing::scratchDir());
+  using railflex::testing::singleWheelsetScenario;
+  using railflex::testing::writeScenario;
+  const nlohmann::json profile = {{"model", "profile"}};
+  const auto zero = writeScenario(
+      dir, "zero.json",
+      singleWheelsetScenario(
+          {{"type", "elastic"}, {"contact", profile}, {"elastic", {{"modal", "ws.rfmodal"}, {"max_modes", 0}}}},
+          0.5));
+  const auto [mass, inertia] = meshInertia(zero);
+  const auto rigid = writeScenario(
+      dir, "rigid.json",
+      singleWheelsetScenario(
+          {{"mass", mass}, {"inertia", {inertia.x(), inertia.y(), inertia.z()}}, {"contact", profile}}, 0.5));
+  const auto a = runScenario(rigid, 0.5, 0.01), b = runScenario(zero, 0.5, 0.01);
+  double dy = 0, dfn = 0, fn_min = 0, fn_rms = 0;
+  auto compare = [&](const std::vector<RunValues>& c) {
+    dy = dfn = fn_rms = 0, fn_min = 1e30;
+    int count = 0;
+    for (size_t i = 0; i < a.size(); ++i) {
+      dy = std::max(dy, std::abs(c[i].channel("/ws/y") - a[i].channel("/ws/y")));
+      for (const char* side : {"left", "right"}) {
+        const std::string path = fmt::format("/ws/contact/{}/fn", side);
+        const double fn = a[i].channel(path), e = (c[i].channel(path) - fn) / fn;
+        dfn = std::max(dfn, std::abs(e));
+        fn_min = std::min(fn_min, c[i].channel(path));
+        if (i >= 5) fn_rms += e * e, ++count;
+      }
+    }
+    fn_rms = std::sqrt(fn_rms / count);
+  };
+  compare(b);
+  std::printf("profile contact, rigid limit: max |dy| %.2e m, max |dfn|/fn %.2e\n", dy, dfn);
+  EXPECT_LT(dy, 1e-6);
+  EXPECT_LT(dfn, 1e-3);
+  for (const char* rule : {"shape_functions", "inverse_distance", "pose_transpose"}) {
+    const auto file = writeScenario(
+        dir, fmt::format("{}.json", rule),
+        singleWheelsetScenario({{"type", "elastic"},
+                                {"contact", profile},
+                                {"elastic", {{"modal", "ws.rfmodal"}, {"contact_forces", rule}}}},
+                               0.5));
+    compare(runScenario(file, 0.5, 0.01));
+    std::printf("profile contact, 18 modes, %s: max |dy| %.2e m, |dfn|/fn max %.2e, RMS after 50 ms %.2e, min fn %.0f N\n",
+                rule, dy, dfn, fn_rms, fn_min);
+    EXPECT_LT(dy, 0.02 * 3e-3) << rule;
+    EXPECT_LT(fn_rms, 0.02) << rule;
+    EXPECT_GT(fn_min, 0.8 * 4800) << rule;
+  }
+}
+
 // (2) Static: the wheelset stands (creeps at 1 cm/s) on rigid rails carrying two 2 t axle boxes on
 // revolute joints at its journals, under gravity; modal damping 30 %, 1 s to settle on its contacts.
 // Reference: the full FE model (all 20799 DOFs, the same mesh, material and lumped masses) under the same
@@ -122,25 +210,8 @@ TEST(ElasticWheelsetValidation, RigidLimitReproducesTheRigidWheelset) {
 TEST(ElasticWheelsetValidation, StaticJournalLoadsBendTheAxleAsTheFullFeModel) {
   const auto dir = withModal(railflex::testing::scratchDir());
   const double box_mass = 2000, y_journal = 0.97, g = 9.81;
-  nlohmann::json s = railflex::testing::singleWheelsetScenario(
-      {{"type", "elastic"},
-       {"initial", {{"y", 0.0}}},
-       {"elastic",
-        {{"modal", "ws.rfmodal"},
-         {"damping_ratio", 0.3},
-         {"control_nodes", {{{"name", "axle_mid_bottom"}, {"point", {0.0, 0.0, -0.085}}}}}}}},
-      1.0);
-  s["simulation"]["speed"] = 0.01;  // > 0 (the scenario requires it); the wheel turns 1.2 deg in 1 s
-  for (int side : {1, -1}) {
-    const std::string name = side > 0 ? "box_left" : "box_right";
-    s["vehicle"]["bodies"].push_back({{"name", name}, {"mass", box_mass}, {"inertia", {20.0, 20.0, 20.0}}});
-    s["vehicle"]["joints"].push_back({{"name", name + "_bearing"},
-                                      {"type", "revolute"},
-                                      {"parent", "ws"},
-                                      {"child", name},
-                                      {"axis", "y"},
-                                      {"position_parent", {0.0, side * y_journal, 0.0}}});
-  }
+  // The rule whose nodal loads the FE reference rebuilds below.
+  const nlohmann::json s = staticScenario("pose_transpose", box_mass, y_journal);
   const auto file = railflex::testing::writeScenario(dir, "static.json", s);
   const auto runs = runScenario(file, 1.0, 0.5);
   const RunValues& r = runs.back();
@@ -204,6 +275,7 @@ TEST(ElasticWheelsetValidation, StaticJournalLoadsBendTheAxleAsTheFullFeModel) {
   };
   for (auto [rim, g_contact] : {std::pair{&L, contactLoad("left", L)}, std::pair{&R, contactLoad("right", R)}}) {
     const int count = static_cast<int>(rim->y.size());
+    // (The pose's tangential row carries F_x, zero at rest; it decouples from these three.)
     Eigen::MatrixXd D = Eigen::MatrixXd::Zero(2 * count, 3);
     for (int i = 0; i < count; ++i) {
       D.row(2 * i) << 1, 0, rim->r[i] + rim->centroid.y();
@@ -277,6 +349,33 @@ TEST(ElasticWheelsetValidation, StaticJournalLoadsBendTheAxleAsTheFullFeModel) {
   EXPECT_NEAR(vm_engine / vm_modal, 1.0, 0.01);
   EXPECT_NEAR(drop_engine / drop_fe, 1.0, 0.25);
   EXPECT_NEAR(vm_engine / vm_fe, 1.0, 0.30);
+}
+
+// (2b) The three nodal force rules put the same static wheel loads on the rim by different local
+// distributions: by Saint-Venant's principle the far field must not depend on the rule. Compared: the
+// journal drop below the tread and the axle mid-section stress of (2) at rest, each rule against the
+// shape functions (the paper's algorithm): 1 % (measured: see the printed values).
+TEST(ElasticWheelsetValidation, TheFarFieldOfTheStaticLoadDoesNotDependOnTheForceRule) {
+  const auto dir = withModal(railflex::testing::scratchDir());
+  std::map<std::string, std::pair<double, double>> measured;  // rule -> (journal drop, von Mises)
+  for (const char* rule : {"shape_functions", "inverse_distance", "pose_transpose"}) {
+    const auto file =
+        railflex::testing::writeScenario(dir, fmt::format("{}.json", rule), staticScenario(rule, 2000, 0.97));
+    const RunValues r = runScenario(file, 1.0, 1.0).back();
+    double drop = 0;
+    for (const char* side : {"left", "right"})
+      drop += 0.5 * (r.channel(fmt::format("/ws/elastic/{}/dz", side)) -
+                     r.channel(fmt::format("/ws/elastic/journal_{}/uz", side)));
+    measured[rule] = {drop, r.channel("/ws/elastic/axle_mid_bottom/von_mises")};
+    std::printf("static, %s: journal drop %.4e m, axle von Mises %.3f MPa\n", rule, drop,
+                measured[rule].second / 1e6);
+  }
+  const auto& reference = measured["shape_functions"];
+  EXPECT_GT(reference.first, 0);
+  for (const auto& [rule, values] : measured) {
+    EXPECT_NEAR(values.first / reference.first, 1.0, 0.01) << rule;
+    EXPECT_NEAR(values.second / reference.second, 1.0, 0.01) << rule;
+  }
 }
 
 // (3) Bad input: a missing file, a file that is not an .rfmodal, and a reduced body that is not a

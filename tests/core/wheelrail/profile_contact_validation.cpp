@@ -9,7 +9,9 @@
 //   the equivalent conicity at the oscillation's amplitude, the harmonic linearisation of the rolling
 //   radius difference that EN 15302:2008 defines exactly so that this wavelength holds. Measured here:
 //   see the test's tolerance comment.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <numbers>
 
@@ -70,6 +72,7 @@ struct Oscillation {
   double lambda_e = 0;    // equivalent conicity of the model's pair at that amplitude
   double e0 = 0;          // half the lateral distance of the centred contact points [m]
   double r0 = 0;          // centred rolling radius [m]
+  double roll_e = 0;      // equivalent roll coefficient at that amplitude [rad/m]
 };
 
 // Runs the free wheelset over 60 m and measures its lateral oscillation (as klingel_validation.cpp).
@@ -100,18 +103,43 @@ Oscillation measure(model::Scenario scenario) {
   const auto centred = functions.points[functions.points.size() / 2];
   o.e0 = 0.5 * (centred.y_contact_left - centred.y_contact_right);
   o.r0 = 0.5 * (centred.r_left + centred.r_right);
+  // The roll's harmonic slope at the amplitude, as the equivalent conicity's: (2 / pi y) int roll sin t dt.
+  const int n = 400;
+  for (int i = 0; i < n; ++i) {
+    const double t = -std::numbers::pi / 2 + (i + 0.5) * std::numbers::pi / n, y = o.amplitude * std::sin(t);
+    auto it = std::lower_bound(functions.points.begin(), functions.points.end(), y,
+                               [](const contact::RigidContactPoint& p, double v) { return p.y < v; });
+    if (it == functions.points.begin()) ++it;
+    if (it == functions.points.end()) --it;
+    const auto& p1 = *it;
+    const auto& p0 = *(it - 1);
+    const double roll = p0.roll + (p1.roll - p0.roll) * (y - p0.y) / (p1.y - p0.y);
+    o.roll_e += 2.0 / (std::numbers::pi * o.amplitude) * roll * std::sin(t) * std::numbers::pi / n;
+  }
   return o;
 }
 
+// Klingel's wavelength with the equivalent conicity, and with the wheelset's roll in the lateral
+// kinematics. Pure rolling laterally means the wheel material at the contact, r0 below the axle, moves with
+// the rail: y' + r0 roll' = V yaw, and with roll = Gamma_e y the first-order wavelength becomes
+// L = 2 pi sqrt(r0 e0 (1 + r0 Gamma_e) / lambda_e). Klingel's own formula leaves the roll rate out (a
+// coned wheelset on knife-edge rails gets the same factor back in its rolling radius difference, as
+// lambda there is the cone's, not the rolled wheelset's; klingel_validation.cpp); the EN 15302 equivalent
+// conicity comes from the Delta r function of the rolled wheelset, so the factor stays.
 double klingel(const Oscillation& o) {
   return 2 * std::numbers::pi * std::sqrt(o.r0 * o.e0 / o.lambda_e);
+}
+double kinematicWavelength(const Oscillation& o) {
+  return klingel(o) * std::sqrt(1 + o.r0 * o.roll_e);
 }
 
 }  // namespace
 
 // A cone of conicity 0.1 on a rail head of 300 mm crown radius, as profile files: the profile contact
-// must give the conical wheelset's kinematic wavelength (Klingel; the conical model itself meets it to
-// 1 %, klingel_validation.cpp). Measured: -0.5 %.
+// must give the kinematic wavelength of the pair (Klingel's with the pair's equivalent conicity and the
+// roll term, kinematicWavelength; the conical model meets Klingel to 1 %, klingel_validation.cpp).
+// Measured: +0.0 % (and +3.2 % against Klingel's formula without the roll term, as that term predicts;
+// -0.5 % before December 2026, when the contact left the roll rate out of the creepages).
 TEST(ProfileContactValidation, ConicalProfilesRollAtKlingelsWavelength) {
   const auto dir = railflex::testing::scratchDir();
   {
@@ -129,23 +157,28 @@ TEST(ProfileContactValidation, ConicalProfilesRollAtKlingelsWavelength) {
   scenario.wheelsets[0].contact.rail_inclination = "none";
   const Oscillation o = measure(scenario);
   EXPECT_NEAR(o.lambda_e, 0.1, 0.015) << "the pair's own conicity (the contact moves on the crown)";
-  EXPECT_NEAR(o.wavelength / klingel(o), 1.0, 0.01) << "L = " << o.wavelength << " m, Klingel " << klingel(o)
-                                                    << " m (lambda " << o.lambda_e << ", e0 " << o.e0 << " m)";
+  EXPECT_NEAR(o.wavelength / kinematicWavelength(o), 1.0, 0.005)
+      << "L = " << o.wavelength << " m, kinematic " << kinematicWavelength(o) << " m (lambda " << o.lambda_e
+      << ", e0 " << o.e0 << " m, roll " << o.roll_e << " rad/m)";
 }
 
-// S1002 on 60E1 1:40 at the EN 15302 reference amplitude: the wavelength against Klingel's with the
-// equivalent conicity at the measured amplitude. The harmonic linearisation is only approximate for this
-// strongly nonlinear pair (its equivalent conicity falls from 0.40 at 1 mm to 0.19 at 3 mm), the amplitude
-// drifts during the run, and the contact-angle (gravitational and spin) forces act too; measured: -3.1 %
-// at 2.9 mm (and -1.0 % at 0.9 mm, -0.7 % at 4.7 mm).
+// S1002 on 60E1 1:40 at the EN 15302 reference amplitude: the wavelength against the kinematic one with
+// the equivalent conicity and roll coefficient at the measured amplitude. The harmonic linearisation is
+// only approximate for this strongly nonlinear pair (its equivalent conicity falls from 0.40 at 1 mm to
+// 0.19 at 3 mm), the amplitude drifts during the run, and the contact-angle (gravitational and spin)
+// forces act too; measured: see RecordProperty (-3.1 % against plain Klingel before the roll rate entered
+// the creepages).
 TEST(ProfileContactValidation, S1002WavelengthFollowsTheEquivalentConicity) {
   const Oscillation o = measure(profileWheelset(0.003, 3.0));
   RecordProperty("amplitude_mm", std::to_string(1e3 * o.amplitude));
   RecordProperty("wavelength_m", std::to_string(o.wavelength));
-  RecordProperty("klingel_m", std::to_string(klingel(o)));
-  EXPECT_NEAR(o.wavelength / klingel(o), 1.0, 0.04)
+  RecordProperty("kinematic_m", std::to_string(kinematicWavelength(o)));
+  std::printf("S1002: amplitude %.2f mm, L = %.3f m, kinematic %.3f m (%+.2f %%), Klingel %.3f m\n",
+              1e3 * o.amplitude, o.wavelength, kinematicWavelength(o),
+              100 * (o.wavelength / kinematicWavelength(o) - 1), klingel(o));
+  EXPECT_NEAR(o.wavelength / kinematicWavelength(o), 1.0, 0.04)
       << "amplitude " << 1e3 * o.amplitude << " mm, equivalent conicity " << o.lambda_e << ": L = " << o.wavelength
-      << " m, Klingel " << klingel(o) << " m";
+      << " m, kinematic " << kinematicWavelength(o) << " m";
 }
 
 TEST(ProfileContactValidation, UnreadableProfileIsAnErrorAtItsField) {
