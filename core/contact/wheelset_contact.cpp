@@ -497,8 +497,8 @@ void WheelsetContact::tangentialProblem(const Frame& fr, const WheelsetMotion& m
     // Creepage at the contact point: (wheel - rail) velocity / V, spin = relative angular velocity . n / V.
     if (motion.speed > 0.0) {
       const Vector3d omega_w = motion.omega * fr.e + Vector3d(motion.roll_rate, 0, motion.yaw_rate);
-      const Vector3d v = Vector3d(motion.speed, motion.lateral_velocity, motion.vertical_velocity) +
-                         omega_w.cross(c_p - fr.centre);
+      const Vector3d v =
+          Vector3d(motion.speed, motion.lateral_velocity, motion.vertical_velocity) + omega_w.cross(c_p - fr.centre);
       pr.creepage.longitudinal = v.dot(tx) / motion.speed;
       pr.creepage.lateral = v.dot(ty) / motion.speed;
       pr.creepage.spin = omega_w.dot(nrm) / motion.speed;

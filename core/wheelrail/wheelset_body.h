@@ -6,8 +6,8 @@
 // So an elastic rim is just another way to pose the wheel, and every contact model runs on it.
 #include <memory>
 
-#include "core/mbs/multibody_system.h"
 #include "core/mbs/elastic_body.h"
+#include "core/mbs/multibody_system.h"
 #include "core/wheelrail/elastic_rim.h"
 #include "core/wheelrail/rim_loads.h"
 #include "core/wheelrail/wheel_rail.h"

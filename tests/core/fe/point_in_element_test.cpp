@@ -34,8 +34,8 @@ Eigen::Vector3d pointAt(fe::ElementType type, const fe::ElementCoords& X, const 
 
 TEST(PointInElement, FindsTheNaturalCoordinatesOfAPointOfADistortedHex8) {
   const auto X = distortedHex();
-  for (const Eigen::Vector3d& xi : {Eigen::Vector3d(0.3, -0.7, 0.2), Eigen::Vector3d(1, 0.5, -1),
-                                   Eigen::Vector3d(-0.99, 0.99, 0.0)}) {
+  for (const Eigen::Vector3d& xi :
+       {Eigen::Vector3d(0.3, -0.7, 0.2), Eigen::Vector3d(1, 0.5, -1), Eigen::Vector3d(-0.99, 0.99, 0.0)}) {
     const Eigen::Vector3d x = pointAt(fe::ElementType::Hex8, X, xi);
     const auto p = fe::locatePointInElement(fe::ElementType::Hex8, X, x);
     EXPECT_TRUE(p.converged);

@@ -158,8 +158,8 @@ TEST(ProfileContactValidation, ConicalProfilesRollAtKlingelsWavelength) {
   const Oscillation o = measure(scenario);
   EXPECT_NEAR(o.lambda_e, 0.1, 0.015) << "the pair's own conicity (the contact moves on the crown)";
   EXPECT_NEAR(o.wavelength / kinematicWavelength(o), 1.0, 0.005)
-      << "L = " << o.wavelength << " m, kinematic " << kinematicWavelength(o) << " m (lambda " << o.lambda_e
-      << ", e0 " << o.e0 << " m, roll " << o.roll_e << " rad/m)";
+      << "L = " << o.wavelength << " m, kinematic " << kinematicWavelength(o) << " m (lambda " << o.lambda_e << ", e0 "
+      << o.e0 << " m, roll " << o.roll_e << " rad/m)";
 }
 
 // S1002 on 60E1 1:40 at the EN 15302 reference amplitude: the wavelength against the kinematic one with
@@ -173,9 +173,8 @@ TEST(ProfileContactValidation, S1002WavelengthFollowsTheEquivalentConicity) {
   RecordProperty("amplitude_mm", std::to_string(1e3 * o.amplitude));
   RecordProperty("wavelength_m", std::to_string(o.wavelength));
   RecordProperty("kinematic_m", std::to_string(kinematicWavelength(o)));
-  std::printf("S1002: amplitude %.2f mm, L = %.3f m, kinematic %.3f m (%+.2f %%), Klingel %.3f m\n",
-              1e3 * o.amplitude, o.wavelength, kinematicWavelength(o),
-              100 * (o.wavelength / kinematicWavelength(o) - 1), klingel(o));
+  std::printf("S1002: amplitude %.2f mm, L = %.3f m, kinematic %.3f m (%+.2f %%), Klingel %.3f m\n", 1e3 * o.amplitude,
+              o.wavelength, kinematicWavelength(o), 100 * (o.wavelength / kinematicWavelength(o) - 1), klingel(o));
   EXPECT_NEAR(o.wavelength / kinematicWavelength(o), 1.0, 0.04)
       << "amplitude " << 1e3 * o.amplitude << " mm, equivalent conicity " << o.lambda_e << ": L = " << o.wavelength
       << " m, kinematic " << kinematicWavelength(o) << " m";

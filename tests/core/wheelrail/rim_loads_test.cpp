@@ -126,8 +126,8 @@ TEST(RimLoads, TheEnginePathLoadsTheFaceUnderTheContact) {
     Eigen::VectorXd Q = Eigen::VectorXd::Zero(3);
     wheelrail::addRimContactLoads(rule, *c.rims, c.body.H, wheelrail::Side::Left, pose, contact, rail, k, Q);
     // The same loads by hand: the point and force in body axes.
-    const Eigen::Vector3d p_body = k.A_track_body.transpose() * (contact.patch_loads[0].point_track + rail.origin -
-                                                                 k.r_track);
+    const Eigen::Vector3d p_body =
+        k.A_track_body.transpose() * (contact.patch_loads[0].point_track + rail.origin - k.r_track);
     const Eigen::Vector3d F_body = k.A_track_body.transpose() * contact.patch_loads[0].force_track;
     wheelrail::NodalLoads loads;
     wheelrail::patchNodalLoads(rule, rim, c.rims->dAlpha(), p_body, F_body, Eigen::Vector3d::Zero(), loads);
