@@ -1,5 +1,6 @@
 #pragma once
 // Helpers shared by tests: paths of the source tree, a scratch folder per test, running commands.
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -19,6 +20,13 @@ inline std::filesystem::path binaryDir() {
 inline std::filesystem::path exampleScenario() {
   return sourceDir() / "examples" / "wheelset-klingel.json";
 }
+
+// Wheelset geometries that scenarios name are reduced into the build tree's cache, not the user's (an
+// inline variable: set once per test program, before any test runs; an explicit setting wins).
+inline const bool kTestReductionCache = [] {
+  ::setenv("RAILFLEX_CACHE_DIR", (binaryDir() / "test-scratch" / "reduction-cache").c_str(), 0);
+  return true;
+}();
 
 // An empty folder named after the running test, under the build tree.
 inline std::filesystem::path scratchDir() {

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "core/engine/profile_contact_builder.h"
+#include "core/engine/wheelset_reduction.h"
 #include "core/fe/rfmodal.h"
 #include "core/mbs/elastic_interface.h"
 #include "core/mbs/force_elements/force_element_schema.h"
@@ -20,10 +21,16 @@
 #include "core/track/track_schema.h"
 #include "core/wheelrail/combinations.h"
 #include "core/wheelrail/profile_contact.h"
+#include "core/wheelrail/rim_profile_check.h"
 
 namespace railflex::engine {
 
 namespace {
+
+// How far an elastic wheelset's running-surface nodes may lie from the wheel profile its contact poses:
+// nodes sit on the profile the mesh was made from, so the same profile agrees to the polyline's
+// interpolation (micrometres); a wrong nominal radius, taping line, profile or unit is off by millimetres.
+constexpr double kRimProfileTolerance = 1e-3;  // [m]
 
 int motionIndex(const std::string& m) {
   static const std::map<std::string, int> index = {{"tx", mbs::kTx}, {"ty", mbs::kTy}, {"tz", mbs::kTz},
@@ -192,19 +199,26 @@ struct ElasticWheelsetBuild {
 std::optional<ElasticWheelsetBuild> buildElasticWheelset(const model::WheelsetSpec& w, const model::Scenario& s,
                                                          const std::string& pointer, IssueList& issues) {
   const auto& spec = w.elastic;
-  if (spec.modal.empty()) {
-    issues.add(pointer + "/elastic/modal", "an elastic wheelset needs its .rfmodal file (railflex reduce)");
+  if (spec.modal.empty() == spec.geometry.empty()) {
+    issues.add(pointer + "/elastic/modal",
+               spec.modal.empty() ? "an elastic wheelset needs its .rfmodal file (railflex reduce) or its geometry "
+                                    "(elastic.geometry)"
+                                  : "give either elastic.modal or elastic.geometry, not both");
     return std::nullopt;
   }
-  const std::filesystem::path file = s.file.parent_path() / spec.modal;
+  const bool from_geometry = !spec.geometry.empty();
+  const std::filesystem::path file = s.file.parent_path() / (from_geometry ? spec.geometry : spec.modal);
+  const std::string field = pointer + (from_geometry ? "/elastic/geometry" : "/elastic/modal");
   auto fail = [&](const std::string& message) {
-    issues.add(pointer + "/elastic/modal", fmt::format("{}: {}", file.string(), message));
+    issues.add(field, fmt::format("{}: {}", file.string(), message));
     return std::nullopt;
   };
-  if (!std::filesystem::exists(file)) return fail("file not found (write it with railflex reduce)");
+  if (!std::filesystem::exists(file))
+    return fail(from_geometry ? "file not found" : "file not found (write it with railflex reduce)");
   fe::ModalBody modal;
   try {
-    modal = fe::readRfmodal(file);
+    std::filesystem::path cached;
+    modal = from_geometry ? reducedWheelset(file, spec.reduction, cached) : fe::readRfmodal(file);
   } catch (const InputError& e) {
     std::string what;
     for (const auto& issue : e.issues()) what += (what.empty() ? "" : "; ") + issue.location + ": " + issue.message;
@@ -311,6 +325,11 @@ std::shared_ptr<const wheelrail::RailVehicleSystem> buildSystem(const model::Sce
       issues.add(field.front() == '/' ? field : pointer + "/" + field, refused->reason);
       continue;
     }
+    if (kind == wheelrail::WheelsetKind::Rigid && !(w.mass > 0 && (w.inertia.array() > 0).all())) {
+      issues.add(pointer + (w.mass > 0 ? "/inertia" : "/mass"),
+                 "a rigid wheelset needs a positive mass and inertia (an elastic one takes its reduced body's)");
+      continue;
+    }
     wheelrail::WheelsetOnTrack on_track;
     on_track.body = body;
     const wheelrail::ConicalWheelsetGeometry geometry{w.radius, w.conicity, 0.5 * w.contact_distance,
@@ -329,6 +348,13 @@ std::shared_ptr<const wheelrail::RailVehicleSystem> buildSystem(const model::Sce
       if (!built) continue;
       w.mass = built->mass, w.inertia = built->inertia;
       built->tree_body.body = body;
+      if (profile) {
+        const auto mismatch = wheelrail::compareRimWithProfile(*built->rims, *profile);
+        if (const auto problem = wheelrail::rimProfileProblem(mismatch, kRimProfileTolerance)) {
+          issues.add(pointer + "/contact/wheel_profile", *problem);
+          continue;
+        }
+      }
       on_track.wheelset = std::make_shared<const wheelrail::ElasticWheelsetBody>(
           body, static_cast<int>(elastic.size()), built->tree_body.model, built->rims,
           wheelrail::rimLoadRuleFromName(w.elastic.contact_forces).value_or(wheelrail::RimLoadRule::ShapeFunctions));

@@ -8,6 +8,7 @@
 
 #include "core/base/error.h"
 #include "core/base/json_file.h"
+#include "core/profile/standard_profiles.h"
 
 namespace railflex::fe {
 namespace {
@@ -37,11 +38,16 @@ Spec pointSpec() {
 Spec profileSpec() {
   return std::make_shared<ObjectSpec>(
       ObjectSpec{"profile",
-                 "Running surface of the wheel as a polyline from the field side to the flange back; every point "
-                 "becomes a mesh node of every section.",
-                 {choice("unit", {"m", "mm"}, "Unit of the point coordinates.").defaults("mm"),
-                  objectArray("points", pointSpec(), "At least 2 points, ordered from the field side to the flange.")
-                      .isRequired()}});
+                 "Running surface of the wheel as a polyline from the field side to the flange back (every point "
+                 "becomes a mesh node of every section), or a standard profile.",
+                 {choice("standard", {"none", "S1002"},
+                         "A standard profile instead of points: S1002 (EN 13715, flange height 28 mm, thickness "
+                         "32.5 mm) sampled every millimetre from S = 60 mm to the back face, with the taping line "
+                         "70 mm from the back face; the same profile the wheel-rail contact uses by that name.")
+                      .defaults("none"),
+                  choice("unit", {"m", "mm"}, "Unit of the point coordinates.").defaults("mm"),
+                  objectArray("points", pointSpec(),
+                              "At least 2 points, ordered from the field side to the flange (unless `standard`).")}});
 }
 
 Spec hubSpec() {
@@ -168,6 +174,12 @@ WheelsetGeometry wheelsetGeometryFromJson(const json& j, const std::string& file
   g.wheel.web_thickness = w["web"]["thickness"];
   g.wheel.rim_inner_radius = w["rim_inner_radius"];
   const double unit = w["profile"]["unit"] == "mm" ? 1e-3 : 1.0;
+  if (w["profile"]["standard"] == "S1002") {
+    if (!w["profile"]["points"].empty())
+      issues.add(pointer + "/wheel/profile/points", "give either points or a standard profile, not both");
+    // EN 13715 lateral coordinate S (positive away from the flange), F(S) positive outwards (larger radius).
+    for (int s_mm = 60; s_mm >= -70; --s_mm) g.wheel.profile.emplace_back(-1e-3 * s_mm, 1e-3 * profile::s1002F(s_mm));
+  }
   for (const auto& p : w["profile"]["points"])
     g.wheel.profile.emplace_back(unit * p["y"].get<double>(), unit * p["z"].get<double>());
   for (const auto& d : n["brake_discs"])

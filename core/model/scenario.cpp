@@ -118,6 +118,9 @@ WheelsetSpec wheelsetFromJson(const json& j) {
                c["flange_back"], c["normal"],        c["tangential"],   c["friction"]};
   const auto& el = j["elastic"];
   w.elastic.modal = el["modal"];
+  w.elastic.geometry = el["geometry"];
+  const auto& red = el["reduction"];
+  w.elastic.reduction = {red["interfaces"], red["fixed_interface_modes"], red["fmax"], red["damping_ratio"]};
   w.elastic.max_modes = el["max_modes"];
   w.elastic.fmax = el["fmax"];
   w.elastic.damping_ratio = el["damping_ratio"];
@@ -224,7 +227,14 @@ json trackDocument(const TrackSpec& t) {
 static json elasticToJson(const ElasticWheelsetSpec& e) {
   json nodes = json::array();
   for (const auto& c : e.control_nodes) nodes.push_back({{"name", c.name}, {"point", toJson3(c.point)}});
+  const auto& r = e.reduction;
   return {{"modal", e.modal},
+          {"geometry", e.geometry},
+          {"reduction",
+           {{"interfaces", r.interfaces},
+            {"fixed_interface_modes", r.fixed_interface_modes},
+            {"fmax", r.fmax},
+            {"damping_ratio", r.damping_ratio}}},
           {"max_modes", e.max_modes},
           {"fmax", e.fmax},
           {"damping_ratio", e.damping_ratio},

@@ -43,11 +43,21 @@ struct ControlNodeSpec {
 };
 
 // The reduced elastic body of an elastic wheelset.
+// How an elastic wheelset's geometry is reduced when the scenario names the geometry (not a .rfmodal).
+struct WheelsetReductionSpec {
+  std::string interfaces = "journal_left,journal_right";  // interface node sets, comma-separated
+  int fixed_interface_modes = 20;
+  double fmax = 0;              // > 0: every fixed-interface mode up to this frequency instead [Hz]
+  double damping_ratio = 0.01;  // modal damping written into the reduced body
+};
+
 struct ElasticWheelsetSpec {
-  std::string modal;          // .rfmodal file, relative to the scenario file
-  int max_modes = -1;         // -1: all
-  double fmax = 0;            // [Hz], 0: no limit
-  double damping_ratio = -1;  // -1: the file's
+  std::string modal;     // .rfmodal file, relative to the scenario file
+  std::string geometry;  // or a wheelset geometry file (.json), reduced on first use and cached
+  WheelsetReductionSpec reduction;
+  int max_modes = -1;                              // -1: all
+  double fmax = 0;                                 // [Hz], 0: no limit
+  double damping_ratio = -1;                       // -1: the file's
   std::string contact_forces = "shape_functions";  // shape_functions | inverse_distance | pose_transpose
   std::vector<ControlNodeSpec> control_nodes;
 };

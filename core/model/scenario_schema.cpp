@@ -66,15 +66,37 @@ Spec controlNodeSpec() {
       }});
 }
 
+Spec wheelsetReductionSpec() {
+  return std::make_shared<ObjectSpec>(ObjectSpec{
+      "wheelset reduction",
+      "How `elastic.geometry` is reduced (Craig-Bampton, lumped mass, as `railflex reduce`).",
+      {
+          text("interfaces", "Interface node sets (the axle segments' names), comma-separated.")
+              .defaults("journal_left,journal_right"),
+          integer("fixed_interface_modes", "Fixed-interface eigenmodes kept (when fmax is 0).").defaults(20).atLeast(0),
+          number("fmax", "Hz", "Keep every fixed-interface mode up to this frequency instead; 0: use the count.")
+              .defaults(0.0)
+              .nonNegative(),
+          number("damping_ratio", "", "Modal damping written into the reduced body (fraction of critical).")
+              .defaults(0.01)
+              .range(0.0, 1.0),
+      }});
+}
+
 Spec elasticWheelsetSpec() {
   return std::make_shared<ObjectSpec>(ObjectSpec{
       "elastic wheelset",
       "The reduced elastic body of an elastic wheelset (type \"elastic\"): a .rfmodal file written by "
-      "`railflex reduce` from a revolved wheelset mesh. Mass, inertia and the modes come from the file; "
-      "joints on the wheelset attach at the file's nearest interface (e.g. the journals).",
+      "`railflex reduce` from a revolved wheelset mesh, or the wheelset geometry itself, reduced on first use. "
+      "Mass, inertia and the modes come from the reduced body; joints on the wheelset attach at its nearest "
+      "interface (e.g. the journals).",
       {
-          text("modal", "The .rfmodal file, relative to the scenario file (required for type \"elastic\").")
+          text("modal", "The .rfmodal file, relative to the scenario file (this or `geometry`).").defaults(""),
+          text("geometry",
+               "A wheelset geometry file (.json, relative to the scenario) instead of `modal`: meshed and reduced "
+               "on the first run and cached by the hash of its inputs (docs/scenario.md).")
               .defaults(""),
+          object("reduction", wheelsetReductionSpec(), "How `geometry` is reduced."),
           integer("max_modes", "Use at most this many modes (the lowest); -1: all.").defaults(-1).atLeast(-1),
           number("fmax", "Hz", "Use only modes up to this frequency; 0: no limit.").defaults(0.0).nonNegative(),
           number("damping_ratio", "", "Modal damping of every mode (fraction of critical); -1: the file's.")
@@ -101,10 +123,14 @@ Spec wheelsetSpec() {
           choice("type", {"rigid", "elastic"},
                  "Rigid body wheelset, or elastic (floating frame, modes from `elastic.modal`).")
               .defaults("rigid"),
-          number("mass", "kg", "Mass of the wheelset.").isRequired().positive(),
-          vector("inertia", 3, "kg m^2", "Principal moments of inertia about x (roll), y (axle) and z (yaw).")
-              .isRequired()
-              .positive(),
+          number("mass", "kg", "Mass of a rigid wheelset (required for it; an elastic one takes its reduced body's).")
+              .defaults(0.0)
+              .nonNegative(),
+          vector("inertia", 3, "kg m^2",
+                 "Principal moments of inertia about x (roll), y (axle) and z (yaw) of a rigid wheelset (required "
+                 "for it; an elastic one takes its reduced body's).")
+              .defaults(nlohmann::json::array({0.0, 0.0, 0.0}))
+              .nonNegative(),
           number("radius", "m", "Nominal rolling radius r0.").defaults(0.46).positive(),
           number("conicity", "", "Conicity lambda of the treads (tangent of the cone angle).")
               .defaults(0.05)

@@ -155,7 +155,7 @@ TEST(Cli, ValidateReportsAllErrorsWithPointers) {
   const auto file = writeScenario(dir, text);
   const auto r = runCli("validate " + file.string() + " " + exampleScenario().string());
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("/vehicle/wheelsets/0/mass: must be > 0 kg, got -1500"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("/vehicle/wheelsets/0/mass: must be >= 0 kg, got -1500"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("/vehicle/wheelsets/0/colour: unknown field"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("wheelset-klingel.json: valid"), std::string::npos) << r.output;
 }
@@ -169,8 +169,11 @@ TEST(Cli, BadInputsGiveClearMessagesAndNoOutput) {
       {"malformed", "{ \"format\": \"railflex-scenario\", ", "line 1, column 34: malformed JSON"},
       {"unknown_field", exampleWith("\"radius\"", "\"radious\""), "/vehicle/wheelsets/0/radious: unknown field"},
       {"wrong_type", exampleWith("\"speed\": 5", "\"speed\": \"5\""), "/simulation/speed: expected a number [m/s]"},
-      {"negative_mass", exampleWith("\"mass\": 1500", "\"mass\": -1"), "/vehicle/wheelsets/0/mass: must be > 0 kg"},
-      {"missing_required", exampleWith("\"mass\": 1500,", ""), "missing required field \"mass\""},
+      {"negative_mass", exampleWith("\"mass\": 1500", "\"mass\": -1"), "/vehicle/wheelsets/0/mass: must be >= 0 kg"},
+      // A rigid wheelset's mass is required by the model (an elastic one takes its reduced body's).
+      {"missing_mass", exampleWith("\"mass\": 1500,", ""),
+       "/vehicle/wheelsets/0/mass: a rigid wheelset needs a positive mass"},
+      {"missing_required", exampleWith("\"name\": \"wheelset1\",", ""), "missing required field \"name\""},
       {"missing_referenced_file",
        exampleWith("\"wheelsets\": [",
                    "\"bodies\": [{\"name\": \"b\", \"mass\": 1, \"inertia\": [1, 1, 1], "

@@ -52,7 +52,7 @@ TEST(TrackSetup, EveryProblemOfTrackAndVehicleAtOnce) {
   doc["vehicle"]["wheelsets"][0]["mass"] = -1;
   // Schema error elsewhere: the track's own checks still run.
   auto issues = engine::checkScenarioDocument(doc, "case.json");
-  EXPECT_TRUE(has(issues, "/vehicle/wheelsets/0/mass", "> 0"));
+  EXPECT_TRUE(has(issues, "/vehicle/wheelsets/0/mass", ">= 0"));
   EXPECT_TRUE(has(issues, "/track/route/elements/0/radius", "a curve needs"));
   // A schema error inside the track is reported once, by the schema.
   doc["track"]["route"]["elements"][0]["radius"] = "big";

@@ -55,7 +55,7 @@ TEST(Scenario, AllErrorsOfAFileAtOnce) {
   doc["track"]["colour"] = "red";
   doc["simulation"]["speed"] = "fast";
   const std::string msg = allMessages(doc);
-  EXPECT_NE(msg.find("case.json: /vehicle/wheelsets/0/mass: must be > 0 kg, got -5"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("case.json: /vehicle/wheelsets/0/mass: must be >= 0 kg, got -5"), std::string::npos) << msg;
   EXPECT_NE(msg.find("/vehicle/wheelsets/0/inertia/1: expected a number"), std::string::npos) << msg;
   EXPECT_NE(msg.find("/track/colour: unknown field \"colour\""), std::string::npos) << msg;
   EXPECT_NE(msg.find("/simulation/speed: expected a number [m/s]"), std::string::npos) << msg;
@@ -63,10 +63,10 @@ TEST(Scenario, AllErrorsOfAFileAtOnce) {
 
 TEST(Scenario, MissingRequiredAndVersion) {
   json doc = minimal();
-  doc["vehicle"]["wheelsets"][0].erase("mass");
+  doc["vehicle"]["wheelsets"][0].erase("name");
   doc["version"] = 7;
   const std::string msg = allMessages(doc);
-  EXPECT_NE(msg.find("/vehicle/wheelsets/0/mass: missing required field \"mass\""), std::string::npos) << msg;
+  EXPECT_NE(msg.find("/vehicle/wheelsets/0/name: missing required field \"name\""), std::string::npos) << msg;
   EXPECT_NE(msg.find("/version: must be >= 1, <= 1"), std::string::npos) << msg;
 }
 

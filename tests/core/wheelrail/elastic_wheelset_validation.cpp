@@ -135,21 +135,31 @@ TEST(ElasticWheelsetValidation, RigidLimitReproducesTheRigidWheelset) {
 // profile_contact_validation.cpp; tolerance as in (1)). With the 18 modes and each nodal force rule the
 // lateral motion stays within 2 % of the rigid one and the wheel never loses contact; the normal force
 // follows the rigid one with the rim's elastic vibration on top: in RMS after the start-up ringing
-// (50 ms) within 2 % (measured 1.1 %). Its largest deviation (9 %) comes where the S1002 contact point jumps on the
+// (50 ms) within 2 % (measured 1.2 %). Its largest deviation (9 %) comes where the S1002 contact point jumps on the
 // profile and both models take a small impact, each with its own stiffness. This failed before the profile
 // contact took the roll rate into the contact point's velocity: the posed profile's elastic roll then fed
 // a lateral creepage of the wrong lever, and the 87 and 134 Hz modes fluttered (normal force 0 to 90 kN
-// from t = 5 ms). Measured: rigid limit 3e-10 m; 18 modes 1.1e-5 m of 3e-3 m, see the printed values.
+// from t = 5 ms). Measured: rigid limit 6e-10 m; 18 modes 1.2e-5 m of 3e-3 m, see the printed values.
+// The wheelset is meshed with S1002 (the rim check refuses the polyline tread of the fixture's mesh).
 TEST(ElasticWheelsetValidation, OnRealProfilesTheRigidLimitAndEveryForceRuleFollowTheRigidWheelset) {
-  const auto dir = withModal(railflex::testing::scratchDir());
+  const auto dir = railflex::testing::scratchDir();
+  // The coarse wheelset meshed with the S1002 profile the contact uses (its rim must be the profile's),
+  // reduced as the fixture's (12 fixed-interface modes + the journals: 18 modes), on demand.
+  const nlohmann::json s1002 = {
+      {"geometry", (railflex::testing::sourceDir() / "examples" / "elastic-wheelset-s1002-geometry.json").string()},
+      {"reduction", {{"fixed_interface_modes", 12}}}};
+  auto elastic = [&](nlohmann::json extra) {
+    nlohmann::json e = s1002;
+    e.update(extra);
+    return e;
+  };
   using railflex::testing::singleWheelsetScenario;
   using railflex::testing::writeScenario;
   const nlohmann::json profile = {{"model", "profile"}};
-  const auto zero = writeScenario(
-      dir, "zero.json",
-      singleWheelsetScenario(
-          {{"type", "elastic"}, {"contact", profile}, {"elastic", {{"modal", "ws.rfmodal"}, {"max_modes", 0}}}},
-          0.5));
+  const auto zero =
+      writeScenario(dir, "zero.json",
+                    singleWheelsetScenario(
+                        {{"type", "elastic"}, {"contact", profile}, {"elastic", elastic({{"max_modes", 0}})}}, 0.5));
   const auto [mass, inertia] = meshInertia(zero);
   const auto rigid = writeScenario(
       dir, "rigid.json",
@@ -179,13 +189,12 @@ TEST(ElasticWheelsetValidation, OnRealProfilesTheRigidLimitAndEveryForceRuleFoll
   for (const char* rule : {"shape_functions", "inverse_distance", "pose_transpose"}) {
     const auto file = writeScenario(
         dir, fmt::format("{}.json", rule),
-        singleWheelsetScenario({{"type", "elastic"},
-                                {"contact", profile},
-                                {"elastic", {{"modal", "ws.rfmodal"}, {"contact_forces", rule}}}},
-                               0.5));
+        singleWheelsetScenario(
+            {{"type", "elastic"}, {"contact", profile}, {"elastic", elastic({{"contact_forces", rule}})}}, 0.5));
     compare(runScenario(file, 0.5, 0.01));
-    std::printf("profile contact, 18 modes, %s: max |dy| %.2e m, |dfn|/fn max %.2e, RMS after 50 ms %.2e, min fn %.0f N\n",
-                rule, dy, dfn, fn_rms, fn_min);
+    std::printf(
+        "profile contact, 18 modes, %s: max |dy| %.2e m, |dfn|/fn max %.2e, RMS after 50 ms %.2e, min fn %.0f N\n",
+        rule, dy, dfn, fn_rms, fn_min);
     EXPECT_LT(dy, 0.02 * 3e-3) << rule;
     EXPECT_LT(fn_rms, 0.02) << rule;
     EXPECT_GT(fn_min, 0.8 * 4800) << rule;
@@ -367,8 +376,7 @@ TEST(ElasticWheelsetValidation, TheFarFieldOfTheStaticLoadDoesNotDependOnTheForc
       drop += 0.5 * (r.channel(fmt::format("/ws/elastic/{}/dz", side)) -
                      r.channel(fmt::format("/ws/elastic/journal_{}/uz", side)));
     measured[rule] = {drop, r.channel("/ws/elastic/axle_mid_bottom/von_mises")};
-    std::printf("static, %s: journal drop %.4e m, axle von Mises %.3f MPa\n", rule, drop,
-                measured[rule].second / 1e6);
+    std::printf("static, %s: journal drop %.4e m, axle von Mises %.3f MPa\n", rule, drop, measured[rule].second / 1e6);
   }
   const auto& reference = measured["shape_functions"];
   EXPECT_GT(reference.first, 0);
@@ -411,15 +419,11 @@ TEST(ElasticWheelsetValidation, BadModalFilesAreInputErrorsNamingTheField) {
   expectError("bar.rfmodal", "revolved");
 }
 
-// examples/elastic-wheelset.json (the bogie with its front wheelset elastic) loads and runs with the
-// .rfmodal its description says to write (the same reduction as the fixture's): 0.2 s, the bogie's
+// examples/elastic-wheelset.json (the bogie with its front wheelset elastic) runs as it is: its wheelset
+// geometry is reduced on demand (into the test cache) to the fixture's coarse model; 0.2 s, the bogie's
 // weight on the rails, and the journal deflection and axle stress channels are there and finite.
 TEST(ElasticWheelsetValidation, ExampleBogieWithAnElasticWheelsetRuns) {
-  const auto dir = railflex::testing::scratchDir();
-  std::filesystem::copy_file(coarseWheelsetModal(), dir / "elastic-wheelset.rfmodal");
-  std::filesystem::copy_file(railflex::testing::sourceDir() / "examples" / "elastic-wheelset.json",
-                             dir / "example.json");
-  const auto runs = runScenario(dir / "example.json", 0.2, 0.2);
+  const auto runs = runScenario(railflex::testing::sourceDir() / "examples" / "elastic-wheelset.json", 0.2, 0.2);
   const auto& r = runs.back();
   const double vm = r.channel("/wheelset1/elastic/axle_mid_bottom/von_mises");
   const double rim = r.channel("/wheelset1/elastic/rim_left/uz");
@@ -428,4 +432,35 @@ TEST(ElasticWheelsetValidation, ExampleBogieWithAnElasticWheelsetRuns) {
   EXPECT_TRUE(std::isfinite(vm) && vm > 0);
   EXPECT_TRUE(std::isfinite(rim));
   EXPECT_GT(r.channel("/wheelset1/contact/left/fn"), 1000);
+}
+
+// The scenario's wheel profile is checked against the elastic wheelset's rim: the coarse example mesh has
+// a 1:20 polyline tread, not S1002, so S1002 contact on it is an error at the wheel profile naming the
+// offset; the same wheelset meshed with the S1002 standard profile (examples/elastic-wheelset-s1002-
+// geometry.json) agrees to micrometres and loads. A wrong nominal radius in the scenario's contact
+// (through the flange back distance moving the taping line) is caught too.
+TEST(ElasticWheelsetValidation, TheWheelProfileMustBeTheRimsProfile) {
+  const auto dir = railflex::testing::scratchDir();
+  const auto examples = railflex::testing::sourceDir() / "examples";
+  auto scenario = [&](const std::string& geometry, double flange_back) {
+    return railflex::testing::singleWheelsetScenario(
+        {{"type", "elastic"},
+         {"contact", {{"model", "profile"}, {"flange_back", flange_back}}},
+         {"elastic", {{"geometry", (examples / geometry).string()}, {"reduction", {{"fixed_interface_modes", 4}}}}}},
+        0.01);
+  };
+  auto problem = [&](const nlohmann::json& s) -> std::string {
+    try {
+      engine::Model::load(railflex::testing::writeScenario(dir, "case.json", s));
+      return "";
+    } catch (const InputError& e) {
+      return e.what();
+    }
+  };
+  const std::string coarse = problem(scenario("elastic-wheelset-geometry.json", 1.360));
+  EXPECT_NE(coarse.find("/vehicle/wheelsets/0/contact/wheel_profile"), std::string::npos) << coarse;
+  EXPECT_NE(coarse.find("is not the elastic wheelset's rim"), std::string::npos) << coarse;
+  EXPECT_EQ(problem(scenario("elastic-wheelset-s1002-geometry.json", 1.360)), "");
+  const std::string shifted = problem(scenario("elastic-wheelset-s1002-geometry.json", 1.380));
+  EXPECT_NE(shifted.find("contact/wheel_profile"), std::string::npos) << shifted;
 }

@@ -33,8 +33,9 @@ struct Example {
 };
 
 constexpr Example kExamples[] = {
-    {"wheelset-klingel", 0.5},      {"wheelset-s1002", 0.3}, {"bogie", 0.3},          {"curve-bogie", 0.3},
-    {"curve-bogie-irregular", 0.3}, {"two-bogie-car", 0.2},  {"elastic-track", 0.03}, {"elastic-wheelset", 0.05},
+    {"wheelset-klingel", 0.5}, {"wheelset-s1002", 0.3},        {"bogie", 0.3},
+    {"curve-bogie", 0.3},      {"curve-bogie-irregular", 0.3}, {"two-bogie-car", 0.2},
+    {"elastic-track", 0.03},   {"elastic-wheelset", 0.05},     {"elastic-wheelset-curve", 0.03},
 };
 
 // gtest prints a parameter by this (the ctest names stay readable).
@@ -96,8 +97,11 @@ TEST_P(ExamplesRegression, ChannelsEqualTheReference) {
   const Example example = GetParam();
   nlohmann::json scenario = railflex::readJsonFile(sourceDir() / "examples" / (std::string(example.name) + ".json"));
   scenario["simulation"]["end_time"] = example.end_time;
+  // (An elastic wheelset's geometry is reduced on demand into the test cache: the same reduction as the
+  // fixture's coarse model.)
   for (auto& w : scenario["vehicle"]["wheelsets"])
-    if (w.contains("elastic")) w["elastic"]["modal"] = coarseWheelsetModal().string();
+    if (w.contains("elastic") && w["elastic"].contains("geometry"))
+      w["elastic"]["geometry"] = (sourceDir() / "examples" / w["elastic"]["geometry"].get<std::string>()).string();
   const auto dir = scratchDir();
   const auto file = dir / (std::string(example.name) + ".json");
   std::ofstream(file) << scenario.dump(2);

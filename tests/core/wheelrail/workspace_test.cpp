@@ -64,10 +64,7 @@ TEST(SystemAllocation, ResidualOnACurvedIrregularTrackAllocatesNothing) {
 TEST(ElasticSystemAllocation, DerivativeOfTheElasticBogieAllocatesNothing) {
   if (!railflex::testing::kAllocationCounting) GTEST_SKIP() << "allocation counting unavailable under sanitizers";
   const auto dir = railflex::testing::scratchDir();
-  std::filesystem::copy_file(railflex::testing::coarseWheelsetModal(), dir / "elastic-wheelset.rfmodal");
-  std::filesystem::copy_file(railflex::testing::sourceDir() / "examples" / "elastic-wheelset.json",
-                             dir / "example.json");
-  const auto model = engine::Model::load(dir / "example.json");
+  const auto model = engine::Model::load(railflex::testing::sourceDir() / "examples" / "elastic-wheelset.json");
   const auto& system = model->system();
   ASSERT_EQ(system.tree().elasticBodies().size(), 1u);
   auto ws = system.makeWorkspace();

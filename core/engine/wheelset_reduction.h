@@ -1,0 +1,24 @@
+#pragma once
+// The reduced body of an elastic wheelset named by its geometry (a RailFlex wheelset file, .json) instead
+// of a ready .rfmodal: meshed and reduced by Craig-Bampton on first use, as `railflex reduce` does, and
+// cached by the hash of every input (the geometry file, material, element, mass, reduction settings), so
+// a scenario runs with `railflex run` alone and later runs read the cache. The cache folder is
+// $RAILFLEX_CACHE_DIR, else $XDG_CACHE_HOME/railflex/reductions, else ~/.cache/railflex/reductions
+// (the system temporary folder when there is no home). The cached file is written under a name of its own
+// and renamed into place, so concurrent runs never read a half-written file.
+#include <filesystem>
+
+#include "core/fe/rfmodal.h"
+#include "core/model/scenario.h"
+
+namespace railflex::engine {
+
+std::filesystem::path reductionCacheDir();
+
+// Reduces (or reads from the cache) the wheelset geometry `geometry` with `spec`; `cached` receives the
+// cache file. Throws InputError for an unreadable geometry file and for reduction settings that do not
+// fit it (e.g. an interface set the mesh does not have).
+fe::ModalBody reducedWheelset(const std::filesystem::path& geometry, const model::WheelsetReductionSpec& spec,
+                              std::filesystem::path& cached);
+
+}  // namespace railflex::engine
