@@ -5,9 +5,11 @@
 // 35 modes (29 fixed-interface + 12 journal interface - 6 rigid), its axle boxes on the journal
 // interfaces. Figures: time per residual evaluation (System::derivative), heap allocations per
 // evaluation (malloc counted around one call), and the cost per integrator step (CVODE BDF, the
-// scenario's tolerances) over 0.1 simulated seconds; the rigid bogie alongside. Not a test.
+// scenario's tolerances) over 0.1 simulated seconds; the rigid bogie alongside. Each on the conical
+// contact (second argument 0) and on S1002/60E1 profile contact, KP + FASTSIM (1). Not a test.
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include <benchmark/benchmark.h>
 #include <nlohmann/json.hpp>
@@ -45,28 +47,36 @@ fs::path elasticModal() {
   return file;
 }
 
-std::shared_ptr<const railflex::engine::Model> bogie(bool elastic) {
+std::shared_ptr<const railflex::engine::Model> bogie(bool elastic, bool profile) {
   auto doc = railflex::readJsonFile(fs::path(RAILFLEX_SOURCE_DIR) / "examples" / "bogie.json");
+  if (profile)
+    for (auto& w : doc["vehicle"]["wheelsets"]) w["contact"] = {{"model", "profile"}};
   if (elastic) {
     auto& w = doc["vehicle"]["wheelsets"][0];
     w["type"] = "elastic";
     w["elastic"] = {{"modal", elasticModal().string()},
                     {"control_nodes", {{{"name", "axle_mid_bottom"}, {"point", {0.0, 0.0, -0.085}}}}}};
   }
-  const fs::path file =
-      fs::temp_directory_path() / (elastic ? "railflex-bench-bogie-elastic.json" : "railflex-bench-bogie.json");
+  const fs::path file = fs::temp_directory_path() / (std::string("railflex-bench-bogie") + (elastic ? "-elastic" : "") +
+                                                     (profile ? "-profile" : "") + ".json");
   std::ofstream(file) << doc.dump(2);
   return railflex::engine::Model::load(file);
 }
 
-const std::shared_ptr<const railflex::engine::Model>& model(bool elastic) {
-  static const auto rigid_model = bogie(false), elastic_model = bogie(true);
-  return elastic ? elastic_model : rigid_model;
+const std::shared_ptr<const railflex::engine::Model>& model(bool elastic, bool profile) {
+  static const std::shared_ptr<const railflex::engine::Model> models[2][2] = {{bogie(false, false), bogie(false, true)},
+                                                                              {bogie(true, false), bogie(true, true)}};
+  return models[elastic][profile];
+}
+
+std::string label(bool elastic, bool profile) {
+  return std::string(elastic ? "bogie, front wheelset elastic" : "bogie, rigid wheelsets") +
+         (profile ? ", S1002/60E1 profile contact" : ", conical contact");
 }
 
 void BM_Residual(benchmark::State& st) {
-  const bool elastic = st.range(0) != 0;
-  const auto& m = model(elastic);
+  const bool elastic = st.range(0) != 0, profile = st.range(1) != 0;
+  const auto& m = model(elastic, profile);
   const auto& system = m->system();
   auto ws = system.makeWorkspace();
   const Eigen::VectorXd x = system.initialState();
@@ -80,14 +90,14 @@ void BM_Residual(benchmark::State& st) {
   st.counters["states"] = static_cast<double>(x.size());
   st.counters["modes"] = system.tree().elasticBodies().empty() ? 0.0 : system.tree().elasticBodies()[0].model->modes();
   st.counters["allocations_per_eval"] = static_cast<double>(allocations);
-  st.SetLabel(elastic ? "bogie, front wheelset elastic" : "bogie, rigid wheelsets");
+  st.SetLabel(label(elastic, profile));
 }
-BENCHMARK(BM_Residual)->Arg(0)->Arg(1);
+BENCHMARK(BM_Residual)->ArgsProduct({{0, 1}, {0, 1}});
 
 // 0.1 simulated seconds with CVODE BDF at the scenario's tolerances; the cost per step.
 void BM_SimulatedTenthSecond(benchmark::State& st) {
-  const bool elastic = st.range(0) != 0;
-  const auto& m = model(elastic);
+  const bool elastic = st.range(0) != 0, profile = st.range(1) != 0;
+  const auto& m = model(elastic, profile);
   railflex::Monitor monitor;
   long steps = 0, rhs = 0;
   for (auto _ : st) {
@@ -100,9 +110,9 @@ void BM_SimulatedTenthSecond(benchmark::State& st) {
   st.counters["rhs_per_step"] = static_cast<double>(rhs) / static_cast<double>(steps);
   st.counters["us_per_step"] = benchmark::Counter(
       static_cast<double>(steps) * 1e-6, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-  st.SetLabel(elastic ? "bogie, front wheelset elastic" : "bogie, rigid wheelsets");
+  st.SetLabel(label(elastic, profile));
 }
-BENCHMARK(BM_SimulatedTenthSecond)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_SimulatedTenthSecond)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 
