@@ -434,7 +434,8 @@ std::shared_ptr<const wheelrail::RailVehicleSystem> buildSystem(const model::Sce
   }
 }
 
-std::vector<Issue> checkScenarioDocument(const nlohmann::json& file_document, const std::string& file) {
+std::vector<Issue> checkScenarioDocument(const nlohmann::json& file_document, const std::string& file,
+                                         WheelsetReductions reductions) {
   // Subsystem instances first (docs/subsystems.md): every later check sees the plain vehicle.
   IssueList expansion(file);
   const nlohmann::json document = model::expandSubsystems(file_document, expansion);
@@ -467,7 +468,10 @@ std::vector<Issue> checkScenarioDocument(const nlohmann::json& file_document, co
     return issues;
   }
   IssueList rest(file);
-  buildSystem(model::scenarioFromJson(document, file), rest);
+  auto scenario = model::scenarioFromJson(document, file);
+  scenario.file = file;
+  if (reductions == WheelsetReductions::Defer && !pendingReductions(scenario).empty()) return rest.issues();
+  buildSystem(scenario, rest);
   return rest.issues();
 }
 

@@ -14,6 +14,11 @@ namespace railflex::engine {
 std::shared_ptr<const wheelrail::RailVehicleSystem> buildSystem(const model::Scenario& scenario, IssueList& issues);
 
 // Every problem of a scenario document: schema, cross references and force elements, all at once.
-std::vector<Issue> checkScenarioDocument(const nlohmann::json& document, const std::string& file);
+// Perform: an elastic wheelset named by its geometry is reduced (and cached) if it is not yet, as a run
+// would; Defer: the checks that need its reduced body are left for the run (the GUI checks on every edit,
+// and reduces off its thread when a run starts).
+enum class WheelsetReductions { Perform, Defer };
+std::vector<Issue> checkScenarioDocument(const nlohmann::json& document, const std::string& file,
+                                         WheelsetReductions reductions = WheelsetReductions::Perform);
 
 }  // namespace railflex::engine

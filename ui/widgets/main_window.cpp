@@ -31,7 +31,9 @@
 
 #include "core/base/version.h"
 #include "core/engine/model.h"
+#include "core/engine/wheelset_reduction.h"
 #include "ui/scene/track_structure_view.h"
+#include "ui/widgets/background_job.h"
 #include "ui/widgets/modal_import_wizard.h"
 #include "ui/widgets/profile_window.h"
 #include "ui/widgets/property_editor.h"
@@ -55,7 +57,8 @@ QString toQString(const std::filesystem::path& p) {
 }
 }  // namespace
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), document_(new ScenarioDocument(this)) {
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent), document_(new ScenarioDocument(this)), reduction_job_(new BackgroundJob(this)) {
   setWindowIcon(style()->standardIcon(QStyle::SP_ComputerIcon));
   createLayout();
   createActions();
@@ -217,6 +220,10 @@ void MainWindow::createActions() {
     status_text_->setText(paused ? tr("Paused") : tr("Running..."));
   });
   stop_action_ = sim->addAction(style()->standardIcon(QStyle::SP_MediaStop), tr("S&top"), this, [this] {
+    if (reduction_job_->isRunning()) {
+      reduction_job_->cancel();
+      return;
+    }
     runner_.setPaused(false);
     runner_.stop();
     status_text_->setText(tr("Stopping..."));
@@ -470,11 +477,12 @@ void MainWindow::rebuildScene() {
   if (!scenario) return;  // keep the last valid picture while the document has problems
   std::vector<engine::Channel> channels;
   std::shared_ptr<const engine::Model> model;
-  try {
-    model = engine::Model::finalize(*scenario);
-    channels = model->channels();
-  } catch (const std::exception&) {
-  }
+  // An elastic wheelset geometry not reduced yet is reduced when the run starts, not on every edit.
+  if (engine::pendingReductions(*scenario).empty()) try {
+      model = engine::Model::finalize(*scenario);
+      channels = model->channels();
+    } catch (const std::exception&) {
+    }
   if (model)
     scene_.build(*model);
   else
@@ -508,6 +516,62 @@ void MainWindow::showIssues(const QString& title, const std::vector<Issue>& issu
   }
 }
 
+bool MainWindow::isReducing() const {
+  return reduction_job_->isRunning();
+}
+
+QString MainWindow::statusText() const {
+  return status_text_->text();
+}
+
+void MainWindow::reduceWheelsetsThenRun(const model::Scenario& scenario, const std::vector<size_t>& pending) {
+  run_action_->setEnabled(false);
+  stop_action_->setEnabled(true);
+  progress_->setRange(0, 0);  // busy: the eigen-solve reports no fraction
+  status_text_->setText(tr("Reducing the elastic wheelset geometry (first run only, then cached)..."));
+  auto done = [this](const QString& message) {
+    progress_->setRange(0, 1000);
+    progress_->setValue(0);
+    status_text_->setText(message);
+    updateActions();
+  };
+  auto connections = std::make_shared<std::vector<QMetaObject::Connection>>();
+  auto disconnectAll = [connections] {
+    for (const auto& c : *connections) QObject::disconnect(c);
+  };
+  connections->push_back(connect(reduction_job_, &BackgroundJob::finished, this, [this, done, disconnectAll] {
+    disconnectAll();
+    done(tr("Wheelset reduced"));
+    startRun();
+  }));
+  connections->push_back(
+      connect(reduction_job_, &BackgroundJob::failed, this, [this, done, disconnectAll](const QString& message) {
+        disconnectAll();
+        done(tr("The wheelset reduction failed"));
+        QMessageBox::warning(this, tr("The scenario cannot run"), message);
+      }));
+  connections->push_back(connect(reduction_job_, &BackgroundJob::cancelled, this, [done, disconnectAll] {
+    disconnectAll();
+    done(tr("Wheelset reduction cancelled"));
+  }));
+  connections->push_back(connect(reduction_job_, &BackgroundJob::progress, this,
+                                 [this](int, const QString& step) { status_text_->setText(step); }));
+  reduction_job_->start([scenario, pending](JobControl& control) -> BackgroundJob::Delivery {
+    for (size_t k = 0; k < pending.size(); ++k) {
+      control.checkCancelled();
+      const size_t i = pending[k];
+      control.report(-1, QObject::tr("Reducing the geometry of %1 (%2 of %3; first run only, then cached)...")
+                             .arg(QString::fromStdString(scenario.wheelsets[i].name))
+                             .arg(k + 1)
+                             .arg(pending.size()));
+      std::filesystem::path cached;
+      engine::reducedWheelset(engine::wheelsetGeometryFile(scenario, i), scenario.wheelsets[i].elastic.reduction,
+                              cached);
+    }
+    return [] {};
+  });
+}
+
 void MainWindow::startRun() {
   if (runner_.isRunning()) return;
   const auto issues = document_->issues();
@@ -517,6 +581,11 @@ void MainWindow::startRun() {
   }
   auto scenario = document_->scenario();
   if (!scenario) return;
+  if (reduction_job_->isRunning()) return;
+  if (const auto pending = engine::pendingReductions(*scenario); !pending.empty()) {
+    reduceWheelsetsThenRun(*scenario, pending);
+    return;
+  }
   try {
     run_model_ = engine::Model::finalize(*scenario);
   } catch (const InputError& e) {

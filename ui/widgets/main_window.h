@@ -11,6 +11,7 @@
 
 #include "core/base/error.h"
 #include "core/engine/run.h"
+#include "core/model/scenario.h"
 #include "ui/scene/result_plot.h"
 #include "ui/scene/track_scene.h"
 #include "ui/widgets/run_controller.h"
@@ -24,6 +25,7 @@ class QSlider;
 
 namespace railflex::widgets {
 
+class BackgroundJob;
 class PropertyEditor;
 class ScenarioDocument;
 class ScenarioTree;
@@ -48,6 +50,8 @@ class MainWindow : public QMainWindow {
   VtkOpenGLWidget* sceneView() const { return scene_view_; }
   VtkOpenGLWidget* plotView() const { return plot_view_; }
   bool isRunning() const { return runner_.isRunning(); }
+  bool isReducing() const;  // an elastic wheelset's geometry is being reduced before a run
+  QString statusText() const;
   const std::optional<engine::RunOutcome>& lastOutcome() const { return last_outcome_; }
   size_t recordedSamples() const { return samples_.size(); }
   ScenarioDocument* document() const { return document_; }
@@ -74,6 +78,9 @@ class MainWindow : public QMainWindow {
   void showIssues(const QString& title, const std::vector<Issue>& issues);
 
   void startRun();
+  // The first run of an elastic wheelset named by its geometry: reduce it on a worker thread (progress in
+  // the status bar, Stop cancels), then start the run.
+  void reduceWheelsetsThenRun(const model::Scenario& scenario, const std::vector<size_t>& pending);
   void onSamples(const std::vector<RunSample>& samples);
   // Elastic track runs: the newest deformation goes to the track layout window's structure view.
   void onTrackDeformation(const TrackDeformationSample& sample);
@@ -110,6 +117,7 @@ class MainWindow : public QMainWindow {
   scene::TrackScene scene_;
   scene::ResultPlot plot_;
   RunController runner_;
+  BackgroundJob* reduction_job_ = nullptr;
   std::shared_ptr<const engine::Model> run_model_;
   std::vector<RunSample> samples_;
   std::optional<engine::RunOutcome> last_outcome_;

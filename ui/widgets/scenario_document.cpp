@@ -63,7 +63,7 @@ void ScenarioDocument::applied(const std::string& pointer) {
 
 std::vector<Issue> ScenarioDocument::issues() const {
   // Everything a run would reject, force elements and their references included.
-  return engine::checkScenarioDocument(document_, file_.string());
+  return engine::checkScenarioDocument(document_, file_.string(), engine::WheelsetReductions::Defer);
 }
 
 std::optional<model::Scenario> ScenarioDocument::scenario() const {

@@ -3,9 +3,13 @@
 // window's picture must show the 3D scene and the plotted results.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <memory>
+
+#include <nlohmann/json.hpp>
 
 #include <QAction>
 #include <QApplication>
@@ -192,6 +196,56 @@ TEST(MainWindowGui, RunWithAnInvalidFieldShowsADialogAndSelectsTheField) {
   EXPECT_EQ(editor->objectPointer(), "/simulation");
   EXPECT_EQ(editor->currentRow(), editor->rowOf("/simulation/end_time"));
   window.document()->undoStack()->undo();
+}
+
+}  // namespace
+}  // namespace railflex
+
+namespace railflex {
+namespace {
+
+// The first run of examples/elastic-wheelset.json with an empty reduction cache: the wheelset geometry is
+// reduced off the GUI thread (the window keeps painting and says what it does, Stop would cancel), then
+// the run starts and completes, and the reduction is in the cache for the next run.
+TEST(MainWindowGui, AWheelsetGeometryIsReducedOffTheGuiThreadBeforeItsFirstRun) {
+  ASSERT_TRUE(scene::haveDisplay()) << "GUI tests need an X display: run under xvfb-run";
+  application();
+  const auto cache = screenshotFolder() / "reduction-cache-gui";
+  std::filesystem::remove_all(cache);
+  const char* previous = std::getenv("RAILFLEX_CACHE_DIR");
+  const std::string restore = previous ? previous : "";
+  ::setenv("RAILFLEX_CACHE_DIR", cache.c_str(), 1);
+  auto doc = nlohmann::json::parse(std::ifstream(std::string(RAILFLEX_SOURCE_DIR) + "/examples/elastic-wheelset.json"));
+  doc["simulation"]["end_time"] = 0.02;
+  doc["vehicle"]["wheelsets"][0]["elastic"]["geometry"] =
+      std::string(RAILFLEX_SOURCE_DIR) + "/examples/elastic-wheelset-geometry.json";
+  const auto file = screenshotFolder() / "elastic-first-run.json";
+  std::ofstream(file) << doc.dump(2);
+
+  widgets::MainWindow window;
+  ASSERT_TRUE(window.openFile(QString::fromStdString(file.string())));
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  window.runAction()->trigger();
+  EXPECT_TRUE(window.isReducing());
+  EXPECT_FALSE(window.isRunning());
+  EXPECT_TRUE(window.statusText().contains("Reducing")) << window.statusText().toStdString();
+  EXPECT_TRUE(window.stopAction()->isEnabled());
+  // The GUI thread is free: a 100 ms wait returns in about 100 ms while the reduction runs.
+  const auto t0 = std::chrono::steady_clock::now();
+  QTest::qWait(100);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 0.5);
+  screenshot(window).save(QString::fromStdString((screenshotFolder() / "main_window_reducing.png").string()));
+  EXPECT_TRUE(QTest::qWaitFor([&] { return window.lastOutcome().has_value(); }, 120000)) << "the run did not finish";
+  ASSERT_TRUE(window.lastOutcome().has_value());
+  EXPECT_EQ(window.lastOutcome()->status, engine::RunStatus::Completed) << window.lastOutcome()->message;
+  bool cached = false;
+  for (const auto& entry : std::filesystem::directory_iterator(cache)) cached |= entry.path().extension() == ".rfmodal";
+  EXPECT_TRUE(cached);
+  if (previous)
+    ::setenv("RAILFLEX_CACHE_DIR", restore.c_str(), 1);
+  else
+    ::unsetenv("RAILFLEX_CACHE_DIR");
 }
 
 }  // namespace
