@@ -49,6 +49,9 @@ foreach(folder ${core_folders})
   endif()
 endforeach()
 
+# The static-correction test edits an .rfmodal with HDF5 to make a file of the format before its record.
+target_link_libraries(test_core_fe_unit PRIVATE railflex_hdf5)
+
 if(RAILFLEX_GUI)
   file(GLOB_RECURSE ui_folders LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS
        ${CMAKE_CURRENT_SOURCE_DIR}/ui/*)

@@ -1,6 +1,7 @@
 #include "core/fe/eigen_solver.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 
@@ -81,13 +82,24 @@ EigenResult solveEigenAndSystem(const SparseMatrix& K, const SparseMatrix& M, co
   CholmodShiftInvert op(K, M);
   int nev = std::max(1, options.modes);
   EigenResult r;
-  for (;;) {
-    // set_shift is called by the solver's constructor: one factorization per attempt.
-    r = solveCount(op, M, nev, sigma, options.tolerance);
-    if (options.fmax <= 0 || nev >= K.rows() - 1 || toHz(r.eigenvalues.maxCoeff()) > options.fmax) break;
-    nev = std::min<int>(static_cast<int>(K.rows()) - 1, 2 * nev);
+  if (options.modes <= 0 && options.fmax <= 0) {  // no modes: the factorization for the system only
+    op.set_shift(sigma);
+    r.eigenvalues.resize(0);
+    r.modes.resize(K.rows(), 0);
+  } else {
+    for (;;) {
+      // set_shift is called by the solver's constructor: one factorization per attempt.
+      r = solveCount(op, M, nev, sigma, options.tolerance);
+      if (options.fmax <= 0 || nev >= K.rows() - 1 || toHz(r.eigenvalues.maxCoeff()) > options.fmax) break;
+      nev = std::min<int>(static_cast<int>(K.rows()) - 1, 2 * nev);
+    }
   }
-  if (rhs && solution) *solution = op.solve(*rhs);
+  double solve_seconds = 0;
+  if (rhs && solution) {
+    const auto t0 = std::chrono::steady_clock::now();
+    *solution = op.solve(*rhs);
+    solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
   // Ascending order.
   std::vector<int> order(r.eigenvalues.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
@@ -96,6 +108,7 @@ EigenResult solveEigenAndSystem(const SparseMatrix& K, const SparseMatrix& M, co
   if (options.fmax > 0)
     while (keep > 0 && toHz(r.eigenvalues[order[keep - 1]]) > options.fmax) --keep;
   EigenResult out;
+  out.solve_seconds = solve_seconds;
   out.eigenvalues.resize(keep);
   out.frequencies_hz.resize(keep);
   out.modes.resize(K.rows(), keep);

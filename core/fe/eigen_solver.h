@@ -23,6 +23,7 @@ struct EigenResult {
   Eigen::VectorXd frequencies_hz;  // sign(lambda) sqrt(|lambda|) / 2 pi [Hz]
   Eigen::MatrixXd modes;           // columns: mass-normalized modes over the matrix DOFs
   int rigid_modes = 0;             // modes below rigid_below_hz
+  double solve_seconds = 0;        // wall time of the system solution of solveEigenAndSystem [s]
 };
 
 // Eigenpairs of (K, M) nearest the shift. K, M: full symmetric sparse matrices of equal size.
@@ -30,6 +31,7 @@ struct EigenResult {
 EigenResult solveEigen(const SparseMatrix& K, const SparseMatrix& M, const EigenOptions& options);
 
 // The same, and with the same factorization (K - sigma M) X = rhs (with shift_hz = 0: static solutions).
+// modes = 0 with fmax <= 0: no eigenpairs, only the factorization and the system.
 EigenResult solveEigenAndSystem(const SparseMatrix& K, const SparseMatrix& M, const EigenOptions& options,
                                 const Eigen::MatrixXd* rhs, Eigen::MatrixXd* solution);
 

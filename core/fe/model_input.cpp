@@ -39,6 +39,21 @@ std::string reductionHash(const ReductionInputs& in) {
   j["damping"] = in.cb.damping_ratio;
   j["format_version"] = 1;
   if (in.matrices.K.rows() > 0) j["imported_matrices"] = true;
+  // Keys of the static correction only when there is one: reductions without it keep their hash.
+  if (in.cb.static_correction != StaticCorrection::None) {
+    // The set's name and its loads (surface, direction, harmonic, sine): a changed set reduces again.
+    nlohmann::json loads = nlohmann::json::array();
+    for (const auto& l : staticCorrectionSet(in.mesh, in.cb.static_correction))
+      loads.push_back({l.surface, static_cast<int>(l.direction), l.harmonic, l.sine});
+    j["static_correction"] = {{"set", toString(in.cb.static_correction)}, {"loads", loads}};
+  }
+  if (in.cb.correction_loads.size() > 0) {
+    const auto& F = in.cb.correction_loads;
+    j["correction_loads"] = hashText(std::string(reinterpret_cast<const char*>(F.data()), F.size() * sizeof(double)));
+    j["correction_load_count"] = F.cols();
+  }
+  if (in.cb.static_correction != StaticCorrection::None || in.cb.correction_loads.size() > 0)
+    j["correction_tolerance"] = in.cb.correction_tolerance;
   return hashText(j.dump());
 }
 
@@ -59,6 +74,10 @@ ModalBody reduce(const ReductionInputs& in) {
   b.stress_modes = cb.stress_modes;
   b.interface_sets = in.cb.interface_sets;
   b.interface_points = cb.interface_points;
+  b.static_correction = in.cb.static_correction != StaticCorrection::None ? toString(in.cb.static_correction)
+                        : in.cb.correction_loads.size() > 0               ? "custom"
+                                                                          : "none";
+  b.correction_vectors = cb.correction_vectors;
   computeInvariants(b);
   b.input_hash = reductionHash(in);
   nlohmann::json p;
@@ -66,6 +85,13 @@ ModalBody reduce(const ReductionInputs& in) {
   p["source_hash"] = in.source_hash;
   p["method"] = "Craig-Bampton, rigid interface ties, orthogonalized, rigid-body modes removed";
   p["fixed_interface_modes"] = cb.fixed_interface_hz.size();
+  p["static_correction"] = b.static_correction;
+  p["correction_loads"] = cb.correction_loads;
+  p["correction_vectors"] = cb.correction_vectors;
+  p["seconds"] = {{"eigen", cb.seconds.eigen},
+                  {"static_solutions", cb.seconds.static_solutions},
+                  {"correction", cb.seconds.correction},
+                  {"stress", cb.seconds.stress}};
   p["orthonormality_error"] = cb.orthonormality_error;
   p["rigid_coupling"] = cb.rigid_coupling;
   p["fixed_interface_hz"] =

@@ -224,6 +224,8 @@ void writeRfmodal(const std::filesystem::path& file, const ModalBody& b) {
       }
       Handle itf = group(g, "interface");
       for (size_t s = 0; s < b.interface_sets.size(); ++s) writeVector(itf, b.interface_sets[s], b.interface_points[s]);
+      writeStringAttr(g, "static_correction", b.static_correction);
+      writeNumberAttr(g, "correction_vectors", b.correction_vectors);
     }
     {
       Handle g = group(f, "invariants");
@@ -296,6 +298,13 @@ ModalBody readRfmodal(const std::filesystem::path& file) {
         for (int c = 0; c < 6; ++c) m(k, c) = s[(static_cast<size_t>(i) * N + k) * 6 + c];
       b.stress_modes.push_back(m);
     }
+  }
+  {
+    // Older files have neither attribute: no static correction.
+    Handle g(H5Gopen2(f, "modes", H5P_DEFAULT), H5Gclose);
+    const auto correction = readStringAttr(g, "static_correction");
+    b.static_correction = correction.empty() ? "none" : correction;
+    b.correction_vectors = static_cast<int>(readNumberAttr(g, "correction_vectors"));
   }
   {
     Handle itf(H5Gopen2(f, "modes/interface", H5P_DEFAULT), H5Gclose);

@@ -23,6 +23,11 @@ struct ModalBody {
   std::vector<Eigen::Matrix<double, Eigen::Dynamic, 6>> stress_modes;  // per mode, N x 6 [Pa per unit w]
   std::vector<std::string> interface_sets;
   std::vector<Eigen::Vector3d> interface_points;
+  // Static correction of the set (CraigBamptonOptions::static_correction): its load set ("none",
+  // "tread"; "custom" when only given loads) and the correction vectors it added (mixed into H by the
+  // orthogonalization: they are part of the modes, not separate columns). Files without it: "none", 0.
+  std::string static_correction = "none";
+  int correction_vectors = 0;
   // Invariants (lumped masses): total mass, centre of mass, inertia about the centre of mass (body frame),
   // and for revolved meshes X_p = sum_k m_k H_k^T dA H_p(k) (Euler approach, DESIGN.md section 6).
   double mass = 0;
