@@ -7,6 +7,8 @@
 #include <fstream>
 #include <map>
 
+#include <unistd.h>
+
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <Eigen/CholmodSupport>
@@ -148,8 +150,7 @@ TEST(ElasticWheelsetValidation, OnRealProfilesTheRigidLimitAndEveryForceRuleFoll
   const auto zero = writeScenario(
       dir, "zero.json",
       singleWheelsetScenario(
-          {{"type", "elastic"}, {"contact", profile}, {"elastic", {{"modal", "ws.rfmodal"}, {"max_modes", 0}}}},
-          0.5));
+          {{"type", "elastic"}, {"contact", profile}, {"elastic", {{"modal", "ws.rfmodal"}, {"max_modes", 0}}}}, 0.5));
   const auto [mass, inertia] = meshInertia(zero);
   const auto rigid = writeScenario(
       dir, "rigid.json",
@@ -177,38 +178,51 @@ TEST(ElasticWheelsetValidation, OnRealProfilesTheRigidLimitAndEveryForceRuleFoll
   EXPECT_LT(dy, 1e-6);
   EXPECT_LT(dfn, 1e-3);
   for (const char* rule : {"shape_functions", "inverse_distance", "pose_transpose"}) {
-    const auto file = writeScenario(
-        dir, fmt::format("{}.json", rule),
-        singleWheelsetScenario({{"type", "elastic"},
-                                {"contact", profile},
-                                {"elastic", {{"modal", "ws.rfmodal"}, {"contact_forces", rule}}}},
-                               0.5));
+    const auto file =
+        writeScenario(dir, fmt::format("{}.json", rule),
+                      singleWheelsetScenario({{"type", "elastic"},
+                                              {"contact", profile},
+                                              {"elastic", {{"modal", "ws.rfmodal"}, {"contact_forces", rule}}}},
+                                             0.5));
     compare(runScenario(file, 0.5, 0.01));
-    std::printf("profile contact, 18 modes, %s: max |dy| %.2e m, |dfn|/fn max %.2e, RMS after 50 ms %.2e, min fn %.0f N\n",
-                rule, dy, dfn, fn_rms, fn_min);
+    std::printf(
+        "profile contact, 18 modes, %s: max |dy| %.2e m, |dfn|/fn max %.2e, RMS after 50 ms %.2e, min fn %.0f N\n",
+        rule, dy, dfn, fn_rms, fn_min);
     EXPECT_LT(dy, 0.02 * 3e-3) << rule;
     EXPECT_LT(fn_rms, 0.02) << rule;
     EXPECT_GT(fn_min, 0.8 * 4800) << rule;
   }
 }
 
-// (2) Static: the wheelset stands (creeps at 1 cm/s) on rigid rails carrying two 2 t axle boxes on
-// revolute joints at its journals, under gravity; modal damping 30 %, 1 s to settle on its contacts.
-// Reference: the full FE model (all 20799 DOFs, the same mesh, material and lumped masses) under the same
-// loads: gravity on every node, each axle box's weight spread over its journal's nodes in proportion to
-// their mass, and the engine's contact forces applied as the engine applies them (least-squares weights of
-// the contact section's profile nodes); free body, inertia relief. Compared, frame-independently: the
-// journal's drop below the tread (journal interface translation minus the fitted profile shift at the
-// contact section, mean of left and right) and the von Mises stress at the axle mid-section bottom.
-//  a) The engine at rest must equal the static solution of its own modes, w = Omega^-2 H^T f (this checks
-//     the coupling of joints, contact and modes): 1 % (measured 0.1 %).
-//  b) Against the full FE the difference is the modal truncation of the reduced model, not integrator
-//     error. Measured with 12 / 30 / 60 fixed-interface modes (18 / 36 / 66 modes): drop -20 / -14 / -11 %,
-//     von Mises +24 / -8 / +2.5 %. The default-run model has 18 modes: bounds 25 % and 30 %; the
-//     convergence with the mode count is the evidence that the method itself is right.
-// The contact forces must carry the total weight (Newton, 0.5 %; measured 1e-5).
-TEST(ElasticWheelsetValidation, StaticJournalLoadsBendTheAxleAsTheFullFeModel) {
-  const auto dir = withModal(railflex::testing::scratchDir());
+namespace {
+
+// Journal drop below the tread (journal interface translation minus the fitted profile shift at the contact
+// section; left, right and their mean) and von Mises stress at the axle mid-section bottom.
+struct StaticMeasures {
+  double drop_side[2] = {0, 0};  // left, right [m]
+  double von_mises = 0;          // [Pa]
+  double drop() const { return 0.5 * (drop_side[0] + drop_side[1]); }
+};
+
+// The static load case of (2) on the reduced wheelset `dir / "ws.rfmodal"`, measured the same way in
+//  - the engine at rest;
+//  - the static solution of the engine's own modes, w = Omega^-2 H^T f;
+//  - the full FE model (free, the reference);
+//  - the full FE model with the reduction's rigid journal ties (fe::interfaceTies), what the reduction
+//    approximates: the difference between the last two is the ties' stiffening of the journals, which
+//    no choice of modes removes.
+// With `flange` > 0 also the same loads plus a lateral force of that size on the left wheel's flange (the
+// rail pushes it towards the track centre, -y) at the middle of the flank's face at the contact section,
+// by the face's shape functions (the engine's default rule): modes and both full FE models.
+struct StaticComparison {
+  int modes = 0;
+  StaticMeasures engine, modal, fe, tied;               // the engine's static load case
+  StaticMeasures flange_modal, flange_fe, flange_tied;  // with the flange force
+  double vertical = 0, weight = 0;                      // contact forces' vertical sum, total weight [N]
+};
+
+StaticComparison staticComparison(const std::filesystem::path& dir, double flange) {
+  StaticComparison out;
   const double box_mass = 2000, y_journal = 0.97, g = 9.81;
   // The rule whose nodal loads the FE reference rebuilds below.
   const nlohmann::json s = staticScenario("pose_transpose", box_mass, y_journal);
@@ -226,26 +240,25 @@ TEST(ElasticWheelsetValidation, StaticJournalLoadsBendTheAxleAsTheFullFeModel) {
       if (!best || std::abs(f.point_body.y() - y) < std::abs(best->point_body.y() - y)) best = &f;
     return best;
   };
-  double drop_engine = 0;
   for (int side : {1, -1}) {
     const char* wheel = side > 0 ? "left" : "right";
-    drop_engine += 0.5 * (r.channel(fmt::format("/ws/elastic/{}/dz", wheel)) -
-                          r.channel(fmt::format("/ws/elastic/{}/uz", interfaceNear(side * y_journal)->name)));
+    out.engine.drop_side[side > 0 ? 0 : 1] =
+        r.channel(fmt::format("/ws/elastic/{}/dz", wheel)) -
+        r.channel(fmt::format("/ws/elastic/{}/uz", interfaceNear(side * y_journal)->name));
   }
-  const double vm_engine = r.channel("/ws/elastic/axle_mid_bottom/von_mises");
+  out.engine.von_mises = r.channel("/ws/elastic/axle_mid_bottom/von_mises");
   const double cone = std::atan(0.1);
-  double vertical = 0;
   for (const char* side : {"left", "right"}) {
     // The contact plane is inclined by the cone angle: fn cos(cone) +- fy sin(cone) (vehicle_validation.cpp).
     const double sign = std::string(side) == "left" ? 1.0 : -1.0;
-    vertical += r.channel(fmt::format("/ws/contact/{}/fn", side)) * std::cos(cone) +
-                sign * r.channel(fmt::format("/ws/contact/{}/fy", side)) * std::sin(cone);
+    out.vertical += r.channel(fmt::format("/ws/contact/{}/fn", side)) * std::cos(cone) +
+                    sign * r.channel(fmt::format("/ws/contact/{}/fy", side)) * std::sin(cone);
   }
-  const double weight = (eb.model->invariants().mass + 2 * box_mass) * g;
-  EXPECT_NEAR(vertical / weight, 1.0, 5e-3);
+  out.weight = (eb.model->invariants().mass + 2 * box_mass) * g;
 
   // Full FE static solution.
   const auto modal = fe::readRfmodal(dir / "ws.rfmodal");
+  out.modes = static_cast<int>(modal.H.cols());
   const auto material =
       fe::readWheelsetFile(railflex::testing::sourceDir() / "examples" / "elastic-wheelset-geometry.json").material;
   fe::AssemblyOptions options;
@@ -300,55 +313,204 @@ TEST(ElasticWheelsetValidation, StaticJournalLoadsBendTheAxleAsTheFullFeModel) {
   const Eigen::MatrixXd Rm = fe::rigidBodyModes(modal.mesh);
   const Eigen::MatrixXd MR = matrices.M * Rm;
   const Eigen::MatrixXd RMR = Rm.transpose() * MR;
-  const Eigen::VectorXd f_bal = f - MR * RMR.ldlt().solve(Rm.transpose() * f);
   const fe::SparseMatrix A = matrices.K + std::pow(2 * std::numbers::pi, 2) * matrices.M;
   Eigen::CholmodSupernodalLLT<fe::SparseMatrix> llt(A);
-  ASSERT_EQ(llt.info(), Eigen::Success);
-  Eigen::VectorXd u = llt.solve(f_bal);
-  u -= Rm * RMR.ldlt().solve(MR.transpose() * u);
-  // The same static loads on the engine's modes alone: w = Omega^-2 H^T f (H^T M H = I).
-  const Eigen::VectorXd w_static =
-      (modal.H.transpose() * f_bal)
-          .cwiseQuotient((2 * std::numbers::pi * modal.frequencies_hz).array().square().matrix());
-  const Eigen::VectorXd u_modal = modal.H * w_static;
+  EXPECT_EQ(llt.info(), Eigen::Success);
+  // The same with the journals tied rigidly to their interface points as in the reduction: u = T q.
+  const auto ties = fe::interfaceTies(modal.mesh, modal.interface_sets);
+  const fe::SparseMatrix Tt = ties.T.transpose();
+  Eigen::CholmodSupernodalLLT<fe::SparseMatrix> llt_tied(fe::SparseMatrix(Tt * A * ties.T));
+  EXPECT_EQ(llt_tied.info(), Eigen::Success);
   // The same measures of u as of the engine's modes: u as a one-column "mode".
-  auto dropOf = [&](const Eigen::VectorXd& field) {
+  auto measures = [&](const Eigen::VectorXd& field, const Eigen::Matrix<double, 1, 6>* stress) {
     mbs::ElasticBodyData one;
     one.rho_body = modal.mesh.nodes;
     one.node_mass = modal.lumped_mass;
     one.H = field;
     const wheelrail::ElasticWheelsetRims rims_u(modal.mesh, one);
-    double drop = 0;
+    StaticMeasures m;
     for (int side : {1, -1}) {
       const auto* journal = interfaceNear(side * y_journal);
       const auto fit = mbs::fitInterface(one, *fe::findNodeSet(modal.mesh, journal->name), journal->name);
       const auto& rim = rims_u.wheel(side > 0 ? wheelrail::Side::Left : wheelrail::Side::Right);
       const double dz = (1 - sections.t) * rim.pose_modes[static_cast<size_t>(sections.j0)](1, 0) +
                         sections.t * rim.pose_modes[static_cast<size_t>(sections.j1)](1, 0);
-      drop += 0.5 * (dz - fit.H_t(2, 0));
+      m.drop_side[side > 0 ? 0 : 1] = dz - fit.H_t(2, 0);
     }
-    return drop;
+    const int mid = sys.wheelsets()[0].control_nodes[0].node;
+    m.von_mises = stress ? fe::vonMises(*stress)
+                         : fe::vonMises(fe::nodalStress(modal.mesh, material, options.formulation, field).row(mid));
+    return m;
   };
-  const double drop_fe = dropOf(u), drop_modal = dropOf(u_modal);
-  const int mid = sys.wheelsets()[0].control_nodes[0].node;
-  const auto stress = fe::nodalStress(modal.mesh, material, options.formulation, u);
-  const double vm_fe = fe::vonMises(stress.row(mid));
-  Eigen::Matrix<double, 1, 6> stress_modal = Eigen::Matrix<double, 1, 6>::Zero();
-  for (int i = 0; i < w_static.size(); ++i)
-    stress_modal += w_static[i] * modal.stress_modes[static_cast<size_t>(i)].row(mid);
-  const double vm_modal = fe::vonMises(stress_modal);
-  std::printf("static, modal solution of the same %d modes: drop %.4e m, von Mises %.3f MPa\n",
-              static_cast<int>(w_static.size()), drop_modal, vm_modal / 1e6);
+  // Modal, full and tied solutions of one load vector.
+  auto solve = [&](const Eigen::VectorXd& load, StaticMeasures& m_modal, StaticMeasures& m_fe, StaticMeasures& m_tied) {
+    const Eigen::VectorXd f_bal = load - MR * RMR.ldlt().solve(Rm.transpose() * load);
+    auto rigidFree = [&](Eigen::VectorXd u) {
+      u -= Rm * RMR.ldlt().solve(MR.transpose() * u);
+      return u;
+    };
+    m_fe = measures(rigidFree(llt.solve(f_bal)), nullptr);
+    m_tied = measures(rigidFree(ties.T * llt_tied.solve(Tt * f_bal)), nullptr);
+    // The same static loads on the engine's modes alone: w = Omega^-2 H^T f (H^T M H = I).
+    const Eigen::VectorXd w_static =
+        (modal.H.transpose() * f_bal)
+            .cwiseQuotient((2 * std::numbers::pi * modal.frequencies_hz).array().square().matrix());
+    const int mid = sys.wheelsets()[0].control_nodes[0].node;
+    Eigen::Matrix<double, 1, 6> stress_modal = Eigen::Matrix<double, 1, 6>::Zero();
+    for (int i = 0; i < w_static.size(); ++i)
+      stress_modal += w_static[i] * modal.stress_modes[static_cast<size_t>(i)].row(mid);
+    m_modal = measures(modal.H * w_static, &stress_modal);
+  };
+  solve(f, out.modal, out.fe, out.tied);
+  if (flange > 0) {
+    // The flank: the steepest segment of the left running surface (field side to flange order).
+    int flank = 0;
+    double steepest = -1;
+    for (int i = 0; i + 1 < static_cast<int>(L.y.size()); ++i) {
+      const double slope = std::abs(L.r[i + 1] - L.r[i]) / std::hypot(L.r[i + 1] - L.r[i], L.y[i + 1] - L.y[i]);
+      if (slope > steepest) steepest = slope, flank = i;
+    }
+    Eigen::VectorXd f_flange = f;
+    for (auto [j, share] : {std::pair{sections.j0, 1 - sections.t}, std::pair{sections.j1, sections.t}})
+      for (int i : {flank, flank + 1})
+        f_flange[3 * L.nodes[static_cast<size_t>(j)][static_cast<size_t>(i)] + 1] -= 0.5 * share * flange;
+    solve(f_flange, out.flange_modal, out.flange_fe, out.flange_tied);
+  }
+  return out;
+}
+
+void printComparison(const char* what, const StaticComparison& c) {
+  auto pct = [](double a, double b) { return 100 * (a / b - 1); };
   std::printf(
-      "static: journal drop below the tread engine %.4e m, full FE %.4e m (%.2f %%); von Mises at the axle "
-      "mid bottom engine %.3f MPa, full FE %.3f MPa (%.2f %%); contact load / weight %.5f\n",
-      drop_engine, drop_fe, 100 * (drop_engine / drop_fe - 1), vm_engine / 1e6, vm_fe / 1e6,
-      100 * (vm_engine / vm_fe - 1), vertical / weight);
-  EXPECT_GT(drop_fe, 0);
-  EXPECT_NEAR(drop_engine / drop_modal, 1.0, 0.01);
-  EXPECT_NEAR(vm_engine / vm_modal, 1.0, 0.01);
-  EXPECT_NEAR(drop_engine / drop_fe, 1.0, 0.25);
-  EXPECT_NEAR(vm_engine / vm_fe, 1.0, 0.30);
+      "%s, %d modes: journal drop below the tread engine %.4e m, modes %.4e m, full FE %.4e m (engine %+.2f %%, "
+      "modes %+.2f %%), tied full FE %.4e m (modes %+.2f %% of it); von Mises at the axle mid bottom engine "
+      "%.3f MPa, modes %.3f MPa, full FE %.3f MPa (engine %+.2f %%, modes %+.2f %%); contact load / weight "
+      "%.5f\n",
+      what, c.modes, c.engine.drop(), c.modal.drop(), c.fe.drop(), pct(c.engine.drop(), c.fe.drop()),
+      pct(c.modal.drop(), c.fe.drop()), c.tied.drop(), pct(c.modal.drop(), c.tied.drop()), c.engine.von_mises / 1e6,
+      c.modal.von_mises / 1e6, c.fe.von_mises / 1e6, pct(c.engine.von_mises, c.fe.von_mises),
+      pct(c.modal.von_mises, c.fe.von_mises), c.vertical / c.weight);
+  if (c.flange_fe.von_mises > 0)
+    std::printf(
+        "%s, %d modes, with the flange force: drop left / right modes %+.2f / %+.2f %% of the full FE "
+        "(%.4e / %.4e m), %+.2f / %+.2f %% of the tied one; von Mises modes %+.2f %% of the full FE (%.3f "
+        "MPa)\n",
+        what, c.modes, pct(c.flange_modal.drop_side[0], c.flange_fe.drop_side[0]),
+        pct(c.flange_modal.drop_side[1], c.flange_fe.drop_side[1]), c.flange_fe.drop_side[0], c.flange_fe.drop_side[1],
+        pct(c.flange_modal.drop_side[0], c.flange_tied.drop_side[0]),
+        pct(c.flange_modal.drop_side[1], c.flange_tied.drop_side[1]),
+        pct(c.flange_modal.von_mises, c.flange_fe.von_mises), c.flange_fe.von_mises / 1e6);
+}
+
+}  // namespace
+
+// (2) Static: the wheelset stands (creeps at 1 cm/s) on rigid rails carrying two 2 t axle boxes on
+// revolute joints at its journals, under gravity; modal damping 30 %, 1 s to settle on its contacts.
+// Reference: the full FE model (all 20799 DOFs, the same mesh, material and lumped masses) under the same
+// loads: gravity on every node, each axle box's weight spread over its journal's nodes in proportion to
+// their mass, and the engine's contact forces applied as the engine applies them (least-squares weights of
+// the contact section's profile nodes); free body, inertia relief. Compared, frame-independently: the
+// journal's drop below the tread (journal interface translation minus the fitted profile shift at the
+// contact section, mean of left and right) and the von Mises stress at the axle mid-section bottom
+// (staticComparison above).
+//  a) The engine at rest must equal the static solution of its own modes, w = Omega^-2 H^T f (this checks
+//     the coupling of joints, contact and modes): 1 % (measured 0.1 %).
+//  b) Against the full FE the difference is the modal truncation of the reduced model, not integrator
+//     error. Measured with 12 / 30 / 60 fixed-interface modes (18 / 36 / 66 modes): drop -20 / -14 / -11 %,
+//     von Mises +24 / -8 / +2.5 %. The default-run model has 18 modes: bounds 25 % and 30 %; the
+//     convergence with the mode count is the evidence that the method itself is right. (2c) adds the
+//     static correction, which closes the gap in the stress, not in the drop.
+// The contact forces must carry the total weight (Newton, 0.5 %; measured 1e-5).
+TEST(ElasticWheelsetValidation, StaticJournalLoadsBendTheAxleAsTheFullFeModel) {
+  const auto dir = withModal(railflex::testing::scratchDir());
+  const auto c = staticComparison(dir, 0);
+  printComparison("static", c);
+  EXPECT_NEAR(c.vertical / c.weight, 1.0, 5e-3);
+  EXPECT_GT(c.fe.drop(), 0);
+  EXPECT_NEAR(c.engine.drop() / c.modal.drop(), 1.0, 0.01);
+  EXPECT_NEAR(c.engine.von_mises / c.modal.von_mises, 1.0, 0.01);
+  EXPECT_NEAR(c.engine.drop() / c.fe.drop(), 1.0, 0.25);
+  EXPECT_NEAR(c.engine.von_mises / c.fe.von_mises, 1.0, 0.30);
+}
+
+namespace {
+
+// The coarse wheelset of the fixture reduced with `fixed_modes` fixed-interface modes and the given static
+// correction, written once per build tree (and renamed into place) like the fixture's own reduction.
+std::filesystem::path coarseWheelsetModalWith(int fixed_modes, fe::StaticCorrection correction) {
+  const auto input = railflex::testing::sourceDir() / "examples" / "elastic-wheelset-geometry.json";
+  fe::ReductionInputs in;
+  in.mesh = fe::loadMesh(input, "wheelset");
+  in.material = fe::readWheelsetFile(input).material;
+  in.assembly.mass = fe::MassType::Lumped;
+  in.cb.interface_sets = {"journal_left", "journal_right"};
+  in.cb.fixed_interface_modes = fixed_modes;
+  in.cb.static_correction = correction;
+  in.cb.damping_ratio = 0.01;
+  in.source = input.string();
+  in.source_hash = fe::hashFile(input);
+  const auto dir = railflex::testing::binaryDir() / "test-scratch" / "elastic-wheelset";
+  std::filesystem::create_directories(dir);
+  const auto out = dir / fmt::format("coarse-{}-{}.rfmodal", fe::toString(correction), fixed_modes);
+  if (fe::rfmodalInputHash(out) == fe::reductionHash(in)) return out;
+  const auto own = dir / fmt::format("coarse-{}-{}-{}.rfmodal", fe::toString(correction), fixed_modes,
+                                     static_cast<long>(::getpid()));
+  fe::ModalBody body;
+  fe::reduceOrReuse(in, own, body, true);
+  std::filesystem::rename(own, out);
+  return out;
+}
+
+}  // namespace
+
+// (2c) The static correction (docs/fe.md "Static correction"): the load case of (2) on a basis of 35 modes,
+// 17 fixed-interface modes + 6 interface modes + the 12 residual attachment vectors of the "tread" set,
+// against the plain Craig-Bampton basis of the same size (29 fixed-interface modes), and with a lateral
+// flange force of 20 kN on the left wheel on top (modes and full FE only; staticComparison). Reference:
+// the full FE static solution of the same mesh under the same loads (free, inertia relief), as in (2).
+//  a) engine = static solution of its own modes: 1 % (as (2a); measured 0.1 %).
+//  b) von Mises at the axle mid-section bottom within 3 % of the full FE, vertical and flange case
+//     (measured +0.04 % and +0.16 %; without the correction -7.7 % and -2.4 %).
+//  c) the journal drop below the tread does not reach 3 %: measured -13.6 % (vertical; -14.0 % without
+//     the correction) and -5.0 / -6.2 % left / right (flange; -5.6 / -6.4 % without). Two causes the
+//     correction cannot remove: the reduction's rigid journal ties alone make the drop 5.4 % short (the
+//     full FE model with the same ties: the best any basis can do), and the contact load's higher
+//     circumferential harmonics n >= 2, which only fixed-interface modes carry, deform the rim locally
+//     at the contact (against the tied model: -8.6 % vertical, -3.0 / -3.8 % flange). Bounds: the
+//     measured values, rounded up.
+TEST(ElasticWheelsetValidation, StaticCorrectionBringsTheAxleStressToTheFullFeModel) {
+  const double flange = 20e3;
+  const auto dir = railflex::testing::scratchDir();
+  const auto plain_dir = dir / "plain", tread_dir = dir / "tread";
+  std::filesystem::create_directories(plain_dir);
+  std::filesystem::create_directories(tread_dir);
+  std::filesystem::copy_file(coarseWheelsetModalWith(29, fe::StaticCorrection::None), plain_dir / "ws.rfmodal");
+  std::filesystem::copy_file(coarseWheelsetModalWith(17, fe::StaticCorrection::Tread), tread_dir / "ws.rfmodal");
+  const auto body = fe::readRfmodal(tread_dir / "ws.rfmodal");
+  EXPECT_EQ(body.static_correction, "tread");
+  EXPECT_EQ(body.correction_vectors, 12);
+  const auto plain = staticComparison(plain_dir, flange);
+  const auto tread = staticComparison(tread_dir, flange);
+  printComparison("no correction", plain);
+  printComparison("tread correction", tread);
+  ASSERT_EQ(plain.modes, 35);
+  ASSERT_EQ(tread.modes, 35);
+  EXPECT_NEAR(tread.vertical / tread.weight, 1.0, 5e-3);
+  // a)
+  EXPECT_NEAR(tread.engine.drop() / tread.modal.drop(), 1.0, 0.01);
+  EXPECT_NEAR(tread.engine.von_mises / tread.modal.von_mises, 1.0, 0.01);
+  // b)
+  EXPECT_NEAR(tread.engine.von_mises / tread.fe.von_mises, 1.0, 0.03);
+  EXPECT_NEAR(tread.flange_modal.von_mises / tread.flange_fe.von_mises, 1.0, 0.03);
+  EXPECT_GT(std::abs(plain.engine.von_mises / plain.fe.von_mises - 1), 0.03);
+  // c)
+  EXPECT_NEAR(tread.engine.drop() / tread.fe.drop(), 1.0, 0.15);
+  EXPECT_NEAR(tread.modal.drop() / tread.tied.drop(), 1.0, 0.10);
+  EXPECT_LE(std::abs(tread.engine.drop() / tread.fe.drop() - 1), std::abs(plain.engine.drop() / plain.fe.drop() - 1));
+  for (int side : {0, 1}) {
+    EXPECT_NEAR(tread.flange_modal.drop_side[side] / tread.flange_fe.drop_side[side], 1.0, 0.08) << side;
+    EXPECT_NEAR(tread.flange_modal.drop_side[side] / tread.flange_tied.drop_side[side], 1.0, 0.05) << side;
+  }
 }
 
 // (2b) The three nodal force rules put the same static wheel loads on the rim by different local
@@ -367,8 +529,7 @@ TEST(ElasticWheelsetValidation, TheFarFieldOfTheStaticLoadDoesNotDependOnTheForc
       drop += 0.5 * (r.channel(fmt::format("/ws/elastic/{}/dz", side)) -
                      r.channel(fmt::format("/ws/elastic/journal_{}/uz", side)));
     measured[rule] = {drop, r.channel("/ws/elastic/axle_mid_bottom/von_mises")};
-    std::printf("static, %s: journal drop %.4e m, axle von Mises %.3f MPa\n", rule, drop,
-                measured[rule].second / 1e6);
+    std::printf("static, %s: journal drop %.4e m, axle von Mises %.3f MPa\n", rule, drop, measured[rule].second / 1e6);
   }
   const auto& reference = measured["shape_functions"];
   EXPECT_GT(reference.first, 0);
