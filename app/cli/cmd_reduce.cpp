@@ -29,6 +29,7 @@ struct ReduceOptions {
   std::string out;
   bool force = false;
   bool compare_full = false;
+  std::string static_correction = "auto";  // auto: tread for wheelset files, none otherwise
   bool json = false;
 };
 
@@ -72,6 +73,13 @@ int runReduce(const ReduceOptions& o) {
   in.cb.fmax = o.fmax;
   in.cb.damping_ratio = o.damping;
   in.cb.compare_full_model = o.compare_full;
+  in.cb.static_correction = o.static_correction == "auto"
+                                ? (is_wheelset ? fe::StaticCorrection::Tread : fe::StaticCorrection::None)
+                                : fe::parseStaticCorrection(o.static_correction, "--static-correction");
+  if (in.cb.static_correction != fe::StaticCorrection::None && in.mesh.revolved.profile_sizes.empty())
+    throw InputError(o.input, "--static-correction",
+                     "the tread correction needs a revolved wheelset mesh with running surfaces (a wheelset .json "
+                     "file); use --static-correction none for this mesh");
   in.source = o.input;
   in.source_hash = fe::hashText(hashes);
   fe::ModalBody body;
@@ -90,6 +98,8 @@ int runReduce(const ReduceOptions& o) {
     j["reused"] = reused;
     j["input_hash"] = body.input_hash;
     j["seconds"] = seconds;
+    j["static_correction"] = body.static_correction;
+    j["correction_vectors"] = body.correction_vectors;
     if (prov.is_object() && prov.contains("full_model_hz")) j["full_model_frequencies"] = prov["full_model_hz"];
     std::cout << j.dump(2) << '\n';
     return kOk;
@@ -98,6 +108,9 @@ int runReduce(const ReduceOptions& o) {
                            body.mesh.elementCount(), body.mesh.dofCount(), body.mass);
   std::cout << fmt::format("{} {} ({} modes) in {:.1f} s\n", reused ? "reused" : "wrote", o.out, body.H.cols(),
                            seconds);
+  if (body.static_correction != "none")
+    std::cout << fmt::format("static correction {}: {} residual attachment vectors among the modes\n",
+                             body.static_correction, body.correction_vectors);
   std::cout << " mode   frequency [Hz]   full model [Hz]\n";
   std::vector<double> full;
   if (prov.is_object() && prov.contains("full_model_hz")) full = prov["full_model_hz"].get<std::vector<double>>();
@@ -144,6 +157,10 @@ const RegisterCommand registration{
       app.add_flag("--force", o->force, "reduce even when --out holds a reduction of the same inputs");
       app.add_flag("--compare-full", o->compare_full,
                    "also solve the full model (same interface ties) in the band and report its frequencies");
+      app.add_option("--static-correction", o->static_correction,
+                     "residual attachment modes for wheel-rail loads on the running surfaces: tread (default for "
+                     "wheelset .json files) or none (default for meshes)")
+          ->check(CLI::IsMember({"auto", "tread", "none"}));
       app.add_flag("--json", o->json, "print JSON");
       return [o] { return runReduce(*o); };
     }};

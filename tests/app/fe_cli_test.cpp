@@ -263,6 +263,48 @@ TEST(FeCli, ReduceWritesAnRfmodalThatReadsBack) {
   EXPECT_NE(clamped.err.find("27 DOFs fixed"), std::string::npos) << clamped.err;
 }
 
+// A wheelset file takes the tread static correction by default (12 residual attachment vectors more,
+// recorded in the file), --static-correction none reduces as before; a mesh file takes none by default and
+// refuses tread, naming the option.
+TEST(FeCli, ReduceAddsTheStaticCorrectionForWheelsets) {
+  const auto dir = scratchDir();
+  auto geometry = nlohmann::json::parse(std::ifstream(sourceDir() / "examples" / "elastic-wheelset-geometry.json"));
+  geometry["mesh"]["element_size"] = 0.08;
+  geometry["mesh"]["d_alpha"] = std::numbers::pi / 6;
+  const auto wheelset = dir / "tiny-wheelset.json";
+  std::ofstream(wheelset) << geometry.dump(2);
+  const std::string reduce = "reduce " + wheelset.string() + " --interface journal_left,journal_right --modes 4 ";
+  const auto tread = parseJson(runCli(reduce + "--out " + (dir / "tread.rfmodal").string() + " --json"));
+  EXPECT_EQ(tread["static_correction"], "tread");
+  EXPECT_EQ(tread["correction_vectors"], 12);
+  EXPECT_EQ(tread["modes"], 4 + 12 - 6 + 12);
+  const auto body = railflex::fe::readRfmodal(dir / "tread.rfmodal");
+  EXPECT_EQ(body.static_correction, "tread");
+  EXPECT_EQ(body.correction_vectors, 12);
+  EXPECT_EQ(body.stress_modes.size(), 22u);
+  const auto none =
+      parseJson(runCli(reduce + "--static-correction none --out " + (dir / "none.rfmodal").string() + " --json"));
+  EXPECT_EQ(none["static_correction"], "none");
+  EXPECT_EQ(none["modes"], 4 + 12 - 6);
+  // The same frequencies up to the first few: the correction only adds to the set (Rayleigh-Ritz: the
+  // larger set's frequencies lie at or below the smaller one's).
+  const auto f_tread = frequencies(tread), f_none = frequencies(none);
+  for (size_t i = 0; i < f_none.size(); ++i) EXPECT_LE(f_tread[i], f_none[i] * (1 + 1e-9)) << i;
+  const auto text = runCli(reduce + "--force --out " + (dir / "tread.rfmodal").string());
+  EXPECT_EQ(text.code, 0) << text.err;
+  EXPECT_NE(text.out.find("static correction tread: 12 residual attachment vectors"), std::string::npos) << text.out;
+  // A mesh: none by default; tread refused.
+  const auto bar = parseJson(runCli("reduce " + fixture("calculix/bar.inp") + " --interface X0,X1 --modes 4 --out " +
+                                    (dir / "bar.rfmodal").string() + " --json"));
+  EXPECT_EQ(bar["static_correction"], "none");
+  EXPECT_EQ(bar["modes"], 4 + 12 - 6);
+  const auto refused =
+      runCli("reduce " + fixture("calculix/bar.inp") + " --interface X0,X1 --modes 4 --static-correction tread --out " +
+             (dir / "bar2.rfmodal").string());
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_NE(refused.err.find("--static-correction"), std::string::npos) << refused.err;
+}
+
 TEST(FeCli, WheelsetMeshWritesInpAndVtu) {
   const auto dir = scratchDir();
   const auto inp = dir / "ws.inp", vtu = dir / "ws.vtu";
