@@ -12,7 +12,8 @@
 // set; R8 = R6 + n = 1 roll; R10 = R8 + n = 1 tangential; R12 = R10 + n = 0 radial and roll; "H<n>" adds
 // the radial harmonics 2..n ("A": axial ones too); "+IR" the six inertia-relief loads M r, "+G" gravity,
 // "+F" the vertical point load itself (its exact response: the ties' limit). RAILFLEX_STUDY_SETS and
-// RAILFLEX_STUDY_TOTALS (mode counts, fixed-interface modes = total - 6 - loads) choose; defaults below.
+// RAILFLEX_STUDY_TOTALS (mode counts, fixed-interface modes = total - 6 - loads) choose, defaults below;
+// RAILFLEX_STUDY_KEEP=k keeps the lowest k modes of each set (as a scenario's max_modes does).
 // Asserts only that the tread set at 35 modes gives the axle stress within 3 %.
 #include <chrono>
 #include <cmath>
@@ -376,7 +377,12 @@ TEST(FeStaticCorrectionStudy, CoarseWheelsetStaticLoads) {
       if (m < 0) continue;
       o.fixed_interface_modes = m;
       const auto t0 = std::chrono::steady_clock::now();
-      const auto cb = craigBampton(c.mesh, c.sys, c.material, HexFormulation::Incompatible, o);
+      auto cb = craigBampton(c.mesh, c.sys, c.material, HexFormulation::Incompatible, o);
+      if (const char* keep = std::getenv("RAILFLEX_STUDY_KEEP")) {  // keep the lowest modes only
+        const int k = std::min<int>(std::atoi(keep), static_cast<int>(cb.H.cols()));
+        cb.H = cb.H.leftCols(k).eval();
+        cb.frequencies_hz = cb.frequencies_hz.head(k).eval();
+      }
       const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::printf(
           "set %s, %d fixed-interface + %d/%d correction -> %d modes (%.0f-%.0f Hz), |HtMH-I| %.1e, rigid %.1e, "
@@ -392,7 +398,7 @@ TEST(FeStaticCorrectionStudy, CoarseWheelsetStaticLoads) {
         std::printf("   %-34s drop %+6.2f / %+6.2f %%, lateral %+6.2f %%, von Mises %+6.2f %%\n", cases[i].name,
                     100 * (mm.drop[0] / ref[i].drop[0] - 1), 100 * (mm.drop[1] / ref[i].drop[1] - 1),
                     100 * (mm.lateral / ref[i].lateral - 1), 100 * (mm.vm / ref[i].vm - 1));
-        if (name == "R6" && total == 35) {
+        if (name == "R6" && total == 35 && !std::getenv("RAILFLEX_STUDY_KEEP")) {
           EXPECT_NEAR(mm.vm / ref[i].vm, 1.0, 0.03) << cases[i].name;
         }
       }
