@@ -7,9 +7,11 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QCloseEvent>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QFileDialog>
+#include <QFormLayout>
 #include <QHBoxLayout>
-#include <QInputDialog>
 #include <QLabel>
 #include <QListWidget>
 #include <QMenuBar>
@@ -17,6 +19,7 @@
 #include <QPointer>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSpinBox>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QToolBar>
@@ -68,6 +71,7 @@ struct WheelsetEditor::ReduceJob {
   fe::ReductionInputs inputs;
   std::filesystem::path out;
   std::vector<double> frequencies_hz;
+  int correction_vectors = 0;
   bool reused = false;
   std::string error;
   double seconds = 0;
@@ -239,15 +243,16 @@ void WheelsetEditor::createActions() {
   mesh_action_->setToolTip(tr("Mesh the wheelset (Gmsh quads revolved into hex8 / wedge6) on a worker thread"));
   cancel_action_ = wheelset_menu->addAction(tr("&Cancel Meshing"), this, &WheelsetEditor::cancelMesh);
   reduce_action_ = wheelset_menu->addAction(tr("&Reduce..."), this, [this] {
-    bool ok = false;
-    const int modes =
-        QInputDialog::getInt(this, tr("Craig-Bampton reduction"),
-                             tr("Fixed-interface modes (interfaces: the two journals):"), 20, 1, 200, 1, &ok);
-    if (!ok) return;
+    std::unique_ptr<QDialog> dialog(createReduceDialog());
+    if (dialog->exec() != QDialog::Accepted) return;
+    const int modes = dialog->findChild<QSpinBox*>("modes")->value();
+    const auto correction = dialog->findChild<QCheckBox*>("static_correction")->isChecked()
+                                ? fe::StaticCorrection::Tread
+                                : fe::StaticCorrection::None;
     QString f = QFileDialog::getSaveFileName(this, tr("Write modal body"), {}, tr("Modal bodies (*.rfmodal)"));
     if (f.isEmpty()) return;
     if (!f.endsWith(".rfmodal")) f += ".rfmodal";
-    startReduce(modes, f.toStdString());
+    startReduce(modes, f.toStdString(), correction);
   });
   reduce_action_->setToolTip(tr("Craig-Bampton reduction of the mesh to a .rfmodal on a worker thread"));
   export_action_ = wheelset_menu->addAction(tr("&Export Mesh..."), this, [this] {
@@ -427,7 +432,31 @@ void WheelsetEditor::cancelMesh() {
                                      "discarded)"));
 }
 
-bool WheelsetEditor::startReduce(int modes, const std::filesystem::path& out) {
+QDialog* WheelsetEditor::createReduceDialog() {
+  auto* dialog = new QDialog(this);
+  dialog->setWindowTitle(tr("Craig-Bampton reduction"));
+  auto* form = new QFormLayout(dialog);
+  auto* modes = new QSpinBox;
+  modes->setObjectName("modes");
+  modes->setRange(1, 200);
+  modes->setValue(20);
+  form->addRow(tr("Fixed-interface modes (interfaces: the two journals):"), modes);
+  auto* correction = new QCheckBox(tr("Static correction for the wheel-rail loads (12 modes more)"));
+  correction->setObjectName("static_correction");
+  correction->setChecked(true);
+  correction->setToolTip(
+      tr("Adds the static responses to unit loads on the running surfaces (residual attachment modes, the "
+         "circumferential harmonics that reach the axle), so that axle stresses and journal loads follow the "
+         "full FE model at every wheel angle"));
+  form->addRow(correction);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
+  connect(buttons, &QDialogButtonBox::accepted, dialog, &QDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::reject);
+  form->addRow(buttons);
+  return dialog;
+}
+
+bool WheelsetEditor::startReduce(int modes, const std::filesystem::path& out, fe::StaticCorrection correction) {
   if (isBusy() || !mesh_ || !mesh_current_ || !document_->geometry() || modes < 1) return false;
   auto job = std::make_shared<ReduceJob>();
   auto& in = job->inputs;
@@ -436,6 +465,7 @@ bool WheelsetEditor::startReduce(int modes, const std::filesystem::path& out) {
   const auto& axle = document_->geometry()->axle;
   in.cb.interface_sets = {axle.front().name, axle.back().name};
   in.cb.fixed_interface_modes = modes;
+  in.cb.static_correction = correction;
   in.source = file_.empty() ? std::string("wheelset editor (unsaved)") : file_.string();
   in.source_hash = fe::hashText(document_->json().dump());
   job->out = out;
@@ -448,6 +478,7 @@ bool WheelsetEditor::startReduce(int modes, const std::filesystem::path& out) {
       fe::ModalBody body;
       job->reused = fe::reduceOrReuse(job->inputs, job->out, body);
       job->frequencies_hz.assign(body.frequencies_hz.data(), body.frequencies_hz.data() + body.frequencies_hz.size());
+      job->correction_vectors = body.correction_vectors;
     } catch (const std::exception& e) {
       job->error = e.what();
     }
@@ -466,12 +497,14 @@ void WheelsetEditor::onReduceDone(const std::shared_ptr<ReduceJob>& job) {
     showError(tr("Reduction failed"), QString::fromStdString(job->error));
   } else {
     reduced_hz_ = job->frequencies_hz;
+    reduced_correction_vectors_ = job->correction_vectors;
     QStringList first;
     for (size_t i = 0; i < reduced_hz_.size() && first.size() < 6; ++i)
       first << QString::number(reduced_hz_[i], 'f', 1);
-    statistics_->setText(tr("%1 %2: %3 modes in %4 s; first frequencies [Hz]: %5")
+    statistics_->setText(tr("%1 %2: %3 modes (%4 of them static correction) in %5 s; first frequencies [Hz]: %6")
                              .arg(job->reused ? tr("Reused") : tr("Wrote"), toQString(job->out.filename()))
                              .arg(reduced_hz_.size())
+                             .arg(job->correction_vectors)
                              .arg(job->seconds, 0, 'f', 1)
                              .arg(first.join(", ")));
   }

@@ -10,12 +10,14 @@
 
 #include <QMainWindow>
 
+#include "core/fe/craig_bampton.h"
 #include "core/fe/mesh.h"
 #include "ui/scene/wheelset_editor_mesh.h"
 #include "ui/scene/wheelset_editor_section.h"
 
 class QAction;
 class QCheckBox;
+class QDialog;
 class QLabel;
 class QListWidget;
 class QProgressBar;
@@ -51,13 +53,19 @@ class WheelsetEditor : public QMainWindow {
   const std::optional<fe::Mesh>& mesh() const { return mesh_; }
   bool exportMesh(const std::filesystem::path& file);  // .inp or .vtu by the extension
   // Craig-Bampton reduction of the current mesh (mesh first) on the worker: `modes` fixed-interface modes,
-  // the journals (first and last axle segment) as interfaces, written to `out` (.rfmodal; reused when its
-  // input hash matches). False when there is no up-to-date mesh or a worker is busy. Not interruptible
-  // either: cancelMesh() also discards a reduction's result.
-  bool startReduce(int modes, const std::filesystem::path& out);
+  // the journals (first and last axle segment) as interfaces, with the static correction for the
+  // wheel-rail loads (docs/fe.md; on by default, as railflex reduce for wheelset files), written to `out`
+  // (.rfmodal; reused when its input hash matches). False when there is no up-to-date mesh or a worker is
+  // busy. Not interruptible either: cancelMesh() also discards a reduction's result.
+  bool startReduce(int modes, const std::filesystem::path& out,
+                   fe::StaticCorrection correction = fe::StaticCorrection::Tread);
+  // The options dialog of Wheelset > Reduce... (not shown; the caller owns it): the fixed-interface mode
+  // count (QSpinBox "modes", 20) and the static correction (QCheckBox "static_correction", checked).
+  QDialog* createReduceDialog();
   bool isReducing() const { return reduce_job_ != nullptr; }
-  // Frequencies [Hz] of the last reduction written (empty before).
+  // Frequencies [Hz] of the last reduction written (empty before) and its static-correction vectors.
   const std::vector<double>& reducedFrequencies() const { return reduced_hz_; }
+  int reducedCorrectionVectors() const { return reduced_correction_vectors_; }
   // Replaces the running surface by a profile file's points (readProfileFile); false on error.
   bool importProfile(const std::filesystem::path& file);
 
@@ -115,6 +123,7 @@ class WheelsetEditor : public QMainWindow {
   std::shared_ptr<Job> job_;
   std::shared_ptr<ReduceJob> reduce_job_;
   std::vector<double> reduced_hz_;
+  int reduced_correction_vectors_ = 0;
   QAction* reduce_action_ = nullptr;
   std::optional<fe::Mesh> mesh_;
   bool mesh_current_ = false;  // the mesh matches the geometry as edited

@@ -8,14 +8,17 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <numbers>
 
 #include <QAction>
 #include <QApplication>
 #include <QCheckBox>
+#include <QDialog>
 #include <QLabel>
 #include <QListWidget>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QTest>
 #include <QUndoStack>
 
@@ -223,16 +226,34 @@ TEST(WheelsetEditorGui, ReductionOnTheWorkerWritesAModalBody) {
   EXPECT_FALSE(editor.startMesh());  // one worker at a time
   ASSERT_TRUE(finished.wait(120000));
   EXPECT_FALSE(editor.isReducing());
-  // 4 fixed-interface modes + 2 x 6 interface DOFs - 6 rigid modes.
-  ASSERT_EQ(editor.reducedFrequencies().size(), 10u) << editor.statisticsLabel()->text().toStdString();
+  // 4 fixed-interface modes + 2 x 6 interface DOFs - 6 rigid modes + 12 static-correction vectors (the
+  // default for a wheelset).
+  ASSERT_EQ(editor.reducedFrequencies().size(), 22u) << editor.statisticsLabel()->text().toStdString();
+  EXPECT_EQ(editor.reducedCorrectionVectors(), 12);
   for (size_t i = 1; i < editor.reducedFrequencies().size(); ++i)
     EXPECT_GE(editor.reducedFrequencies()[i], editor.reducedFrequencies()[i - 1]);
   EXPECT_GT(editor.reducedFrequencies().front(), 10.0);
   const auto body = fe::readRfmodal(out);
   EXPECT_EQ(body.mesh.nodeCount(), editor.mesh()->nodeCount());
-  EXPECT_EQ(body.H.cols(), 10);
+  EXPECT_EQ(body.H.cols(), 22);
+  EXPECT_EQ(body.static_correction, "tread");
   EXPECT_TRUE(editor.statisticsLabel()->text().contains("very_coarse.rfmodal"));
+  EXPECT_TRUE(editor.statisticsLabel()->text().contains("12 of them static correction"));
   std::cout << editor.statisticsLabel()->text().toStdString() << '\n';
+  // Without the correction.
+  const auto plain = out.parent_path() / "very_coarse_plain.rfmodal";
+  std::filesystem::remove(plain);
+  ASSERT_TRUE(editor.startReduce(4, plain, fe::StaticCorrection::None));
+  ASSERT_TRUE(finished.wait(120000));
+  EXPECT_EQ(editor.reducedFrequencies().size(), 10u) << editor.statisticsLabel()->text().toStdString();
+  EXPECT_EQ(fe::readRfmodal(plain).static_correction, "none");
+  // The Reduce... dialog offers both, the correction checked.
+  std::unique_ptr<QDialog> dialog(editor.createReduceDialog());
+  auto* correction = dialog->findChild<QCheckBox*>("static_correction");
+  ASSERT_NE(correction, nullptr);
+  EXPECT_TRUE(correction->isChecked());
+  ASSERT_NE(dialog->findChild<QSpinBox*>("modes"), nullptr);
+  EXPECT_EQ(dialog->findChild<QSpinBox*>("modes")->value(), 20);
 }
 
 TEST(WheelsetEditorGui, ToolsMenuOpensTheEditor) {
