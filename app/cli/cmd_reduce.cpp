@@ -101,6 +101,7 @@ int runReduce(const ReduceOptions& o) {
     j["static_correction"] = body.static_correction;
     j["correction_vectors"] = body.correction_vectors;
     if (prov.is_object() && prov.contains("full_model_hz")) j["full_model_frequencies"] = prov["full_model_hz"];
+    if (prov.is_object() && prov.contains("seconds")) j["step_seconds"] = prov["seconds"];
     std::cout << j.dump(2) << '\n';
     return kOk;
   }
