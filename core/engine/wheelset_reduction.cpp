@@ -34,6 +34,7 @@ fe::ReductionInputs reductionInputs(const std::filesystem::path& geometry, const
   in.cb.fixed_interface_modes = spec.fixed_interface_modes;
   in.cb.fmax = spec.fmax;
   in.cb.damping_ratio = spec.damping_ratio;
+  in.cb.static_correction = fe::parseStaticCorrection(spec.static_correction, "reduction/static_correction");
   in.source = geometry.string();
   in.source_hash = fe::hashFile(geometry);
   return in;

@@ -120,7 +120,8 @@ WheelsetSpec wheelsetFromJson(const json& j) {
   w.elastic.modal = el["modal"];
   w.elastic.geometry = el["geometry"];
   const auto& red = el["reduction"];
-  w.elastic.reduction = {red["interfaces"], red["fixed_interface_modes"], red["fmax"], red["damping_ratio"]};
+  w.elastic.reduction = {red["interfaces"], red["fixed_interface_modes"], red["fmax"], red["damping_ratio"],
+                         red["static_correction"]};
   w.elastic.max_modes = el["max_modes"];
   w.elastic.fmax = el["fmax"];
   w.elastic.damping_ratio = el["damping_ratio"];
@@ -234,7 +235,8 @@ static json elasticToJson(const ElasticWheelsetSpec& e) {
            {{"interfaces", r.interfaces},
             {"fixed_interface_modes", r.fixed_interface_modes},
             {"fmax", r.fmax},
-            {"damping_ratio", r.damping_ratio}}},
+            {"damping_ratio", r.damping_ratio},
+            {"static_correction", r.static_correction}}},
           {"max_modes", e.max_modes},
           {"fmax", e.fmax},
           {"damping_ratio", e.damping_ratio},

@@ -47,8 +47,9 @@ struct ControlNodeSpec {
 struct WheelsetReductionSpec {
   std::string interfaces = "journal_left,journal_right";  // interface node sets, comma-separated
   int fixed_interface_modes = 20;
-  double fmax = 0;              // > 0: every fixed-interface mode up to this frequency instead [Hz]
-  double damping_ratio = 0.01;  // modal damping written into the reduced body
+  double fmax = 0;                          // > 0: every fixed-interface mode up to this frequency instead [Hz]
+  double damping_ratio = 0.01;              // modal damping written into the reduced body
+  std::string static_correction = "tread";  // tread | none (fe::StaticCorrection)
 };
 
 struct ElasticWheelsetSpec {

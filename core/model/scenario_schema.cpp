@@ -80,6 +80,10 @@ Spec wheelsetReductionSpec() {
           number("damping_ratio", "", "Modal damping written into the reduced body (fraction of critical).")
               .defaults(0.01)
               .range(0.0, 1.0),
+          choice("static_correction", {"tread", "none"},
+                 "Static correction modes for the wheel-rail loads on the running surfaces (docs/fe.md "
+                 "\"Static correction\"), as railflex reduce adds them for a wheelset file.")
+              .defaults("tread"),
       }});
 }
 
