@@ -27,9 +27,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path elasticModal() {
-  static const fs::path file = [] {
-    const fs::path input = fs::path(RAILFLEX_SOURCE_DIR) / "examples" / "elastic-wheelset-geometry.json";
+// The coarse wheelset, its rim the 1:20 polyline of elastic-wheelset-geometry.json (conical contact) or
+// S1002 (elastic-wheelset-s1002-geometry.json: the profile contact needs the rim to be its profile).
+fs::path elasticModal(bool s1002) {
+  const auto make = [](const char* geometry, const char* out_name) {
+    const fs::path input = fs::path(RAILFLEX_SOURCE_DIR) / "examples" / geometry;
     railflex::fe::ReductionInputs in;
     in.mesh = railflex::fe::loadMesh(input, "wheelset");
     in.material = railflex::fe::readWheelsetFile(input).material;
@@ -39,12 +41,15 @@ fs::path elasticModal() {
     in.cb.damping_ratio = 0.01;
     in.source = input.string();
     in.source_hash = railflex::fe::hashFile(input);
-    const fs::path out = fs::temp_directory_path() / "railflex-bench-elastic-wheelset-35.rfmodal";
+    const fs::path out = fs::temp_directory_path() / out_name;
     railflex::fe::ModalBody body;
     railflex::fe::reduceOrReuse(in, out, body);
     return out;
-  }();
-  return file;
+  };
+  static const fs::path polyline = make("elastic-wheelset-geometry.json", "railflex-bench-elastic-wheelset-35.rfmodal");
+  static const fs::path s1002_rim =
+      make("elastic-wheelset-s1002-geometry.json", "railflex-bench-elastic-wheelset-s1002-35.rfmodal");
+  return s1002 ? s1002_rim : polyline;
 }
 
 std::shared_ptr<const railflex::engine::Model> bogie(bool elastic, bool profile) {
@@ -54,7 +59,7 @@ std::shared_ptr<const railflex::engine::Model> bogie(bool elastic, bool profile)
   if (elastic) {
     auto& w = doc["vehicle"]["wheelsets"][0];
     w["type"] = "elastic";
-    w["elastic"] = {{"modal", elasticModal().string()},
+    w["elastic"] = {{"modal", elasticModal(profile).string()},
                     {"control_nodes", {{{"name", "axle_mid_bottom"}, {"point", {0.0, 0.0, -0.085}}}}}};
   }
   const fs::path file = fs::temp_directory_path() / (std::string("railflex-bench-bogie") + (elastic ? "-elastic" : "") +
