@@ -18,7 +18,6 @@
 //     for a rigid wheelset.
 // The Euler (non-rotating mesh) approach is not implemented.
 #include <array>
-#include <memory>
 #include <string>
 #include <vector>
 

@@ -21,7 +21,6 @@
 #include "core/base/json_file.h"
 #include "core/engine/model.h"
 #include "core/engine/run.h"
-#include "core/wheelrail/elastic_wheelset_fixture.h"
 #include "test_support.h"
 
 namespace railflex::testing {
