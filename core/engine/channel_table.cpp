@@ -57,6 +57,18 @@ constexpr int kContactChannelCount = sizeof(kContactChannels) / sizeof(kContactC
 constexpr int kRailChannelCount = sizeof(kRailChannels) / sizeof(kRailChannels[0]);
 constexpr const char* kSideNames[] = {"left", "right"};
 
+// One channel per wheel side and entry of `defs`: /NAME/GROUP/SIDE/ENTRY, described as "SIDE LABEL: ...".
+template <size_t N>
+std::vector<Channel> sideChannels(const std::string& name, const char* group, const ChannelDef (&defs)[N],
+                                  const char* label) {
+  std::vector<Channel> channels;
+  for (const char* side : kSideNames)
+    for (const auto& c : defs)
+      channels.push_back({fmt::format("/{}/{}/{}/{}", name, group, side, c.name), c.unit,
+                          fmt::format("{} {}: {}", side, label, c.description)});
+  return channels;
+}
+
 constexpr ChannelDef kPoseChannels[] = {
     {"dy", "m", "elastic lateral shift of the wheel profile at the contact section"},
     {"dz", "m", "elastic vertical shift of the wheel profile at the contact section"},
@@ -84,12 +96,7 @@ void addElasticChannels(const wheelrail::RailVehicleSystem& sys, size_t i, Chann
     const auto q = modal(c);
     for (int m = 0; m < nm; ++m) out[static_cast<size_t>(m)] = q[m];
   });
-  std::vector<Channel> poses;
-  for (const char* side : kSideNames)
-    for (const auto& c : kPoseChannels)
-      poses.push_back({fmt::format("/{}/elastic/{}/{}", name, side, c.name), c.unit,
-                       fmt::format("{} wheel: {}", side, c.description)});
-  table.add(std::move(poses), [i](const ChannelSample& c, std::span<double> out) {
+  table.add(sideChannels(name, "elastic", kPoseChannels, "wheel"), [i](const ChannelSample& c, std::span<double> out) {
     size_t k = 0;
     for (size_t side = 0; side < 2; ++side)
       for (int d = 0; d < 3; ++d) out[k++] = c.ws.wheel_poses[2 * i + side].pose[d];
@@ -152,27 +159,19 @@ ChannelTable ChannelTable::build(const wheelrail::RailVehicleSystem& sys) {
     const auto& w = sys.wheelsets()[i];
     const auto& name = sys.tree().bodies()[w.body].name;
     addBodyChannels(sys, w.body, static_cast<int>(i), kBodyChannelCount, table);
-    std::vector<Channel> contacts, rails;
-    for (const char* side : kSideNames)
-      for (const auto& c : kContactChannels)
-        contacts.push_back({fmt::format("/{}/contact/{}/{}", name, side, c.name), c.unit,
-                            fmt::format("{} wheel: {}", side, c.description)});
-    table.add(std::move(contacts), [i](const ChannelSample& s, std::span<double> out) {
-      size_t k = 0;
-      for (size_t wheel = 2 * i; wheel < 2 * i + 2; ++wheel) {
-        const auto& c = s.ws.contacts[wheel];
-        const double values[kContactChannelCount] = {
-            c.normal_force,     c.creep_force.fx, c.creep_force.fy, c.creep_force.mz, c.creepage.longitudinal,
-            c.creepage.lateral, c.creepage.spin,  c.rolling_radius, c.approach,       c.patch.a,
-            c.patch.b,          c.patch.p_max,    c.point_track.y()};
-        for (double v : values) out[k++] = v;
-      }
-    });
-    for (const char* side : kSideNames)
-      for (const auto& c : kRailChannels)
-        rails.push_back({fmt::format("/{}/rail/{}/{}", name, side, c.name), c.unit,
-                         fmt::format("{} rail: {}", side, c.description)});
-    table.add(std::move(rails), [i](const ChannelSample& s, std::span<double> out) {
+    table.add(sideChannels(name, "contact", kContactChannels, "wheel"),
+              [i](const ChannelSample& s, std::span<double> out) {
+                size_t k = 0;
+                for (size_t wheel = 2 * i; wheel < 2 * i + 2; ++wheel) {
+                  const auto& c = s.ws.contacts[wheel];
+                  const double values[kContactChannelCount] = {
+                      c.normal_force,     c.creep_force.fx, c.creep_force.fy, c.creep_force.mz, c.creepage.longitudinal,
+                      c.creepage.lateral, c.creepage.spin,  c.rolling_radius, c.approach,       c.patch.a,
+                      c.patch.b,          c.patch.p_max,    c.point_track.y()};
+                  for (double v : values) out[k++] = v;
+                }
+              });
+    table.add(sideChannels(name, "rail", kRailChannels, "rail"), [i](const ChannelSample& s, std::span<double> out) {
       size_t k = 0;
       for (size_t wheel = 2 * i; wheel < 2 * i + 2; ++wheel) {
         const auto& r = s.ws.rails[wheel];

@@ -468,8 +468,7 @@ std::vector<Issue> checkScenarioDocument(const nlohmann::json& file_document, co
     return issues;
   }
   IssueList rest(file);
-  auto scenario = model::scenarioFromJson(document, file);
-  scenario.file = file;
+  const auto scenario = model::scenarioFromJson(document, file);
   if (reductions == WheelsetReductions::Defer && !pendingReductions(scenario).empty()) return rest.issues();
   buildSystem(scenario, rest);
   return rest.issues();

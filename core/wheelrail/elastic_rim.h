@@ -16,7 +16,7 @@
 //  4. the contact forces go to the rim's nodes by one of the rules of rim_loads.h (the paper's shape
 //     functions of the element under each patch by default); the whole contact wrench acts on the frame as
 //     for a rigid wheelset.
-// The Euler (non-rotating mesh) approach is not implemented.
+// Lagrange only: the Euler (non-rotating mesh) approach is issue 13 (docs/methods/elastic-body.md 9.3).
 #include <array>
 #include <string>
 #include <vector>

@@ -15,13 +15,10 @@
 
 using namespace railflex;
 
-// The residual of a rail vehicle (core/wheelrail/rail_vehicle_system.cpp over core/mbs/multibody_system.cpp)
-// allocates nothing once its workspace exists: the per-step work of a vehicle (bodies, joints, force
-// elements, contacts) is allocation-free.
-TEST(SystemAllocation, ResidualOfTheBogieAllocatesNothing) {
-  if (!railflex::testing::kAllocationCounting) GTEST_SKIP() << "malloc is the sanitizer's in this build";
-  const auto model = engine::Model::load(railflex::testing::sourceDir() / "examples" / "bogie.json");
-  const auto& system = model->system();
+namespace {
+
+// Ten residual evaluations after a first (warm) one allocate nothing, and give finite rates.
+void expectResidualAllocatesNothing(const wheelrail::RailVehicleSystem& system, const std::string& what) {
   auto ws = system.makeWorkspace();
   const Eigen::VectorXd x = system.initialState();
   Eigen::VectorXd xdot(x.size());
@@ -29,8 +26,21 @@ TEST(SystemAllocation, ResidualOfTheBogieAllocatesNothing) {
   EXPECT_EQ(railflex::testing::countAllocations([&] {
               for (int i = 0; i < 10; ++i) system.derivative(0.01 * i, x, xdot, ws);
             }),
-            0);
-  EXPECT_TRUE(xdot.allFinite());
+            0)
+      << what;
+  EXPECT_TRUE(xdot.allFinite()) << what;
+}
+
+}  // namespace
+
+// The residual of a rail vehicle (core/wheelrail/rail_vehicle_system.cpp over core/mbs/multibody_system.cpp)
+// allocates nothing once its workspace exists: the per-step work of a vehicle (bodies, joints, force
+// elements, contacts) is allocation-free.
+TEST(SystemAllocation, ResidualOfTheBogieAllocatesNothing) {
+  if (!railflex::testing::kAllocationCounting) GTEST_SKIP() << "malloc is the sanitizer's in this build";
+  const auto model = engine::Model::load(railflex::testing::sourceDir() / "examples" / "bogie.json");
+  const auto& system = model->system();
+  expectResidualAllocatesNothing(system, "bogie");
 }
 
 // The same on the route with cant and irregularities and with each lumped track model: the projection,
@@ -44,16 +54,7 @@ TEST(SystemAllocation, ResidualOnACurvedIrregularTrackAllocatesNothing) {
     const auto& system = model->system();
     const int rail_states = system.stateSize() - system.trackStateOffset();
     EXPECT_EQ(rail_states, std::string(type) == "rigid" ? 0 : std::string(type) == "massless" ? 8 : 12) << type;
-    auto ws = system.makeWorkspace();
-    const Eigen::VectorXd x = system.initialState();
-    Eigen::VectorXd xdot(x.size());
-    system.derivative(0.0, x, xdot, ws);
-    EXPECT_EQ(railflex::testing::countAllocations([&] {
-                for (int i = 0; i < 10; ++i) system.derivative(0.01 * i, x, xdot, ws);
-              }),
-              0)
-        << type;
-    EXPECT_TRUE(xdot.allFinite()) << type;
+    expectResidualAllocatesNothing(system, type);
   }
 }
 
