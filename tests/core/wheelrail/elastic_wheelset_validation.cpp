@@ -628,3 +628,38 @@ TEST(ElasticWheelsetValidation, TheWheelProfileMustBeTheRimsProfile) {
   const std::string shifted = problem(scenario("elastic-wheelset-s1002-geometry.json", 1.380));
   EXPECT_NE(shifted.find("contact/wheel_profile"), std::string::npos) << shifted;
 }
+
+namespace {
+
+std::string loadProblem(const std::filesystem::path& dir, const nlohmann::json& elastic) {
+  try {
+    engine::Model::load(railflex::testing::writeScenario(
+        dir, "case.json",
+        railflex::testing::singleWheelsetScenario({{"type", "elastic"}, {"elastic", elastic}}, 0.01)));
+    return "";
+  } catch (const InputError& e) {
+    return e.what();
+  }
+}
+
+}  // namespace
+
+// Bad wheelset geometries for the reduction on demand: each an InputError at the field, naming the file
+// or the set.
+TEST(ElasticWheelsetValidation, BadWheelsetGeometriesAreErrorsAtTheirField) {
+  const auto dir = railflex::testing::scratchDir();
+  const std::string geometry =
+      (railflex::testing::sourceDir() / "examples" / "elastic-wheelset-geometry.json").string();
+  const std::string missing = loadProblem(dir, {{"geometry", "nowhere.json"}});
+  EXPECT_NE(missing.find("/vehicle/wheelsets/0/elastic/geometry"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("nowhere.json: file not found"), std::string::npos) << missing;
+  const std::string both = loadProblem(dir, {{"geometry", geometry}, {"modal", "ws.rfmodal"}});
+  EXPECT_NE(both.find("either elastic.modal or elastic.geometry"), std::string::npos) << both;
+  const std::string set =
+      loadProblem(dir, {{"geometry", geometry}, {"reduction", {{"interfaces", "journal_left,hub"}}}});
+  EXPECT_NE(set.find("/vehicle/wheelsets/0/elastic/geometry"), std::string::npos) << set;
+  EXPECT_NE(set.find("no node set \"hub\""), std::string::npos) << set;
+  std::ofstream(dir / "broken.json") << "{\"format\": \"railflex-wheelset\", ";
+  const std::string broken = loadProblem(dir, {{"geometry", (dir / "broken.json").string()}});
+  EXPECT_NE(broken.find("broken.json"), std::string::npos) << broken;
+}
