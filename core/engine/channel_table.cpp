@@ -1,5 +1,6 @@
 #include "core/engine/channel_table.h"
 
+#include <cmath>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -144,9 +145,13 @@ void addBodyChannels(const wheelrail::RailVehicleSystem& sys, int b, int wheelse
                          : c.ws.frames.empty() ? body.r_track.x()
                                                : c.ws.frames[0].frame.s;
     const auto rel = c.system.relativeToTrack(body, guess);
-    const double values[kBodyChannelCount] = {rel.s,           rel.r_local.y(),    rel.r_local.z(), rel.yaw,
-                                              rel.roll,        body.angles[2],     rel.v_local.x(), rel.v_local.y(),
-                                              rel.v_local.z(), body.omega_body.y()};
+    // An Euler wheelset's frame was turned back by its turn (euler_remap.h): the wheel's angle is the sum.
+    // Wrapped as the body angles are.
+    const double turn = wheelset >= 0 ? c.ws.turns[static_cast<size_t>(wheelset)] : 0.0;
+    const double pitch = turn == 0 ? body.angles[2] : std::remainder(body.angles[2] + turn, 2 * std::numbers::pi);
+    const double values[kBodyChannelCount] = {
+        rel.s, rel.r_local.y(), rel.r_local.z(), rel.yaw,         rel.roll,
+        pitch, rel.v_local.x(), rel.v_local.y(), rel.v_local.z(), body.omega_body.y()};
     for (int k = 0; k < count; ++k) out[static_cast<size_t>(k)] = values[k];
   });
 }

@@ -55,8 +55,11 @@ std::string Model::stateEntryName(int i) const {
   for (const auto& slot : system_->forceElements())
     if (i >= slot.state_offset && i < slot.state_offset + slot.element->stateSize())
       return fmt::format("{} state {}", slot.element->name(), i - slot.state_offset + 1);
-  if (i >= system_->trackStateOffset() && i < system_->stateSize())
+  if (i >= system_->trackStateOffset() && i < system_->turnStateOffset())
     return fmt::format("track state {}", i - system_->trackStateOffset() + 1);
+  for (size_t w = 0; w < system_->wheelsets().size(); ++w)
+    if (system_->turnState(w) == i)
+      return fmt::format("{} Euler turn", tree.bodies()[system_->wheelsets()[w].body].name);
   return fmt::format("state entry {}", i);
 }
 

@@ -55,6 +55,18 @@ std::unique_ptr<solver::Integrator> makeLockstepIntegrator(const Model& model, c
   return solver::makeParkIntegrator(model.system().stateSize(), std::move(rhs), settings, state.t, state.x, options);
 }
 
+// The Euler wheelsets' remap before a step (core/wheelrail/euler_remap.h): every state and rate the
+// integrator keeps goes to the frame turned back by the rotation of the step it is about to take.
+void remapEulerWheelsets(const wheelrail::RailVehicleSystem& system, solver::Integrator& integrator,
+                         wheelrail::RailVehicleWorkspace& ws, Eigen::VectorXd& x) {
+  const auto& remap = system.eulerRemap();
+  integrator.interpolate(integrator.time(), x);
+  remap.plan(x, integrator.nextStep(), ws.remap);
+  auto map = [&remap, &ws](Eigen::Ref<Eigen::VectorXd> v, bool rate) { remap.apply(v, rate, ws.remap); };
+  if (!integrator.remapHistory(map))
+    throw SystemError("the Euler approach needs an integrator whose history it can turn (park)");
+}
+
 }  // namespace
 
 AdvanceStatus advance(const Model& model, State& state, double until, Monitor& monitor) {
@@ -90,6 +102,7 @@ AdvanceStatus advance(const Model& model, State& state, double until, Monitor& m
       state.stats = integrator.stats();
       return AdvanceStatus::Stopped;
     }
+    if (!system->eulerRemap().empty()) remapEulerWheelsets(*system, integrator, *state.workspace, x);
     if (periodic) {
       const double t = integrator.time();
       integrator.interpolate(t, x);

@@ -192,6 +192,7 @@ struct ElasticWheelsetBuild {
   mbs::ElasticTreeBody tree_body;
   std::shared_ptr<const wheelrail::ElasticWheelsetRims> rims;
   std::vector<wheelrail::ElasticControlNode> control_nodes;
+  std::shared_ptr<const Eigen::MatrixXd> euler_shift;  // the Euler approach's X_p of the modes kept
   double mass = 0;
   Eigen::Vector3d inertia = Eigen::Vector3d::Zero();
 };
@@ -265,11 +266,60 @@ std::optional<ElasticWheelsetBuild> buildElasticWheelset(const model::WheelsetSp
     for (const auto& issue : e.issues()) what += (what.empty() ? "" : "; ") + issue.location + ": " + issue.message;
     return fail("not a usable elastic wheelset: " + what);
   }
+  if (spec.approach == "euler") {
+    if (s.simulation.integrator != "park") {
+      issues.add(pointer + "/elastic/approach",
+                 fmt::format("the Euler approach turns the integrator's whole history between steps, which only "
+                             "Park's method lets it do: set simulation.integrator to \"park\" (got \"{}\")",
+                             s.simulation.integrator));
+      return std::nullopt;
+    }
+    if (modal.X_p.rows() < modes || modal.X_p.cols() < modes)
+      return fail(
+          "no shift matrix X_p (the modal file of a revolved wheelset mesh has it): the Euler approach "
+          "needs it");
+    b.euler_shift = std::make_shared<const Eigen::MatrixXd>(modal.X_p.topLeftCorner(modes, modes));
+  }
   b.mass = b.tree_body.model->invariants().mass;
   // Inertia about the frame origin, principal axes taken as the body axes (for placement and output).
   const Eigen::Matrix3d& I7 = b.tree_body.model->invariants().I7;
   b.inertia = (I7.trace() * Eigen::Matrix3d::Identity() - I7).diagonal();
   return b;
+}
+
+// The Euler approach's frame does not turn with the wheel (core/wheelrail/euler_remap.h): what rides on the
+// wheelset must be indifferent to the frame's angle about the axle.
+constexpr double kOnAxleTolerance = 1e-3;  // [m]
+
+bool isEulerWheelset(const model::Scenario& s, const std::string& name) {
+  return std::any_of(s.wheelsets.begin(), s.wheelsets.end(), [&](const model::WheelsetSpec& w) {
+    return w.name == name && w.type == "elastic" && w.elastic.approach == "euler";
+  });
+}
+
+bool offAxle(const Eigen::Vector3d& p) {
+  return std::abs(p.x()) > kOnAxleTolerance || std::abs(p.z()) > kOnAxleTolerance;
+}
+
+// A joint on an Euler wheelset must be a bearing: revolute about the axle (or free only about it and along
+// it), on the axle, with nothing prescribed; the remap moves its angle with the frame's.
+void checkEulerJoints(const model::Scenario& s, IssueList& issues) {
+  for (size_t k = 0; k < s.joints.size(); ++k) {
+    const auto& j = s.joints[k];
+    if (!isEulerWheelset(s, j.parent)) continue;
+    const auto pointer = fmt::format("/vehicle/joints/{}", k);
+    const bool bearing = (j.type == "revolute" && j.axis == "y") ||
+                         (j.type == "generic" && (j.motions == "ry" || j.motions == "ry ty" || j.motions == "ty ry"));
+    if (!bearing || !j.prescribed.empty())
+      issues.add(pointer + "/type",
+                 fmt::format("a joint on the Euler wheelset \"{}\" must be a bearing, revolute about the axle (y) "
+                             "with nothing prescribed: the wheelset's frame does not turn with the wheel",
+                             j.parent));
+    else if (offAxle(j.position_parent))
+      issues.add(pointer + "/position_parent",
+                 fmt::format("a joint on the Euler wheelset \"{}\" must lie on the axle (x = z = 0 within {} mm)",
+                             j.parent, 1e3 * kOnAxleTolerance));
+  }
 }
 
 mbs::Joint scenarioJoint(const model::JointSpec& spec, int child, int parent, double speed) {
@@ -360,6 +410,8 @@ std::shared_ptr<const wheelrail::RailVehicleSystem> buildSystem(const model::Sce
           wheelrail::rimLoadRuleFromName(w.elastic.contact_forces).value_or(wheelrail::RimLoadRule::ShapeFunctions));
       elastic.push_back(std::move(built->tree_body));
       on_track.control_nodes = std::move(built->control_nodes);
+      on_track.euler_shift = std::move(built->euler_shift);
+      on_track.euler_every_step = w.elastic.euler_remap != "whole_sections";
     } else {
       on_track.wheelset = std::make_shared<const wheelrail::RigidWheelsetBody>(body);
     }
@@ -381,6 +433,7 @@ std::shared_ptr<const wheelrail::RailVehicleSystem> buildSystem(const model::Sce
   }
   auto indexOf = [&](const std::string& name) { return name == mbs::kGroundBody ? -1 : bodyIndex.at(name); };
   std::vector<bool> hasJoint(bodies.size(), false);
+  checkEulerJoints(s, issues);
   for (const auto& j : s.joints) {
     const int child = indexOf(j.child);
     hasJoint[child] = true;
@@ -420,6 +473,11 @@ std::shared_ptr<const wheelrail::RailVehicleSystem> buildSystem(const model::Sce
         ok = false;
       }
     }
+    for (const auto* end : {&element->attachmentA(), &element->attachmentB()})
+      if (isEulerWheelset(s, end->body) && offAxle(end->point_body))
+        issues.add(pointer, fmt::format("an end on the Euler wheelset \"{}\" must lie on the axle (x = z = 0 within "
+                                        "{} mm): its frame does not turn with the wheel",
+                                        end->body, 1e3 * kOnAxleTolerance));
     slot.element = std::move(element);
     if (ok) elements.push_back(std::move(slot));
   }

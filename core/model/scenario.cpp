@@ -126,6 +126,8 @@ WheelsetSpec wheelsetFromJson(const json& j) {
   w.elastic.fmax = el["fmax"];
   w.elastic.damping_ratio = el["damping_ratio"];
   w.elastic.contact_forces = el["contact_forces"];
+  w.elastic.approach = el["approach"];
+  w.elastic.euler_remap = el["euler_remap"];
   for (const auto& node : el["control_nodes"]) w.elastic.control_nodes.push_back({node["name"], vec3(node["point"])});
   return w;
 }
@@ -241,6 +243,8 @@ static json elasticToJson(const ElasticWheelsetSpec& e) {
           {"fmax", e.fmax},
           {"damping_ratio", e.damping_ratio},
           {"contact_forces", e.contact_forces},
+          {"approach", e.approach},
+          {"euler_remap", e.euler_remap},
           {"control_nodes", nodes}};
 }
 

@@ -112,6 +112,18 @@ Spec elasticWheelsetSpec() {
                  "face's nodes (its first), or the transpose of the profile pose fit "
                  "(docs/methods/elastic-body.md section 9.3).")
               .defaults("shape_functions"),
+          choice("approach", {"lagrange", "euler"},
+                 "How the rotating wheel is modelled: the mesh turns with the wheel and the contact travels round "
+                 "the rim (Lagrange), or the mesh stands still under the axle and the elastic field is carried "
+                 "back through it before every step, so the contact stays on the bottom sections (Euler; needs "
+                 "the park integrator and a revolved mesh; docs/methods/elastic-body.md section 10).")
+              .defaults("lagrange"),
+          choice("euler_remap", {"every_step", "whole_sections"},
+                 "The Euler approach's carry-over of the field: before every step by that step's rotation, "
+                 "interpolated between a node and its predecessor (the paper's), or by whole sections each time "
+                 "the wheel has turned one (no interpolation; the contact moves across one section between "
+                 "carry-overs). docs/methods/elastic-body.md section 10 compares them.")
+              .defaults("every_step"),
           objectArray("control_nodes", controlNodeSpec(), "Output points (displacement, von Mises stress)."),
       }});
 }

@@ -64,6 +64,12 @@ class CvodeIntegrator final : public Integrator {
 
   double time() const override { return t_; }
 
+  double nextStep() const override {
+    double h = 0;
+    CVodeGetCurrentStep(mem_.get(), &h);
+    return h;
+  }
+
   SolverStats stats() const override {
     SolverStats s;
     long v = 0;

@@ -95,6 +95,12 @@ class IdaIntegrator final : public Integrator {
 
   double time() const override { return t_; }
 
+  double nextStep() const override {
+    double h = 0;
+    IDAGetCurrentStep(mem_.get(), &h);
+    return h;
+  }
+
   SolverStats stats() const override {
     SolverStats s;
     long v = 0;

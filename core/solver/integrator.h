@@ -34,6 +34,12 @@ struct IntegratorSettings {
   double end_time = 1.0;  // never step beyond it
 };
 
+// A change of the state's coordinates between two steps (the Euler approach of an elastic wheelset,
+// core/wheelrail/euler_remap.h), applied in place to a state (`rate` false) or a rate vector (`rate` true).
+// It must be affine on states with its linear part on rates, so that the history stays a trajectory of the
+// same equations in the new coordinates.
+using StateMap = std::function<void(Eigen::Ref<Eigen::VectorXd> v, bool rate)>;
+
 class Integrator {
  public:
   virtual ~Integrator() = default;
@@ -44,6 +50,11 @@ class Integrator {
   virtual void interpolate(double t, Eigen::VectorXd& x) const = 0;
   virtual double time() const = 0;
   virtual SolverStats stats() const = 0;
+  // The length of the step the next step() tries first [s].
+  virtual double nextStep() const = 0;
+  // Applies `map` to every state and rate the integrator keeps (its history), so that it goes on in the new
+  // coordinates. False when the method keeps a history it does not expose (the SUNDIALS integrators).
+  virtual bool remapHistory(const StateMap& /*map*/) { return false; }
 };
 
 // Creates the integrator `settings.method` ("cvode_bdf", "park", "ida_dense", "ida_klu") for the

@@ -144,6 +144,17 @@ class ParkIntegrator final : public Integrator {
 
   double time() const override { return t_; }
 
+  double nextStep() const override {
+    return std::min({h_, settings_.max_step, std::max(settings_.end_time - t_, 0.0)});
+  }
+
+  bool remapHistory(const StateMap& map) override {
+    for (auto& x : xh_) map(x, false);
+    map(xdot_n_, true);
+    map(xdot_prev_, true);
+    return true;
+  }
+
   SolverStats stats() const override {
     SolverStats s = stats_;
     s.rhs_seconds = rhs_seconds_;

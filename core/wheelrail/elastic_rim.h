@@ -1,6 +1,5 @@
 #pragma once
-// Wheel-rail contact of an elastic wheelset, Lagrange approach (the mesh rotates with the wheel;
-// DESIGN.md section 6, the methods paper). Per wheel and instant:
+// Wheel-rail contact of an elastic wheelset (DESIGN.md section 6, the methods paper). Per wheel and instant:
 //  1. the rim section at the contact: the lowest point of the wheel is at section angle
 //     a_c = pi - pitch (section j lies at j d_alpha about +y); the two neighbouring sections j0, j1 and
 //     the interpolation weight t = a_c / d_alpha - j0;
@@ -16,7 +15,8 @@
 //  4. the contact forces go to the rim's nodes by one of the rules of rim_loads.h (the paper's shape
 //     functions of the element under each patch by default); the whole contact wrench acts on the frame as
 //     for a rigid wheelset.
-// Lagrange only: the Euler (non-rotating mesh) approach is issue 13 (docs/methods/elastic-body.md 9.3).
+// The same for both approaches: in the Lagrange one the contact section travels round the rim with the pitch;
+// in the Euler one (euler_remap.h) the frame is turned back before every step, so it stays at the bottom.
 #include <array>
 #include <string>
 #include <vector>

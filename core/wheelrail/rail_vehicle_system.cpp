@@ -51,6 +51,47 @@ RailVehicleSystem::RailVehicleSystem(mbs::MultibodySystem multibody, std::vector
                        "an elastic wheelset's body must be an elastic body of the tree");
   }
   track_model_ = makeTrackUnderWheels(track_, static_cast<int>(wheelsets_.size()));
+  euler_ = EulerRemap(eulerWheelsets());
+}
+
+std::vector<EulerWheelset> RailVehicleSystem::eulerWheelsets() {
+  const auto& t = tree();
+  const int n = t.coordinateCount();
+  Eigen::VectorXd q0(n), qdot0(n);
+  t.initialState(q0, qdot0);
+  std::vector<EulerWheelset> list;
+  turn_state_.assign(wheelsets_.size(), -1);
+  for (size_t i = 0; i < wheelsets_.size(); ++i) {
+    const auto& w = wheelsets_[i];
+    if (!w.euler_shift) continue;
+    const auto* elastic = dynamic_cast<const ElasticWheelsetBody*>(w.wheelset.get());
+    const std::string& name = t.bodies()[w.body].name;
+    const int e = t.elasticIndex(w.body);
+    if (!elastic || e < 0 || w.euler_shift->rows() != t.elasticBodies()[e].model->modes())
+      throw InputError("", name, "the Euler approach needs an elastic wheelset and the shift matrix of its modes");
+    EulerWheelset ew;
+    ew.pitch = t.coordinateIndex(w.body, mbs::kRy);
+    ew.pitch_rate = n + ew.pitch;
+    ew.modal = t.modalOffset(e);
+    ew.modal_rate = n + ew.modal;
+    for (const auto& j : t.joints())
+      if (j.parent == w.body) {
+        const int c = t.coordinateIndex(j.child, mbs::kRy);
+        if (c < 0) throw InputError("", j.name, "a joint on an Euler wheelset must turn freely about the axle");
+        ew.bearings.push_back(c);
+      }
+    ew.turn = turnStateOffset() + static_cast<int>(list.size());
+    ew.d_alpha = elastic->rims().dAlpha();
+    ew.every_step = w.euler_every_step;
+    // Every step: half a section off the start, so that the contact stays inside one section pair (on a
+    // section itself, where the interpolation between sections has its kink, every step would cross it).
+    // Whole sections: the contact moves across the section pair from its start.
+    ew.reference_pitch = q0[ew.pitch] - (ew.every_step ? 0.5 * ew.d_alpha : 0.0);
+    ew.X_p = *w.euler_shift;
+    turn_state_[i] = ew.turn;
+    list.push_back(std::move(ew));
+  }
+  return list;
 }
 
 TrackRelative RailVehicleSystem::relativeToTrack(const mbs::BodyKinematics& k, double s_guess) const {
@@ -81,14 +122,16 @@ RailVehicleWorkspace RailVehicleSystem::makeWorkspace() const {
   for (const auto& w : wheelsets_) ws.contact_scratch.push_back(w.contact->makeScratch());
   ws.track = track_model_->makeScratch();
   ws.xdot_update = Eigen::VectorXd::Zero(stateSize());
+  ws.turns.assign(wheelsets_.size(), 0.0);
+  ws.remap = euler_.makeWorkspace();
   return ws;
 }
 
 Eigen::VectorXd RailVehicleSystem::initialState() const {
   Eigen::VectorXd x = Eigen::VectorXd::Zero(stateSize());
   multibody_.initialState(x.head(multibody_.stateSize()));
-  track_model_->initialState(x.tail(track_model_->stateSize()));
-  return x;
+  track_model_->initialState(x.segment(trackStateOffset(), track_model_->stateSize()));
+  return x;  // the turns start at zero
 }
 
 void RailVehicleSystem::wheelsetFrames(double t, RailVehicleWorkspace& ws) const {
@@ -137,6 +180,8 @@ void RailVehicleSystem::derivative(double t, const Eigen::Ref<const Eigen::Vecto
   const int offset = trackStateOffset(), track_states = track_model_->stateSize();
   const auto x_track = x.segment(offset, track_states);
   auto xdot_track = xdot.segment(offset, track_states);
+  for (size_t i = 0; i < wheelsets_.size(); ++i) ws.turns[i] = turn_state_[i] < 0 ? 0.0 : x[turn_state_[i]];
+  xdot.tail(stateSize() - turnStateOffset()).setZero();
   multibody_.beginEvaluation(t, x, ws.mbs);
   wheelsetFrames(t, ws);
   wheelFrames(ws);

@@ -13,8 +13,10 @@
 //   5. wheel-rail contacts       per wheel: contact model -> wrench on the wheelset body, force on the rail
 //   6. track loads               the forces on the rails into the track's equations
 //   7. force elements, accelerations (mbs::MultibodySystem)
-// The state vector is [multibody states, track states]; a track model with a run state (the elastic track)
-// is advanced between integrator steps by periodicUpdate.
+// The state vector is [multibody states, track states, turns]; a track model with a run state (the elastic
+// track) is advanced between integrator steps by periodicUpdate. An elastic wheelset of the Euler approach
+// (euler_remap.h) has a turn state: the rotation its frame was turned back by, so that its wheel's rotation
+// angle is pitch + turn; its rate is zero and eulerRemap() changes it between steps.
 //
 // Frames: bodies move in the inertial frame (x, y horizontal, z up). The rails under a wheelset are
 // evaluated at the wheelset's projected s (the point of the centre line nearest to its centre, in plan):
@@ -29,6 +31,7 @@
 #include "core/mbs/multibody_system.h"
 #include "core/wheelrail/contact_model.h"
 #include "core/wheelrail/elastic_rim.h"
+#include "core/wheelrail/euler_remap.h"
 #include "core/wheelrail/track_setup.h"
 #include "core/wheelrail/track_under_wheels.h"
 #include "core/wheelrail/wheelset_body.h"
@@ -44,6 +47,9 @@ struct WheelsetOnTrack {
   double s0 = 0;                        // distance along the track at t = 0 [m]
   double speed = 0;  // nominal forward speed: s0 + speed t is the first guess of the projection [m/s]
   std::vector<ElasticControlNode> control_nodes;  // output points of an elastic wheelset
+  // The Euler approach (euler_remap.h): the shift matrix X_p of the wheelset's modes; null: Lagrange.
+  std::shared_ptr<const Eigen::MatrixXd> euler_shift;
+  bool euler_every_step = true;  // the paper's carry-over before every step, else by whole sections
 };
 
 // A body's position and motion relative to the track (the output channels).
@@ -67,6 +73,8 @@ struct RailVehicleWorkspace {
   std::vector<std::unique_ptr<ContactScratch>> contact_scratch;  // per wheelset
   std::unique_ptr<TrackScratch> track;
   Eigen::VectorXd xdot_update;  // the periodic update's evaluations
+  std::vector<double> turns;    // per wheelset: its turn state (0 for the Lagrange approach) [rad]
+  EulerRemapWorkspace remap;    // the Euler remap between steps
 
   // Forgets the caches: the next evaluation is the one a fresh workspace gives.
   void clearCaches();
@@ -76,7 +84,7 @@ class RailVehicleSystem {
  public:
   RailVehicleSystem(mbs::MultibodySystem multibody, std::vector<WheelsetOnTrack> wheelsets, TrackSetup track);
 
-  int stateSize() const { return multibody_.stateSize() + track_model_->stateSize(); }
+  int stateSize() const { return turnStateOffset() + static_cast<int>(euler_.wheelsets().size()); }
   const mbs::MultibodySystem& multibody() const { return multibody_; }
   const mbs::MultibodyTree& tree() const { return multibody_.tree(); }
   const std::vector<mbs::ForceElementSlot>& forceElements() const { return multibody_.forceElements(); }
@@ -85,6 +93,11 @@ class RailVehicleSystem {
   const TrackSetup& track() const { return track_; }
   const TrackUnderWheels& trackModel() const { return *track_model_; }
   int trackStateOffset() const { return multibody_.stateSize(); }
+  int turnStateOffset() const { return multibody_.stateSize() + track_model_->stateSize(); }
+  // The remap of the Euler wheelsets between steps (empty when every elastic wheelset is Lagrange).
+  const EulerRemap& eulerRemap() const { return euler_; }
+  // Index of wheelset i's turn state, or -1 (Lagrange, rigid).
+  int turnState(size_t i) const { return turn_state_[i]; }
 
   track::TrackFrame trackFrame(double s) const { return track_.route.frameAt(s); }
   double project(const Eigen::Vector3d& p_inertial, double s_guess) const {
@@ -109,6 +122,7 @@ class RailVehicleSystem {
 
  private:
   class ContactProbe;
+  std::vector<EulerWheelset> eulerWheelsets();  // and turn_state_
   void wheelsetFrames(double t, RailVehicleWorkspace& ws) const;
   void wheelFrames(RailVehicleWorkspace& ws) const;
   void wheelRailContacts(RailVehicleWorkspace& ws) const;
@@ -117,6 +131,8 @@ class RailVehicleSystem {
   std::vector<WheelsetOnTrack> wheelsets_;
   TrackSetup track_;
   std::shared_ptr<const TrackUnderWheels> track_model_;
+  EulerRemap euler_;
+  std::vector<int> turn_state_;  // per wheelset
 };
 
 }  // namespace railflex::wheelrail

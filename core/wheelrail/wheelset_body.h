@@ -45,7 +45,8 @@ class RigidWheelsetBody final : public WheelsetBody {
                     const mbs::BodyKinematics&, const WheelPose&, mbs::MultibodyWorkspace&) const override {}
 };
 
-// A floating-frame elastic wheelset (Lagrange approach: the mesh turns with the wheel).
+// A floating-frame elastic wheelset. The mesh turns with the wheel during a step; with the Euler approach the
+// system turns it back between steps (euler_remap.h), which this class does not need to know.
 class ElasticWheelsetBody final : public WheelsetBody {
  public:
   // `elastic`: the body's index among the tree's elastic bodies, `model` its reduced body; `rule`: how the

@@ -183,3 +183,43 @@ TEST(ParkIntegrator, FixedStepNewtonFailureIsReportedNotHidden) {
     EXPECT_LT(e.time(), 1.0);
   }
 }
+
+// remapHistory turns the whole multistep history: the uniform rotation x' = omega J x (x in the plane),
+// turned back by a small angle before every step as the Euler approach turns a wheelset's field, must stay the
+// turned exact solution R(-turned) x(t) to the integrator's own accuracy. Had only the current state been
+// turned, the BDF history would lag it by the turn and every step would make an error of order delta.
+// Reference: the exact solution x(t) = R(omega t) x0; bound: twice the error of the same run without turns.
+TEST(ParkIntegrator, RemappedHistoryStaysTheTurnedExactSolution) {
+  const double omega = 20.0;
+  auto rhs = [omega](double, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot) {
+    xdot[0] = -omega * x[1];
+    xdot[1] = omega * x[0];
+  };
+  IntegratorSettings settings{"park", 1e-8, 1e-10, 0.01, 1.0};
+  auto integrator = makeParkIntegrator(2, rhs, settings, 0.0, Eigen::Vector2d(1.0, 0.0));
+  double turned = 0, delta = 0;
+  auto turn = [&delta](Eigen::Ref<Eigen::VectorXd> v, bool) {
+    const double c = std::cos(delta), s = std::sin(delta);
+    const double a = v[0], b = v[1];
+    v[0] = c * a + s * b;
+    v[1] = -s * a + c * b;
+  };
+  while (integrator->time() < 1.0) {
+    delta = 0.5 * omega * integrator->nextStep();  // half the step's rotation
+    ASSERT_TRUE(integrator->remapHistory(turn));
+    turned += delta;
+    integrator->step();
+  }
+  Eigen::VectorXd x;
+  integrator->interpolate(1.0, x);
+  const double angle = omega * 1.0 - turned;
+  const double error = (x - Eigen::Vector2d(std::cos(angle), std::sin(angle))).norm();
+  auto plain = makeParkIntegrator(2, rhs, settings, 0.0, Eigen::Vector2d(1.0, 0.0));
+  while (plain->time() < 1.0) plain->step();
+  plain->interpolate(1.0, x);
+  const double plain_error = (x - Eigen::Vector2d(std::cos(omega), std::sin(omega))).norm();
+  std::printf("turned back by %.3f rad in %ld steps: error %.2e (without turns: %.2e in %ld steps)\n", turned,
+              integrator->stats().steps, error, plain_error, plain->stats().steps);
+  EXPECT_GT(turned, 5.0);
+  EXPECT_LT(error, 2 * plain_error);
+}
