@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 
 #include "core/fe/assembly.h"
+#include "core/mbs/rigid_body.h"
+#include "core/wheelrail/control_point.h"
 
 namespace railflex::engine {
 
@@ -113,21 +115,41 @@ void addElasticChannels(const wheelrail::RailVehicleSystem& sys, size_t i, Chann
     });
   }
   const auto* model = eb.model.get();  // owned by the system, which outlives the table's use
-  for (const auto& node : w.control_nodes) {
+  for (const auto& point : w.control_nodes) {
+    const bool rotating = point.frame == wheelrail::ControlFrame::Rotating;
+    const std::string axes = rotating ? "the wheel's material axes" : "the non-spinning wheelset frame";
+    const std::string what = fmt::format("control point {} ({}, node {})", point.name,
+                                         rotating ? "turning with the wheel" : "fixed under the axle", point.node);
     std::vector<Channel> group;
     for (const char* axis : kAxisNames)
-      group.push_back({fmt::format("/{}/elastic/{}/{}", name, node.name, axis), "m",
-                       fmt::format("elastic displacement of control node {} (node {}) along body {}", node.name,
-                                   node.node, axis + 1)});
-    if (node.stress.cols() > 0)
-      group.push_back({fmt::format("/{}/elastic/{}/von_mises", name, node.name), "Pa",
-                       fmt::format("von Mises stress at control node {} (node {})", node.name, node.node)});
-    table.add(std::move(group), [modal, model, node](const ChannelSample& c, std::span<double> out) {
-      const auto q = modal(c);
-      const Eigen::Vector3d u = model->data().H.middleRows(3 * node.node, 3) * q;
-      for (int d = 0; d < 3; ++d) out[static_cast<size_t>(d)] = u[d];
-      if (node.stress.cols() > 0) out[3] = fe::vonMises((node.stress * q).transpose());
-    });
+      group.push_back({fmt::format("/{}/elastic/{}/{}", name, point.name, axis), "m",
+                       fmt::format("elastic displacement of {} along {} of {}", what, axis + 1, axes)});
+    group.push_back({fmt::format("/{}/elastic/{}/radial", name, point.name), "m",
+                     fmt::format("elastic displacement of {} along its outward radius", what)});
+    for (const char* axis : {"ax", "ay", "az"})
+      group.push_back(
+          {fmt::format("/{}/elastic/{}/{}", name, point.name, axis), "m/s^2",
+           fmt::format("absolute acceleration of the material at {} along {} of {}", what, axis + 1, axes)});
+    group.push_back({fmt::format("/{}/elastic/{}/a_radial", name, point.name), "m/s^2",
+                     fmt::format("absolute acceleration of the material at {} along its outward radius", what)});
+    const bool stress = !point.stress.empty();
+    if (stress)
+      group.push_back({fmt::format("/{}/elastic/{}/von_mises", name, point.name), "Pa",
+                       fmt::format("von Mises stress at {}", what)});
+    const int turn_state = sys.turnState(i);
+    table.add(
+        std::move(group), [e, model, point, stress, turn_state, i](const ChannelSample& c, std::span<double> out) {
+          const auto& ew = c.ws.mbs.tree.elastic[static_cast<size_t>(e)];
+          const int n = c.system.tree().coordinateCount();
+          Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6 + 128, 1> qddot(ew.q.size());  // no heap below 128 modes
+          for (Eigen::Index k = 0; k < qddot.size(); ++k) qddot[k] = c.xdot[n + ew.coordinates[static_cast<size_t>(k)]];
+          const double turn = turn_state < 0 ? 0.0 : c.ws.turns[i];
+          const auto v = wheelrail::evaluateControlPoint(point, *model, ew.q, ew.qdot, qddot, turn);
+          const double values[] = {v.displacement.x(), v.displacement.y(), v.displacement.z(), v.radial,
+                                   v.acceleration.x(), v.acceleration.y(), v.acceleration.z(), v.radial_acceleration};
+          for (size_t k = 0; k < 8; ++k) out[k] = values[k];
+          if (stress) out[8] = v.von_mises;
+        });
   }
 }
 
@@ -156,6 +178,25 @@ void addBodyChannels(const wheelrail::RailVehicleSystem& sys, int b, int wheelse
   });
 }
 
+// Absolute acceleration of body b's centre of mass (an elastic body's frame origin) from the sample's rates:
+// a = J_v qddot + the bias acceleration. A wheelset's in its non-spinning frame, any other body's in its axes.
+void addAccelerationChannels(const wheelrail::RailVehicleSystem& sys, int b, bool wheelset, ChannelTable& table) {
+  const std::string axes = wheelset ? "the non-spinning wheelset frame" : "body";
+  std::vector<Channel> group;
+  for (const char* axis : {"ax", "ay", "az"})
+    group.push_back({fmt::format("/{}/{}", sys.tree().bodies()[b].name, axis), "m/s^2",
+                     fmt::format("absolute acceleration of the centre of mass along {} axis {}", axes, axis + 1)});
+  table.add(std::move(group), [b, wheelset](const ChannelSample& c, std::span<double> out) {
+    const auto& tree = c.ws.mbs.tree;
+    const int n = c.system.tree().coordinateCount();
+    const Eigen::Vector3d a_track = tree.Jv[b] * c.xdot.segment(n, n) + tree.bias_v[b];
+    const auto& k = tree.bodies[b];
+    const Eigen::Matrix3d A = wheelset ? mbs::rotationYawRoll(k.angles[0], k.angles[1]) : k.A_track_body;
+    const Eigen::Vector3d a = A.transpose() * a_track;
+    for (int d = 0; d < 3; ++d) out[static_cast<size_t>(d)] = a[d];
+  });
+}
+
 }  // namespace
 
 ChannelTable ChannelTable::build(const wheelrail::RailVehicleSystem& sys) {
@@ -164,6 +205,7 @@ ChannelTable ChannelTable::build(const wheelrail::RailVehicleSystem& sys) {
     const auto& w = sys.wheelsets()[i];
     const auto& name = sys.tree().bodies()[w.body].name;
     addBodyChannels(sys, w.body, static_cast<int>(i), kBodyChannelCount, table);
+    addAccelerationChannels(sys, w.body, true, table);
     table.add(sideChannels(name, "contact", kContactChannels, "wheel"),
               [i](const ChannelSample& s, std::span<double> out) {
                 size_t k = 0;
@@ -187,8 +229,10 @@ ChannelTable ChannelTable::build(const wheelrail::RailVehicleSystem& sys) {
     addElasticChannels(sys, i, table);
   }
   // Other bodies: the body channels but the spin rate (the last).
-  for (int b = static_cast<int>(sys.wheelsets().size()); b < sys.tree().bodyCount(); ++b)
+  for (int b = static_cast<int>(sys.wheelsets().size()); b < sys.tree().bodyCount(); ++b) {
     addBodyChannels(sys, b, -1, kBodyChannelCount - 1, table);
+    addAccelerationChannels(sys, b, false, table);
+  }
   for (size_t i = 0; i < sys.forceElements().size(); ++i) {
     const auto& e = *sys.forceElements()[i].element;
     std::vector<Channel> group;

@@ -14,10 +14,11 @@
 
 namespace railflex::engine {
 
-// What the evaluators read: the system and its workspace evaluated at the sample.
+// What the evaluators read: the system, its workspace evaluated at the sample and the state's rates there.
 struct ChannelSample {
   const wheelrail::RailVehicleSystem& system;
   const wheelrail::RailVehicleWorkspace& ws;
+  const Eigen::VectorXd& xdot;
 };
 
 class ChannelTable {

@@ -91,7 +91,7 @@ void Model::evaluateChannels(double t, const Eigen::VectorXd& x, Eigen::VectorXd
   auto& ws = channel_ws.system;
   ws.clearCaches();
   system_->derivative(t, x, channel_ws.xdot, ws, run);
-  channels_.evaluate({*system_, ws}, out);
+  channels_.evaluate({*system_, ws, channel_ws.xdot}, out);
 }
 
 }  // namespace railflex::engine

@@ -191,7 +191,7 @@ wheelrail::TrackSetup buildTrack(const model::Scenario& s, IssueList& issues, st
 struct ElasticWheelsetBuild {
   mbs::ElasticTreeBody tree_body;
   std::shared_ptr<const wheelrail::ElasticWheelsetRims> rims;
-  std::vector<wheelrail::ElasticControlNode> control_nodes;
+  std::vector<wheelrail::ElasticControlPoint> control_nodes;
   std::shared_ptr<const Eigen::MatrixXd> euler_shift;  // the Euler approach's X_p of the modes kept
   double mass = 0;
   Eigen::Vector3d inertia = Eigen::Vector3d::Zero();
@@ -250,16 +250,16 @@ std::optional<ElasticWheelsetBuild> buildElasticWheelset(const model::WheelsetSp
     for (const auto& name : modal.interface_sets)
       if (const auto* set = fe::findNodeSet(modal.mesh, name))
         b.tree_body.interfaces.push_back(mbs::fitInterface(model->data(), *set, name));
-    for (const auto& c : spec.control_nodes) {
-      wheelrail::ElasticControlNode n;
-      n.name = c.name;
-      n.node = mbs::nearestNode(model->data(), c.point);
-      if (!modal.stress_modes.empty() && static_cast<int>(modal.stress_modes.size()) >= modes) {
-        n.stress.resize(6, modes);
-        for (int i = 0; i < modes; ++i)
-          n.stress.col(i) = modal.stress_modes[static_cast<size_t>(i)].row(n.node).transpose();
+    for (size_t k = 0; k < spec.control_nodes.size(); ++k) {
+      const auto& c = spec.control_nodes[k];
+      const auto frame = c.frame == "fixed" ? wheelrail::ControlFrame::Fixed : wheelrail::ControlFrame::Rotating;
+      try {
+        b.control_nodes.push_back(
+            wheelrail::makeControlPoint(c.name, frame, c.point, modal.mesh, model->data(), modal.stress_modes));
+      } catch (const InputError& e) {
+        issues.add(fmt::format("{}/elastic/control_nodes/{}/frame", pointer, k), e.issues().front().message);
+        return std::nullopt;
       }
-      b.control_nodes.push_back(std::move(n));
     }
   } catch (const InputError& e) {
     std::string what;

@@ -128,7 +128,8 @@ WheelsetSpec wheelsetFromJson(const json& j) {
   w.elastic.contact_forces = el["contact_forces"];
   w.elastic.approach = el["approach"];
   w.elastic.euler_remap = el["euler_remap"];
-  for (const auto& node : el["control_nodes"]) w.elastic.control_nodes.push_back({node["name"], vec3(node["point"])});
+  for (const auto& node : el["control_nodes"])
+    w.elastic.control_nodes.push_back({node["name"], vec3(node["point"]), node["frame"]});
   return w;
 }
 std::array<double, 6> array6(const json& j) {
@@ -229,7 +230,8 @@ json trackDocument(const TrackSpec& t) {
 
 static json elasticToJson(const ElasticWheelsetSpec& e) {
   json nodes = json::array();
-  for (const auto& c : e.control_nodes) nodes.push_back({{"name", c.name}, {"point", toJson3(c.point)}});
+  for (const auto& c : e.control_nodes)
+    nodes.push_back({{"name", c.name}, {"point", toJson3(c.point)}, {"frame", c.frame}});
   const auto& r = e.reduction;
   return {{"modal", e.modal},
           {"geometry", e.geometry},

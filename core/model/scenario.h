@@ -39,7 +39,9 @@ struct WheelsetContactSpec {
 // An output point of an elastic wheelset (the nearest mesh node).
 struct ControlNodeSpec {
   std::string name;
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();  // wheelset body frame [m]
+  Eigen::Vector3d point =
+      Eigen::Vector3d::Zero();     // rotating: wheelset body frame at the start; fixed: non-spinning [m]
+  std::string frame = "rotating";  // rotating (turns with the wheel) | fixed (stays under the axle)
 };
 
 // The reduced elastic body of an elastic wheelset.

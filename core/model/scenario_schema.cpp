@@ -56,13 +56,19 @@ Spec wheelsetContactSpec() {
 Spec controlNodeSpec() {
   return std::make_shared<ObjectSpec>(ObjectSpec{
       "control node",
-      "An output point of an elastic wheelset: the mesh node nearest to `point` reports its elastic "
-      "displacement (body axes, rotating with the wheel) and, when the .rfmodal holds stress modes, its von "
-      "Mises stress.",
+      "An output point of an elastic wheelset (docs/results.md, \"Control points\"): its elastic "
+      "displacement, radial displacement, absolute acceleration and, when the .rfmodal holds stress modes, "
+      "von Mises stress, interpolated between the sections around it. A rotating point turns with the wheel "
+      "(the material point at the mesh node nearest to `point`); a fixed point stays at `point` in the "
+      "non-spinning wheelset frame (e.g. the bottom of the rim) and the material flows through it.",
       {
           text("name", "Name of the output group (/WHEELSET/elastic/NAME/...).").isRequired(),
-          vector("point", 3, "m", "Point in the wheelset body frame (y along the axle, origin at the centre).")
+          vector("point", 3, "m",
+                 "Rotating: a point of the wheelset body frame at the start (y along the axle, origin at the "
+                 "centre); fixed: a point of the non-spinning wheelset frame (x forward, y along the axle, z up).")
               .isRequired(),
+          choice("frame", {"rotating", "fixed"}, "Whether the point turns with the wheel or stays under the axle.")
+              .defaults("rotating"),
       }});
 }
 

@@ -74,14 +74,6 @@ class ElasticWheelsetRims {
   std::array<ElasticWheelRim, 2> wheels_;
 };
 
-// An output point of an elastic wheelset: a node and its stress per unit modal coordinate (Voigt xx yy
-// zz xy yz zx, body axes; no columns when the modal data hold no stress modes).
-struct ElasticControlNode {
-  std::string name;
-  int node = 0;
-  Eigen::Matrix<double, 6, Eigen::Dynamic> stress;
-};
-
 // The profile pose of one wheel at the contact section (non-spinning frame at the bottom).
 struct WheelPose {
   Eigen::Vector4d pose = Eigen::Vector4d::Zero();       // dy, dz [m], dphi [rad], dx [m]

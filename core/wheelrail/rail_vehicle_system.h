@@ -30,6 +30,7 @@
 
 #include "core/mbs/multibody_system.h"
 #include "core/wheelrail/contact_model.h"
+#include "core/wheelrail/control_point.h"
 #include "core/wheelrail/elastic_rim.h"
 #include "core/wheelrail/euler_remap.h"
 #include "core/wheelrail/track_setup.h"
@@ -46,7 +47,7 @@ struct WheelsetOnTrack {
   double contact_half_distance = 0.75;  // nominal lateral distance of the rail crowns from the centre line [m]
   double s0 = 0;                        // distance along the track at t = 0 [m]
   double speed = 0;  // nominal forward speed: s0 + speed t is the first guess of the projection [m/s]
-  std::vector<ElasticControlNode> control_nodes;  // output points of an elastic wheelset
+  std::vector<ElasticControlPoint> control_nodes;  // output points of an elastic wheelset
   // The Euler approach (euler_remap.h): the shift matrix X_p of the wheelset's modes; null: Lagrange.
   std::shared_ptr<const Eigen::MatrixXd> euler_shift;
   bool euler_every_step = true;  // the paper's carry-over before every step, else by whole sections
