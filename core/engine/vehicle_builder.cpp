@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <numbers>
 #include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
 
+#include "core/engine/modal_body.h"
 #include "core/engine/profile_contact_builder.h"
 #include "core/engine/wheelset_reduction.h"
 #include "core/fe/rfmodal.h"
@@ -234,13 +234,7 @@ std::optional<ElasticWheelsetBuild> buildElasticWheelset(const model::WheelsetSp
         modes = i;
         break;
       }
-  mbs::ElasticBodyData data;
-  data.rho_body = modal.mesh.nodes;
-  data.node_mass = modal.lumped_mass;
-  data.H = modal.H.leftCols(modes);
-  data.omega = 2 * std::numbers::pi * modal.frequencies_hz.head(modes);
-  data.damping_ratio = spec.damping_ratio >= 0 ? Eigen::VectorXd::Constant(modes, spec.damping_ratio)
-                                               : Eigen::VectorXd(modal.damping_ratio.head(modes));
+  mbs::ElasticBodyData data = elasticBodyData(modal, modes, spec.damping_ratio);
   ElasticWheelsetBuild b;
   try {
     auto model = std::make_shared<const mbs::ElasticBodyModel>(std::move(data));
