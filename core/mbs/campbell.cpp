@@ -248,18 +248,42 @@ std::vector<int> assignment(const MatrixXd& cost) {
   return column_of_row;
 }
 
-double mac(const VectorXcd& a, const VectorXcd& b, const MatrixXd& M) {
-  const double ab = std::norm(a.dot(M * b));
-  const double aa = a.dot(M * a).real(), bb = b.dot(M * b).real();
-  return aa > 0 && bb > 0 ? ab / (aa * bb) : 0.0;
-}
-
 // One rotating-frame curve while it is followed, in ascending speed order.
 struct Track {
   std::vector<double> omega, growth, mac;
   std::vector<ShapeHarmonics> shape;
-  VectorXcd last;
 };
+
+bool standingLike(const ShapeHarmonics& s) {
+  return std::abs(s.forward - 0.5) < 0.4;
+}
+
+// Groups of tracks whose last shapes are one near-degenerate standing pair (or set): the same order n, not
+// travelling waves, frequencies within 1 % of each other. A modal basis that holds one more
+// shape of an order's cosine family than of its sine family (a Craig-Bampton set that cuts a pair) splits
+// such pairs slightly at rest; their shapes are then standing waves that turn into the travelling waves
+// as soon as Coriolis outweighs the split, so a shape matches both travelling waves equally (MAC 1/2).
+// Within a group the span is matched (the sum of its members' MAC) and the frequency order decides.
+std::vector<int> standingGroups(const std::vector<Track>& tracks, bool labelled) {
+  std::vector<int> group(tracks.size());
+  std::iota(group.begin(), group.end(), 0);
+  if (!labelled) return group;
+  std::vector<int> by_omega(tracks.size());
+  std::iota(by_omega.begin(), by_omega.end(), 0);
+  std::sort(by_omega.begin(), by_omega.end(), [&](int a, int b) {
+    return tracks[static_cast<size_t>(a)].omega.back() < tracks[static_cast<size_t>(b)].omega.back();
+  });
+  for (size_t q = 1; q < by_omega.size(); ++q) {
+    const auto& a = tracks[static_cast<size_t>(by_omega[q - 1])];
+    const auto& b = tracks[static_cast<size_t>(by_omega[q])];
+    const auto& sa = a.shape.back();
+    const auto& sb = b.shape.back();
+    if (sa.nodal_diameters > 0 && sa.nodal_diameters == sb.nodal_diameters && standingLike(sa) && standingLike(sb) &&
+        b.omega.back() - a.omega.back() <= 1e-2 * b.omega.back() && a.growth.back() == 0 && b.growth.back() == 0)
+      group[static_cast<size_t>(by_omega[q])] = group[static_cast<size_t>(by_omega[q - 1])];
+  }
+  return group;
+}
 
 }  // namespace
 
@@ -299,6 +323,7 @@ CampbellDiagram campbellDiagram(const ElasticBodyModel& model, const ModalHarmon
 
   std::vector<Track> tracks(static_cast<size_t>(nm));
   std::vector<Eigenpair> pairs;
+  MatrixXcd last(nm, nm);  // each track's shape at the previous speed
   double first_unstable = -1;
   for (size_t step = 0; step < order.size(); ++step) {
     const double spin = options.speeds[order[step]];
@@ -308,29 +333,39 @@ CampbellDiagram campbellDiagram(const ElasticBodyModel& model, const ModalHarmon
     }
     if (labelled) splitClusters(pairs, mats.M, J);
     normalize(pairs, mats.M);
+    MatrixXcd W(nm, nm);
+    for (int c = 0; c < nm; ++c) W.col(c) = pairs[static_cast<size_t>(c)].w;
     std::vector<int> column(static_cast<size_t>(nm));
+    MatrixXd macs = MatrixXd::Ones(nm, nm);  // of track r and shape c, by the group rule
     if (step == 0) {
       std::iota(column.begin(), column.end(), 0);
     } else {
+      // MAC of unit-M-norm shapes: |w_prev^H M w_new|^2.
+      const MatrixXd single = (last.adjoint() * (mats.M * W)).cwiseAbs2();
+      const std::vector<int> group = standingGroups(tracks, labelled);
+      MatrixXd grouped = MatrixXd::Zero(nm, nm);
+      for (int r = 0; r < nm; ++r) grouped.row(group[static_cast<size_t>(r)]) += single.row(r);
       MatrixXd cost(nm, nm);
-      for (int r = 0; r < nm; ++r)
+      for (int r = 0; r < nm; ++r) {
+        macs.row(r) = grouped.row(group[static_cast<size_t>(r)]).cwiseMin(1.0);
+        const double prev = std::max(tracks[static_cast<size_t>(r)].omega.back(), 1e-300);
         for (int c = 0; c < nm; ++c) {
-          const auto& t = tracks[static_cast<size_t>(r)];
-          const auto& p = pairs[static_cast<size_t>(c)];
-          // The MAC decides; the frequency gap only breaks ties between equally similar shapes.
-          cost(r, c) = 1.0 - mac(t.last, p.w, mats.M) +
-                       1e-6 * std::abs(p.omega - t.omega.back()) / std::max(t.omega.back(), 1.0);
+          // The MAC decides; the squared frequency change only breaks ties (within a group: keeps the order).
+          const double d = (pairs[static_cast<size_t>(c)].omega - prev) / prev;
+          cost(r, c) = 1.0 - macs(r, c) + 1e-3 * d * d;
         }
+      }
       column = assignment(cost);
     }
     for (int r = 0; r < nm; ++r) {
       auto& t = tracks[static_cast<size_t>(r)];
-      const auto& p = pairs[static_cast<size_t>(column[static_cast<size_t>(r)])];
-      t.mac.push_back(step == 0 ? 1.0 : mac(t.last, p.w, mats.M));
+      const int c = column[static_cast<size_t>(r)];
+      const auto& p = pairs[static_cast<size_t>(c)];
+      t.mac.push_back(macs(r, c));
       t.omega.push_back(p.omega);
       t.growth.push_back(p.growth);
       t.shape.push_back(labelled ? shapeHarmonics(*harmonics, p.w) : ShapeHarmonics{});
-      t.last = p.w;
+      last.col(r) = p.w;
     }
   }
   if (first_unstable >= 0)
@@ -354,7 +389,9 @@ CampbellDiagram campbellDiagram(const ElasticBodyModel& model, const ModalHarmon
     c.min_mac = *std::min_element(t.mac.begin(), t.mac.end());
     c.purity = 1;
     std::vector<int> votes;
-    double forward = 0, axial = 0, radial = 0, circumferential = 0;
+    // The travelling direction weighted by the speed: at rest a nearly degenerate pair may be standing
+    // waves (standingGroups), and the direction only matters in proportion to the speed.
+    double forward = 0, forward_weighted = 0, weight = 0, axial = 0, radial = 0, circumferential = 0;
     for (size_t step = 0; step < ns; ++step) {
       const size_t at = order[step];
       c.frequencies_hz[at] = t.omega[step] / (2 * std::numbers::pi);
@@ -364,10 +401,13 @@ CampbellDiagram campbellDiagram(const ElasticBodyModel& model, const ModalHarmon
       c.purity = std::min(c.purity, s.purity);
       votes.push_back(s.nodal_diameters);
       forward += s.forward / static_cast<double>(ns);
+      forward_weighted += options.speeds[at] * s.forward;
+      weight += options.speeds[at];
       axial += s.axial / static_cast<double>(ns);
       radial += s.radial / static_cast<double>(ns);
       circumferential += s.circumferential / static_cast<double>(ns);
     }
+    if (weight > 0) forward = forward_weighted / weight;
     c.rotating_hz = c.frequencies_hz;
     if (!labelled) {
       c.purity = 0;
@@ -434,9 +474,11 @@ CampbellDiagram campbellDiagram(const ElasticBodyModel& model, const ModalHarmon
     }
     if (standing_pairs > 0)
       out.warnings.push_back(fmt::format(
-          "{} mode(s) with nodal diameters are standing waves in the rotating frame (the modal basis holds one "
-          "shape of an n-diameter pair without its partner, or the body is not axisymmetric): in the fixed frame "
-          "each shows at both |f_r +- n Omega / 2 pi| (two curves, from_standing_wave)",
+          "{} mode(s) with nodal diameters are standing waves in the rotating frame: the modal basis is not "
+          "axisymmetric (e.g. a Craig-Bampton set whose fixed-interface mode count ends inside an n-diameter pair, "
+          "so the pair's cosine and sine families differ; one mode more or less keeps the pairs whole), or the "
+          "body is not; in the fixed frame each shows at both |f_r +- n Omega / 2 pi| (two curves, "
+          "from_standing_wave)",
           standing_pairs));
   }
   const size_t lowest = order.front(), highest = order.back();

@@ -56,10 +56,10 @@ struct CampbellCurve {
   std::vector<double> growth_rate;      // real part of the eigenvalue [1/s]: 0 when stable
   std::vector<int> nodal_diameters_at;  // the shape's order at each speed
   double purity = 0;                    // lowest fraction of the shape's ring energy in its order along the curve
-  double forward = 0.5;                 // mean fraction of the order's energy travelling with the spin
-  double min_mac = 1;                   // lowest MAC between the shapes of neighbouring speeds (in ascending speed)
-  int rotating_curve = 0;               // index of the rotating-frame curve it comes from
-  bool from_standing_wave = false;      // fixed frame: one of the two curves of a rotating-frame standing wave
+  double forward = 0.5;    // fraction of the order's energy travelling with the spin (mean weighted by the speed)
+  double min_mac = 1;      // lowest MAC between the shapes of neighbouring speeds (in ascending speed)
+  int rotating_curve = 0;  // index of the rotating-frame curve it comes from
+  bool from_standing_wave = false;  // fixed frame: one of the two curves of a rotating-frame standing wave
 };
 
 struct CampbellDiagram {

@@ -5,7 +5,10 @@
 //   file's modes: exact up to the eigen-solution's rounding), in both frames;
 // * the curves are followed continuously over a fine speed list (MAC of consecutive shapes, constant
 //   nodal diameters, bounded slopes) through the crossings the fixed frame has, and the same curves come
-//   out of a 5 times coarser list.
+//   out of a 5 times coarser list;
+// * a Craig-Bampton set that cuts an n-diameter pair (13 fixed-interface modes: one n = 2 shape without
+//   its partner) leaves that shape a standing wave in the rotating frame, shown as its two travelling
+//   components |f_r -+ n Omega / 2 pi| in the fixed frame, with a warning.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,7 +17,9 @@
 #include <numbers>
 
 #include "core/engine/campbell_study.h"
+#include "core/fe/model_input.h"
 #include "core/fe/rfmodal.h"
+#include "core/fe/wheelset_geometry.h"
 #include "core/wheelrail/elastic_wheelset_fixture.h"
 
 namespace railflex::engine {
@@ -24,6 +29,29 @@ using mbs::CampbellFrame;
 
 const fe::ModalBody& coarseWheelset() {
   static const fe::ModalBody body = fe::readRfmodal(testing::coarseWheelsetModal());
+  return body;
+}
+
+// The coarse wheelset with 13 fixed-interface modes (19 modes), reduced once and cached by its input hash
+// (each ctest case is a process of its own: written under a name of its own, then renamed into place).
+fe::ModalBody cutPairWheelset() {
+  const auto input = testing::sourceDir() / "examples" / "elastic-wheelset-geometry.json";
+  fe::ReductionInputs in;
+  in.mesh = fe::loadMesh(input, "wheelset");
+  in.material = fe::readWheelsetFile(input).material;
+  in.assembly.mass = fe::MassType::Lumped;
+  in.cb.interface_sets = {"journal_left", "journal_right"};
+  in.cb.fixed_interface_modes = 13;
+  in.source = input.string();
+  in.source_hash = fe::hashFile(input);
+  const auto dir = testing::binaryDir() / "test-scratch" / "elastic-wheelset";
+  std::filesystem::create_directories(dir);
+  const auto out = dir / "coarse-13.rfmodal";
+  fe::ModalBody body;
+  if (fe::rfmodalInputHash(out) == fe::reductionHash(in)) return fe::readRfmodal(out);
+  const auto own = dir / fmt::format("coarse-13-{}.rfmodal", static_cast<long>(::getpid()));
+  fe::reduceOrReuse(in, own, body, true);
+  std::filesystem::rename(own, out);
   return body;
 }
 
@@ -107,6 +135,42 @@ TEST(CampbellStudyValidation, CurvesAreContinuousOverAFineSpeedList) {
         worst = std::max(worst, std::abs(dc.curves[i].frequencies_hz[k] - d.curves[i].frequencies_hz[5 * k]));
     }
     EXPECT_LT(worst, 1e-6);
+  }
+}
+
+}  // namespace
+}  // namespace railflex::engine
+
+namespace railflex::engine {
+namespace {
+
+TEST(CampbellStudyValidation, ABasisThatCutsAPairLeavesAStandingWaveShownTwiceInTheFixedFrame) {
+  const auto body = cutPairWheelset();
+  const CampbellStudy study(body);
+  const std::vector<double> speeds = {0, 25, 50, 75, 100};
+  const auto rot = study.diagram(speeds, CampbellFrame::Rotating);
+  int standing = 0;
+  for (const auto& c : rot.curves) {
+    EXPECT_GT(c.min_mac, 0.99) << "n = " << c.nodal_diameters << " " << c.family;
+    if (c.nodal_diameters > 0 && c.wave == mbs::WaveDirection::Standing) {
+      ++standing;
+      EXPECT_EQ(c.nodal_diameters, 2);
+    }
+  }
+  EXPECT_EQ(standing, 1);
+  const auto fix = study.diagram(speeds, CampbellFrame::Fixed);
+  EXPECT_EQ(fix.curves.size(), rot.curves.size() + 1);
+  ASSERT_FALSE(fix.warnings.empty());
+  EXPECT_NE(fix.warnings.back().find("1 mode(s) with nodal diameters are standing waves"), std::string::npos)
+      << fix.warnings.back();
+  std::vector<const mbs::CampbellCurve*> twins;
+  for (const auto& c : fix.curves)
+    if (c.from_standing_wave) twins.push_back(&c);
+  ASSERT_EQ(twins.size(), 2u);
+  for (size_t k = 0; k < speeds.size(); ++k) {
+    const double shift = 2 * speeds[k] / (2 * std::numbers::pi);
+    EXPECT_NEAR(twins[0]->frequencies_hz[k], twins[0]->rotating_hz[k] - shift, 1e-9);
+    EXPECT_NEAR(twins[1]->frequencies_hz[k], twins[1]->rotating_hz[k] + shift, 1e-9);
   }
 }
 
