@@ -462,6 +462,9 @@ bool WheelsetEditor::startReduce(int modes, const std::filesystem::path& out, fe
   auto& in = job->inputs;
   in.mesh = *mesh_;
   in.material = document_->geometry()->material;
+  // Lumped masses, as railflex reduce and the scenarios' reductions: the multibody engine's elastic body
+  // lumps the masses at the nodes and needs modes orthonormal with them.
+  in.assembly.mass = fe::MassType::Lumped;
   const auto& axle = document_->geometry()->axle;
   in.cb.interface_sets = {axle.front().name, axle.back().name};
   in.cb.fixed_interface_modes = modes;
