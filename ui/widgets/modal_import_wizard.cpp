@@ -21,6 +21,7 @@
 
 #include "core/base/error.h"
 #include "ui/widgets/background_job.h"
+#include "ui/widgets/modal_campbell_page.h"
 #include "ui/widgets/modal_frequency_page.h"
 #include "ui/widgets/modal_reduction_page.h"
 #include "ui/widgets/modal_shape_page.h"
@@ -352,11 +353,14 @@ ModalImportWizard::ModalImportWizard(QWidget* parent) : QWizard(parent) {
   frequency_ = new ModalFrequencyPage(session_);
   shape_ = new ModalShapePage(session_);
   reduction_ = new ModalReductionPage(session_);
+  reduction_->setFinalPage(true);  // Finish there; Next shows the Campbell diagram
+  campbell_ = new ModalCampbellPage(*reduction_);
   setPage(FilesPage, files_);
   setPage(StatisticsPage, statistics_);
   setPage(FrequencyPage, frequency_);
   setPage(ShapePage, shape_);
   setPage(ReductionPage, reduction_);
+  setPage(CampbellPage, campbell_);
   resize(1120, 800);
 }
 

@@ -2,8 +2,9 @@
 // Tools > Import Modal Model...: a non-modal wizard that brings a mesh (and optionally matrices and mode
 // shapes) from an FE tool into RailFlex: choose the files, see what was read, compare the tool's
 // frequencies with RailFlex's own, look at the mode shapes, reduce by Craig-Bampton and save the
-// reduced body as .rfmodal. The long steps (import, eigen-solution, reduction) run on worker threads
-// (BackgroundJob) with a progress indication and Cancel; closing the wizard cancels them.
+// reduced body as .rfmodal, and (optionally) look at its Campbell diagram. The long steps (import, eigen-solution,
+// reduction) run on worker threads (BackgroundJob) with a progress indication and Cancel; closing the wizard cancels
+// them.
 #include <QWizard>
 #include <QWizardPage>
 
@@ -22,6 +23,7 @@ class QTableWidget;
 namespace railflex::widgets {
 
 class BackgroundJob;
+class ModalCampbellPage;
 class ModalFrequencyPage;
 class ModalShapePage;
 class ModalReductionPage;
@@ -83,7 +85,7 @@ class ModalStatisticsPage : public QWizardPage {
 class ModalImportWizard : public QWizard {
   Q_OBJECT
  public:
-  enum PageId { FilesPage, StatisticsPage, FrequencyPage, ShapePage, ReductionPage };
+  enum PageId { FilesPage, StatisticsPage, FrequencyPage, ShapePage, ReductionPage, CampbellPage };
   explicit ModalImportWizard(QWidget* parent = nullptr);
   ~ModalImportWizard() override;
   // Closing (Cancel, Finish, the window's close button) cancels the work still running.
@@ -95,6 +97,7 @@ class ModalImportWizard : public QWizard {
   ModalFrequencyPage* frequencyPage() const { return frequency_; }
   ModalShapePage* shapePage() const { return shape_; }
   ModalReductionPage* reductionPage() const { return reduction_; }
+  ModalCampbellPage* campbellPage() const { return campbell_; }
 
  private:
   ModalSession session_;
@@ -103,6 +106,7 @@ class ModalImportWizard : public QWizard {
   ModalFrequencyPage* frequency_;
   ModalShapePage* shape_;
   ModalReductionPage* reduction_;
+  ModalCampbellPage* campbell_;
 };
 
 }  // namespace railflex::widgets

@@ -22,6 +22,7 @@
 #include <QSpinBox>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QTabWidget>
 #include <QToolBar>
 #include <QUndoStack>
 #include <QVBoxLayout>
@@ -38,6 +39,7 @@
 #include "core/fe/wheelset_mesh.h"
 #include "core/profile/profile_io.h"
 #include "ui/widgets/background_job.h"
+#include "ui/widgets/campbell_panel.h"
 #include "ui/widgets/track_property_panel.h"
 #include "ui/widgets/vtk_opengl_widget.h"
 #include "ui/widgets/wheelset_document.h"
@@ -72,6 +74,7 @@ struct WheelsetEditor::ReduceJob {
   std::filesystem::path out;
   std::vector<double> frequencies_hz;
   int correction_vectors = 0;
+  std::shared_ptr<const fe::ModalBody> body;
   bool reused = false;
   std::string error;
   double seconds = 0;
@@ -179,9 +182,16 @@ void WheelsetEditor::createLayout() {
   mesh_layout->addWidget(mesh_view_, 1);
   mesh_layout->addWidget(mesh_bar);
 
+  campbell_ = new CampbellPanel(this);
+  tabs_ = new QTabWidget(this);
+  tabs_->addTab(mesh_panel, tr("3D mesh"));
+  tabs_->addTab(campbell_, tr("Campbell diagram"));
+  tabs_->setTabToolTip(1, tr("Eigenfrequencies of the free spinning wheelset against the spin speed, of the last "
+                             "reduction (Wheelset > Reduce...) or of an .rfmodal file"));
+
   auto* right = new QSplitter(Qt::Vertical, this);
   right->addWidget(section_view_);
-  right->addWidget(mesh_panel);
+  right->addWidget(tabs_);
   right->setStretchFactor(0, 2);
   right->setStretchFactor(1, 3);
   right->setSizes({330, 500});
@@ -255,6 +265,9 @@ void WheelsetEditor::createActions() {
     startReduce(modes, f.toStdString(), correction);
   });
   reduce_action_->setToolTip(tr("Craig-Bampton reduction of the mesh to a .rfmodal on a worker thread"));
+  auto* campbell_action = wheelset_menu->addAction(tr("Ca&mpbell Diagram"), this, &WheelsetEditor::showCampbell);
+  campbell_action->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_C));
+  campbell_action->setToolTip(tr("Frequencies of the spinning wheelset against the speed, for the last reduction"));
   export_action_ = wheelset_menu->addAction(tr("&Export Mesh..."), this, [this] {
     const QString f = QFileDialog::getSaveFileName(this, tr("Export mesh"), {},
                                                    tr("VTK unstructured grid (*.vtu);;CalculiX / Abaqus deck (*.inp)"));
@@ -478,10 +491,12 @@ bool WheelsetEditor::startReduce(int modes, const std::filesystem::path& out, fe
   worker_->start([this, job]() -> BackgroundJob::Delivery {
     const auto t0 = std::chrono::steady_clock::now();
     try {
-      fe::ModalBody body;
-      job->reused = fe::reduceOrReuse(job->inputs, job->out, body);
-      job->frequencies_hz.assign(body.frequencies_hz.data(), body.frequencies_hz.data() + body.frequencies_hz.size());
-      job->correction_vectors = body.correction_vectors;
+      auto body = std::make_shared<fe::ModalBody>();
+      job->reused = fe::reduceOrReuse(job->inputs, job->out, *body);
+      job->frequencies_hz.assign(body->frequencies_hz.data(),
+                                 body->frequencies_hz.data() + body->frequencies_hz.size());
+      job->correction_vectors = body->correction_vectors;
+      job->body = std::move(body);
     } catch (const std::exception& e) {
       job->error = e.what();
     }
@@ -501,6 +516,7 @@ void WheelsetEditor::onReduceDone(const std::shared_ptr<ReduceJob>& job) {
   } else {
     reduced_hz_ = job->frequencies_hz;
     reduced_correction_vectors_ = job->correction_vectors;
+    campbell_->setBody(job->body, toQString(job->out.filename()));
     QStringList first;
     for (size_t i = 0; i < reduced_hz_.size() && first.size() < 6; ++i)
       first << QString::number(reduced_hz_[i], 'f', 1);
@@ -512,6 +528,11 @@ void WheelsetEditor::onReduceDone(const std::shared_ptr<ReduceJob>& job) {
                              .arg(first.join(", ")));
   }
   emit reduceFinished();
+}
+
+void WheelsetEditor::showCampbell() {
+  tabs_->setCurrentWidget(campbell_);
+  if (campbell_->body() && !campbell_->diagram() && !campbell_->isComputing()) campbell_->compute();
 }
 
 void WheelsetEditor::onMeshDone(const std::shared_ptr<Job>& job) {

@@ -2,7 +2,8 @@
 // The wheelset model editor (Tools > Wheelset Model... in the main window): a railflex-wheelset file
 // (fe::wheelsetGeometrySchema()) in a property tree with undo/redo and validation problems naming their
 // field, the half cross-section with the running surfaces drawn on every edit, and the 3D mesh
-// (fe::wheelsetMesh, made on a worker thread) with its statistics, exported to .inp / .vtu.
+// (fe::wheelsetMesh, made on a worker thread) with its statistics, exported to .inp / .vtu; the Campbell
+// diagram of the last reduction (or of any .rfmodal opened there) in the tab beside the 3D mesh.
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -22,10 +23,12 @@ class QLabel;
 class QListWidget;
 class QProgressBar;
 class QPushButton;
+class QTabWidget;
 
 namespace railflex::widgets {
 
 class BackgroundJob;
+class CampbellPanel;
 class TrackPropertyPanel;
 class VtkOpenGLWidget;
 class WheelsetDocument;
@@ -68,6 +71,10 @@ class WheelsetEditor : public QMainWindow {
   int reducedCorrectionVectors() const { return reduced_correction_vectors_; }
   // Replaces the running surface by a profile file's points (readProfileFile); false on error.
   bool importProfile(const std::filesystem::path& file);
+  // Wheelset > Campbell Diagram: the Campbell tab, computed for the last reduction (if there is one).
+  void showCampbell();
+  CampbellPanel* campbellPanel() const { return campbell_; }
+  QTabWidget* viewTabs() const { return tabs_; }
 
   // For tests and the integrator.
   WheelsetDocument* document() const { return document_; }
@@ -114,6 +121,8 @@ class WheelsetEditor : public QMainWindow {
   QCheckBox* clip_ = nullptr;
   VtkOpenGLWidget* section_view_ = nullptr;
   VtkOpenGLWidget* mesh_view_ = nullptr;
+  QTabWidget* tabs_ = nullptr;
+  CampbellPanel* campbell_ = nullptr;
   QAction* mesh_action_ = nullptr;
   QAction* cancel_action_ = nullptr;
   QAction* export_action_ = nullptr;
