@@ -84,6 +84,7 @@ int campbell(const Options& o) {
     j["labelled"] = d.labelled;
     if (!d.labelled) j["label_note"] = d.label_note;
     j["sections"] = h.available ? h.section_count : 0;
+    if (h.available) j["ring_mass_fraction"] = h.ring_mass_fraction;
     nlohmann::json modes = nlohmann::json::array();
     for (const auto& c : d.curves) {
       nlohmann::json m;

@@ -58,7 +58,7 @@ struct CampbellCurve {
   double purity = 0;                    // lowest fraction of the shape's ring energy in its order along the curve
   double forward = 0.5;    // fraction of the order's energy travelling with the spin (mean weighted by the speed)
   double min_mac = 1;      // lowest MAC between the shapes of neighbouring speeds (in ascending speed)
-  int rotating_curve = 0;  // index of the rotating-frame curve it comes from
+  int rotating_curve = 0;  // the rotating-frame track it comes from (shared by the two curves of a standing wave)
   bool from_standing_wave = false;  // fixed frame: one of the two curves of a rotating-frame standing wave
 };
 

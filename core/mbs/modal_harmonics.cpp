@@ -69,6 +69,7 @@ ModalHarmonics modalHarmonics(const ElasticBodyData& d, const CircumferentialSec
     out.orders.clear();
     return out;
   };
+  if (nm == 0) return fail("the body has no modes");
   if (s.count < 3 || static_cast<int>(s.section.size()) != nodes || static_cast<int>(s.ring.size()) != nodes)
     return fail("the mesh is not revolved (it has no section structure; meshes revolved by RailFlex have one)");
   // Rings: one node per section.

@@ -132,13 +132,14 @@ CampbellPanel::CampbellPanel(QWidget* parent)
       view_->render();
     }
   });
-  connect(job_, &BackgroundJob::finished, this, [this] { setBusy(false); });
+  // A delivery may start the next request (openFile computes): busy as long as the job runs.
+  connect(job_, &BackgroundJob::finished, this, [this] { setBusy(job_->isRunning()); });
   connect(job_, &BackgroundJob::failed, this, [this](const QString& message) {
-    setBusy(false);
+    setBusy(job_->isRunning());
     showStatus(tr("<span style='color:#a01010'>Campbell diagram failed: %1</span>").arg(message.toHtmlEscaped()));
     emit failed(message);
   });
-  connect(job_, &BackgroundJob::cancelled, this, [this] { setBusy(false); });
+  connect(job_, &BackgroundJob::cancelled, this, [this] { setBusy(job_->isRunning()); });
   setBusy(false);
 }
 

@@ -141,6 +141,17 @@ TEST(CampbellGui, PanelDrawsTheWheelsetsCurvesInBothFrames) {
   EXPECT_FALSE(panel.compute());
   EXPECT_TRUE(panel.statusText().contains("above its start")) << panel.statusText().toStdString();
   EXPECT_EQ(panel.diagram()->speeds.size(), 1500u);
+
+  // Open .rfmodal...: read on the worker, then computed; a missing file is reported.
+  panel.setSpeedRange(0, 100, 11);
+  QSignalSpy failed(&panel, &CampbellPanel::failed);
+  panel.openFile("/nonexistent/none.rfmodal");
+  ASSERT_TRUE(failed.wait(30000));
+  EXPECT_TRUE(panel.statusText().contains("file not found")) << panel.statusText().toStdString();
+  panel.openFile(QString::fromStdString(testing::coarseWheelsetModal().string()));
+  ASSERT_GE(waitForDiagram(panel, 60000), 0) << panel.statusText().toStdString();
+  EXPECT_EQ(panel.diagram()->speeds.size(), 11u);
+  EXPECT_FALSE(panel.isComputing());
 }
 
 TEST(CampbellGui, WheelsetEditorShowsTheCampbellDiagramOfItsReduction) {
