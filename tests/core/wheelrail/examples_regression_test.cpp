@@ -32,9 +32,10 @@ struct Example {
 };
 
 constexpr Example kExamples[] = {
-    {"wheelset-klingel", 0.5}, {"wheelset-s1002", 0.3},        {"bogie", 0.3},
-    {"curve-bogie", 0.3},      {"curve-bogie-irregular", 0.3}, {"two-bogie-car", 0.2},
-    {"elastic-track", 0.03},   {"elastic-wheelset", 0.05},     {"elastic-wheelset-curve", 0.03},
+    {"wheelset-klingel", 0.5},     {"wheelset-s1002", 0.3},        {"bogie", 0.3},
+    {"curve-bogie", 0.3},          {"curve-bogie-irregular", 0.3}, {"two-bogie-car", 0.2},
+    {"elastic-track", 0.03},       {"elastic-wheelset", 0.05},     {"elastic-wheelset-curve", 0.03},
+    {"approaches-lagrange", 0.02}, {"approaches-euler", 0.02},
 };
 
 // gtest prints a parameter by this (the ctest names stay readable).
