@@ -1,6 +1,7 @@
-// railflex plot RESULT.h5 --channel PATH [--channel PATH ...] [--psd] [--from T --to T] --out PNG
+// railflex plot RESULT.h5 [RESULT.h5 ...] --channel PATH [--channel PATH ...] [--psd] [--from T --to T] --out PNG
 // [--size WxH]: a chart of result channels against time, or of their PSD on log axes (Welch,
-// core/results/power_spectrum.h), rendered offscreen (needs X: xvfb-run, as snapshot).
+// core/results/power_spectrum.h), rendered offscreen (needs X: xvfb-run, as snapshot). With several result
+// files every channel is drawn from each, labelled by its run (runs compared, e.g. two approaches).
 #include <filesystem>
 #include <iostream>
 
@@ -18,7 +19,7 @@ namespace railflex::cli {
 namespace {
 
 struct Options {
-  std::string result;
+  std::vector<std::string> results;
   std::vector<std::string> channels;
   bool psd = false;
   double from = -1, to = -1;
@@ -27,26 +28,31 @@ struct Options {
   std::string size = "1200x700";
 };
 
-int plot(const Options& o) {
-  const auto [width, height] = parseImageSize(o.size);
-  const results::ResultFile file(o.result);
+// A run's name in a legend: the folder of a `results.h5` (what `railflex run --out` makes), else the file's stem.
+std::string runLabel(const std::filesystem::path& file) {
+  return file.filename() == "results.h5" && file.has_parent_path() ? file.parent_path().filename().string()
+                                                                   : file.stem().string();
+}
+
+// Adds the curves of `o.channels` from one result file to `spec`.
+void addCurves(const Options& o, const std::string& result, bool labelled, scene::ChartSpec& spec, std::string& unit,
+               bool& one_unit) {
+  const results::ResultFile file(result);
   const std::vector<double> time = file.read("/time");
   const auto window = results::sampleWindow(time, o.from, o.to);
   const size_t first = window.first, last = window.last;
   if (window.size() < (o.psd ? 16u : 2u))
-    throw InputError(o.result, "--from/--to",
+    throw InputError(result, "--from/--to",
                      fmt::format("{} samples in the window: a chart needs at least {}", window.size(), o.psd ? 16 : 2));
-  const double dt = o.psd ? results::uniformStep(time, window, o.result) : 0.0;
-  scene::ChartSpec spec;
-  std::string unit;
-  bool one_unit = true;
+  const double dt = o.psd ? results::uniformStep(time, window, result) : 0.0;
   for (const auto& path : o.channels) {
     const results::ChannelInfo* info = &file.channel(path);
-    if (&path != &o.channels.front() && info->unit != unit) one_unit = false;
+    if (!spec.curves.empty() && info->unit != unit) one_unit = false;
     unit = info->unit;
     const std::vector<double> values = file.read(path);
     scene::ChartCurve curve;
     curve.label = info->unit.empty() ? path : fmt::format("{} [{}]", path, info->unit);
+    if (labelled) curve.label = fmt::format("{}: {}", runLabel(result), curve.label);
     if (o.psd) {
       results::WelchSettings settings;
       settings.resolution = o.resolution;
@@ -60,6 +66,14 @@ int plot(const Options& o) {
     }
     spec.curves.push_back(std::move(curve));
   }
+}
+
+int plot(const Options& o) {
+  const auto [width, height] = parseImageSize(o.size);
+  scene::ChartSpec spec;
+  std::string unit;
+  bool one_unit = true;
+  for (const auto& result : o.results) addCurves(o, result, o.results.size() > 1, spec, unit, one_unit);
   const std::string unit_text = one_unit && !unit.empty() ? unit : "";
   if (o.psd) {
     spec.title = "Power spectral density";
@@ -83,7 +97,7 @@ const RegisterCommand registration{
     "plot", "Chart of result channels against time, or their PSD (offscreen PNG; needs X: xvfb-run)",
     [](CLI::App& app) {
       auto o = std::make_shared<Options>();
-      app.add_option("RESULT", o->result, "Result file (.h5)")->required();
+      app.add_option("RESULT", o->results, "Result file(s) (.h5); with several, every channel from each")->required();
       app.add_option("--channel", o->channels, "Channel path (repeatable)")->required();
       app.add_flag("--psd", o->psd, "Plot the PSD of each channel (Welch) on log axes");
       app.add_option("--from", o->from, "Start of the time window [s]");

@@ -137,6 +137,17 @@ TEST(Cli, PlotWritesTimeAndPsdCharts) {
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.output.find("/nope"), std::string::npos) << bad.output;
   EXPECT_FALSE(fs::exists(dir / "x.png"));
+  // Runs compared: the same channel from two result files in one chart; a missing second file is an error
+  // naming it.
+  const auto both = dir / "both.png";
+  const auto two = runCli("plot " + result + " " + result + " --channel /wheelset1/y --out " + both.string());
+  ASSERT_EQ(two.code, 0) << two.output;
+  EXPECT_TRUE(fs::exists(both));
+  const auto missing = runCli("plot " + result + " " + (dir / "none.h5").string() + " --channel /wheelset1/y --out " +
+                              (dir / "y2.png").string());
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.output.find("none.h5"), std::string::npos) << missing.output;
+  EXPECT_FALSE(fs::exists(dir / "y2.png"));
 }
 
 TEST(Cli, RunWritesResultFileAndSaysWhere) {
