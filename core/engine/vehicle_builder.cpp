@@ -405,7 +405,9 @@ std::shared_ptr<const wheelrail::RailVehicleSystem> buildSystem(const model::Sce
       elastic.push_back(std::move(built->tree_body));
       on_track.control_nodes = std::move(built->control_nodes);
       on_track.euler_shift = std::move(built->euler_shift);
-      on_track.euler_every_step = w.elastic.euler_remap != "whole_sections";
+      on_track.euler_carry = w.elastic.euler_remap == "whole_sections" ? wheelrail::EulerCarry::WholeSections
+                             : w.elastic.euler_remap == "rotation"     ? wheelrail::EulerCarry::Rotation
+                                                                       : wheelrail::EulerCarry::Interpolation;
     } else {
       on_track.wheelset = std::make_shared<const wheelrail::RigidWheelsetBody>(body);
     }

@@ -63,7 +63,7 @@ struct ElasticWheelsetSpec {
   double damping_ratio = -1;                       // -1: the file's
   std::string contact_forces = "shape_functions";  // shape_functions | inverse_distance | pose_transpose
   std::string approach = "lagrange";               // lagrange (the mesh turns) | euler (the mesh stands still)
-  std::string euler_remap = "every_step";          // euler: every_step (the paper's) | whole_sections
+  std::string euler_remap = "rotation";            // euler: rotation | interpolation (the paper's) | whole_sections
   std::vector<ControlNodeSpec> control_nodes;
 };
 

@@ -124,12 +124,13 @@ Spec elasticWheelsetSpec() {
                  "back through it before every step, so the contact stays on the bottom sections (Euler; needs "
                  "the park integrator and a revolved mesh; docs/methods/elastic-body.md section 10).")
               .defaults("lagrange"),
-          choice("euler_remap", {"every_step", "whole_sections"},
-                 "The Euler approach's carry-over of the field: before every step by that step's rotation, "
-                 "interpolated between a node and its predecessor (the paper's), or by whole sections each time "
-                 "the wheel has turned one (no interpolation; the contact moves across one section between "
-                 "carry-overs). docs/methods/elastic-body.md section 10 compares them.")
-              .defaults("every_step"),
+          choice("euler_remap", {"rotation", "interpolation", "whole_sections"},
+                 "The Euler approach's carry-over of the field before every step by that step's rotation: the "
+                 "modal field turned exactly (no numerical damping), or interpolated between a node and its "
+                 "predecessor (the paper's; it damps the n-nodal-diameter content, and the error control sees "
+                 "that); or by whole sections each time the wheel has turned one (the contact then moves across "
+                 "one section between carry-overs). docs/methods/elastic-body.md section 10 compares them.")
+              .defaults("rotation"),
           objectArray("control_nodes", controlNodeSpec(), "Output points (displacement, von Mises stress)."),
       }});
 }

@@ -8,9 +8,11 @@
 namespace railflex::wheelrail {
 
 EulerRemap::EulerRemap(std::vector<EulerWheelset> wheelsets) : wheelsets_(std::move(wheelsets)) {
-  for (const auto& w : wheelsets_)
+  for (auto& w : wheelsets_) {
     if (!(w.d_alpha > 0) || w.X_p.rows() != w.X_p.cols())
       throw SystemError("Euler remap: a wheelset needs a positive angular step and a square shift matrix");
+    if (w.carry == EulerCarry::Rotation && !w.rotation) w.rotation = std::make_shared<const ModalRotation>(w.X_p);
+  }
 }
 
 EulerRemapWorkspace EulerRemap::makeWorkspace() const {
@@ -37,8 +39,12 @@ void EulerRemap::plan(const Eigen::Ref<const Eigen::VectorXd>& x, double h, Eule
   for (size_t i = 0; i < wheelsets_.size(); ++i) {
     const auto& w = wheelsets_[i];
     const double delta = x[w.pitch] - w.reference_pitch + x[w.pitch_rate] * h;
-    if (w.every_step) {
+    if (w.carry == EulerCarry::Interpolation) {
       ws.turns[i] = split(delta, w.d_alpha);
+      continue;
+    }
+    if (w.carry == EulerCarry::Rotation) {
+      ws.turns[i] = EulerTurn{delta, 0, 0.0};
       continue;
     }
     // Whole sections only, once the step would take the pitch a section past the reference or behind it.
@@ -49,8 +55,13 @@ void EulerRemap::plan(const Eigen::Ref<const Eigen::VectorXd>& x, double h, Eule
   }
 }
 
-void EulerRemap::turnField(const Eigen::MatrixXd& X_p, const EulerTurn& turn, Eigen::Ref<Eigen::VectorXd> w,
+void EulerRemap::turnField(const EulerWheelset& wheelset, const EulerTurn& turn, Eigen::Ref<Eigen::VectorXd> w,
                            Eigen::VectorXd& scratch) {
+  if (wheelset.carry == EulerCarry::Rotation) {
+    wheelset.rotation->turn(turn.delta / wheelset.d_alpha, w, scratch);
+    return;
+  }
+  const Eigen::MatrixXd& X_p = wheelset.X_p;
   const auto nm = X_p.rows();
   auto s = scratch.head(nm);
   const bool forward = turn.delta >= 0;
@@ -76,8 +87,8 @@ void EulerRemap::apply(Eigen::Ref<Eigen::VectorXd> v, bool rate, EulerRemapWorks
     if (turn.delta == 0) continue;
     // A state holds w and wdot, a rate vector wdot and wddot: the field's map is linear, so it turns both.
     const auto nm = w.X_p.rows();
-    turnField(w.X_p, turn, v.segment(w.modal, nm), ws.shifted);
-    turnField(w.X_p, turn, v.segment(w.modal_rate, nm), ws.shifted);
+    turnField(w, turn, v.segment(w.modal, nm), ws.shifted);
+    turnField(w, turn, v.segment(w.modal_rate, nm), ws.shifted);
     if (rate) continue;  // the offsets of the angles have no rate
     v[w.pitch] -= turn.delta;
     for (int b : w.bearings) v[b] += turn.delta;

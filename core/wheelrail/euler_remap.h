@@ -20,12 +20,20 @@
 // trajectory of the same equations in the new coordinates. Accuracy: the interpolation is first order in the
 // angle step; an n-nodal-diameter field loses the fraction eps (1 - eps) (1 - cos n d_alpha) of its amplitude
 // per remap (docs/methods/elastic-body.md section 10 measures it). Carrying over by whole sections only
-// (EulerWheelset::every_step false) is an exact relabelling: the Lagrange model in other coordinates.
+// (EulerCarry::WholeSections) is an exact relabelling: the Lagrange model in other coordinates. The exact turn
+// of the modal field (EulerCarry::Rotation, modal_rotation.h) carries over before every step without damping.
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "core/wheelrail/modal_rotation.h"
+
 namespace railflex::wheelrail {
+
+// How the field is carried over: the paper's interpolation before every step, the exact turn of the modal
+// field before every step (modal_rotation.h), or whole sections only when the wheel has turned one.
+enum class EulerCarry { Interpolation, Rotation, WholeSections };
 
 // Where one Euler wheelset's coordinates are in the state vector, and its shift matrix.
 struct EulerWheelset {
@@ -35,8 +43,9 @@ struct EulerWheelset {
   int turn = 0;                   // index of the turn state
   double d_alpha = 0;             // angular step of the revolved mesh [rad]
   double reference_pitch = 0;     // the mesh angle the frame is held at [rad]
-  bool every_step = true;         // the paper's turn before every step, else whole sections only
-  Eigen::MatrixXd X_p;            // nm x nm
+  EulerCarry carry = EulerCarry::Interpolation;
+  Eigen::MatrixXd X_p;                            // nm x nm
+  std::shared_ptr<const ModalRotation> rotation;  // EulerCarry::Rotation (made by EulerRemap)
 };
 
 // The turns planned for one step, per wheelset, as whole sections and the fraction of the next [rad].
@@ -67,8 +76,9 @@ class EulerRemap {
   // Applies the planned turns to a state (rate = false) or a rate vector (rate = true), in place: the modal
   // parts of both halves (positions and rates) turn, and a state's angles take their offsets.
   void apply(Eigen::Ref<Eigen::VectorXd> v, bool rate, EulerRemapWorkspace& ws) const;
-  // The modal part alone: w <- the field turned back by `turn` (w and ws.shifted must not alias).
-  static void turnField(const Eigen::MatrixXd& X_p, const EulerTurn& turn, Eigen::Ref<Eigen::VectorXd> w,
+  // The modal part alone: w <- the field carried over by `turn` as wheelset `w` carries it (by X_p for the
+  // interpolation and whole sections; w and scratch must not alias).
+  static void turnField(const EulerWheelset& wheelset, const EulerTurn& turn, Eigen::Ref<Eigen::VectorXd> w,
                         Eigen::VectorXd& scratch);
   // A turn of delta [rad] on a mesh of step d_alpha as whole sections and a fraction.
   static EulerTurn split(double delta, double d_alpha);

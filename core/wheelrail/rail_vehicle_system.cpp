@@ -82,11 +82,11 @@ std::vector<EulerWheelset> RailVehicleSystem::eulerWheelsets() {
       }
     ew.turn = turnStateOffset() + static_cast<int>(list.size());
     ew.d_alpha = elastic->rims().dAlpha();
-    ew.every_step = w.euler_every_step;
+    ew.carry = w.euler_carry;
     // Every step: half a section off the start, so that the contact stays inside one section pair (on a
     // section itself, where the interpolation between sections has its kink, every step would cross it).
     // Whole sections: the contact moves across the section pair from its start.
-    ew.reference_pitch = q0[ew.pitch] - (ew.every_step ? 0.5 * ew.d_alpha : 0.0);
+    ew.reference_pitch = q0[ew.pitch] - (ew.carry != EulerCarry::WholeSections ? 0.5 * ew.d_alpha : 0.0);
     ew.X_p = *w.euler_shift;
     turn_state_[i] = ew.turn;
     list.push_back(std::move(ew));

@@ -50,7 +50,7 @@ struct WheelsetOnTrack {
   std::vector<ElasticControlPoint> control_nodes;  // output points of an elastic wheelset
   // The Euler approach (euler_remap.h): the shift matrix X_p of the wheelset's modes; null: Lagrange.
   std::shared_ptr<const Eigen::MatrixXd> euler_shift;
-  bool euler_every_step = true;  // the paper's carry-over before every step, else by whole sections
+  EulerCarry euler_carry = EulerCarry::Interpolation;
 };
 
 // A body's position and motion relative to the track (the output channels).

@@ -19,6 +19,7 @@
 #include "core/engine/vehicle_builder.h"
 #include "core/fe/rfmodal.h"
 #include "core/mbs/elastic_body.h"
+#include "core/wheelrail/modal_rotation.h"
 #include "elastic_wheelset_fixture.h"
 
 using namespace railflex;
@@ -48,7 +49,7 @@ nlohmann::json boxedScenario(const nlohmann::json& elastic, const nlohmann::json
   return s;
 }
 
-nlohmann::json coarseElastic(const std::string& approach, const std::string& remap = "every_step") {
+nlohmann::json coarseElastic(const std::string& approach, const std::string& remap = "interpolation") {
   return {{"modal", coarseWheelsetModal().string()}, {"approach", approach}, {"euler_remap", remap}};
 }
 
@@ -159,8 +160,22 @@ TEST(EulerApproachValidation, AWholeSectionTurnLeavesEveryNodeWhereItWas) {
   Eigen::VectorXd w = x.segment(ew.modal, nm), scratch(nm);
   const long sections = std::lround(2 * std::numbers::pi / ew.d_alpha);
   for (long j = 0; j < sections; ++j)
-    wheelrail::EulerRemap::turnField(ew.X_p, wheelrail::EulerRemap::split(ew.d_alpha, ew.d_alpha), w, scratch);
+    wheelrail::EulerRemap::turnField(ew, wheelrail::EulerRemap::split(ew.d_alpha, ew.d_alpha), w, scratch);
   EXPECT_LT((w - x.segment(ew.modal, nm)).norm(), 1e-8 * w.norm());
+
+  // The exact turn (modal_rotation.h): by one section it is X_p; turns add up; it keeps the field's size.
+  const wheelrail::ModalRotation rotation(ew.X_p);
+  const Eigen::VectorXd w0 = x.segment(ew.modal, nm);
+  Eigen::VectorXd one = w0, parts = w0;
+  rotation.turn(1.0, one, scratch);
+  rotation.turn(0.3, parts, scratch);
+  rotation.turn(0.7, parts, scratch);
+  std::printf("rotation: one section vs X_p %.2e, 0.3 + 0.7 vs 1 %.2e, size change %.2e (closure defect %.2e)\n",
+              (one - ew.X_p * w0).norm() / w0.norm(), (parts - one).norm() / w0.norm(),
+              std::abs(parts.norm() / w0.norm() - 1), rotation.closureDefect());
+  EXPECT_LT((one - ew.X_p * w0).norm(), 1e-9 * w0.norm());
+  EXPECT_LT((parts - one).norm(), 1e-12 * w0.norm());
+  EXPECT_LT(std::abs(parts.norm() / w0.norm() - 1), 1e-12);
 }
 
 namespace {
@@ -225,7 +240,9 @@ double rms(const std::vector<double>& a, size_t from) {
 // the same discrete model, so it must reproduce Lagrange to rounding: measured 3e-12 m in y, 2e-3 N in fn
 // (bounds 1e-9 m, 0.1 N). The paper's carry-over before every step: measured over 0.5 s max |dy| 4.5e-6 m of
 // the 3 mm motion, normal force RMS difference 0.66 % (bounds 2e-5 m, 1.5 %), the difference growing with time
-// as the two Klingel motions drift apart in phase (0.06 % over 0.3 s, next test).
+// as the two Klingel motions drift apart in phase (0.06 % over 0.3 s, next test). The exact turn of the modal
+// field before every step (modal_rotation.h), with no damping: max |dy| 4.5e-7 m, fn RMS 0.17 % (bounds 2e-6 m,
+// 0.5 %): what is left is where the contact sits on the mesh.
 TEST(EulerApproachValidation, EulerFollowsLagrangeOnRealProfiles) {
   const auto dir = railflex::testing::scratchDir();
   const nlohmann::json s1002 = {
@@ -240,10 +257,10 @@ TEST(EulerApproachValidation, EulerFollowsLagrangeOnRealProfiles) {
     return writeScenario(dir, fmt::format("{}-{}.json", approach, remap), s);
   };
   const double every = 0.002;
-  const Trace lagrange = runTrace(scenario("lagrange", "every_step"), 0.5, every);
+  const Trace lagrange = runTrace(scenario("lagrange", "rotation"), 0.5, every);
   const size_t settled = static_cast<size_t>(0.05 / every);
   const double fn = rms(lagrange.fn_left, settled);
-  for (const char* remap : {"every_step", "whole_sections"}) {
+  for (const char* remap : {"interpolation", "rotation", "whole_sections"}) {
     const Trace euler = runTrace(scenario("euler", remap), 0.5, every);
     const double dy = maxDifference(euler.y, lagrange.y), dfn = rmsDifference(euler.fn_left, lagrange.fn_left, settled);
     const double ddz = rmsDifference(euler.dz_left, lagrange.dz_left, settled), dz = rms(lagrange.dz_left, settled);
@@ -257,6 +274,9 @@ TEST(EulerApproachValidation, EulerFollowsLagrangeOnRealProfiles) {
     if (std::string(remap) == "whole_sections") {
       EXPECT_LT(dy, 1e-9);
       EXPECT_LT(dfn, 0.1);
+    } else if (std::string(remap) == "rotation") {
+      EXPECT_LT(dy, 2e-6);
+      EXPECT_LT(dfn, 0.005 * fn);
     } else {
       EXPECT_LT(dy, 2e-5);
       EXPECT_LT(dfn, 0.015 * fn);
@@ -281,7 +301,8 @@ TEST(EulerApproachValidation, TheEulerDifferenceShrinksWithTheAngleStep) {
   auto scenario = [&](const std::filesystem::path& geometry, const std::string& approach) {
     const nlohmann::json e = {{"geometry", geometry.string()},
                               {"reduction", {{"fixed_interface_modes", 12}, {"static_correction", "none"}}},
-                              {"approach", approach}};
+                              {"approach", approach},
+                              {"euler_remap", "interpolation"}};
     nlohmann::json s = boxedScenario(e, {{"model", "profile"}}, 0.3);
     s["vehicle"]["wheelsets"][0]["initial"]["y"] = 0.003;
     return writeScenario(dir, fmt::format("{}-{}.json", geometry.stem().string(), approach), s);
