@@ -1,6 +1,8 @@
 #include "ui/scene/channel_chart.h"
 
 #include <array>
+#include <cmath>
+#include <limits>
 
 #include <vtkAxis.h>
 #include <vtkBrush.h>
@@ -8,6 +10,7 @@
 #include <vtkChartXY.h>
 #include <vtkContextScene.h>
 #include <vtkContextView.h>
+#include <vtkPen.h>
 #include <vtkPlot.h>
 #include <vtkRenderer.h>
 #include <vtkTable.h>
@@ -59,12 +62,43 @@ void ChannelChart::show(const ChartSpec& spec) {
     if (x.size() < 2) continue;  // VTK complains about a line of fewer than two points
     auto table = makeXYTable("x", curve.label.c_str());
     setXY(table, x, y);
-    addLine(chart_, table, kPalette[k % kPalette.size()], 2.0f);
+    const size_t colour = curve.colour >= 0 ? static_cast<size_t>(curve.colour) : k;
+    vtkPlot* line = addLine(chart_, table, kPalette[colour % kPalette.size()], 2.0f);
+    constexpr int kPen[] = {vtkPen::SOLID_LINE, vtkPen::DASH_LINE, vtkPen::DOT_LINE, vtkPen::DASH_DOT_LINE};
+    line->GetPen()->SetLineType(kPen[static_cast<int>(curve.style)]);
     ++shown;
   }
+  curves_ = shown;
   chart_->SetShowLegend(shown > 0);
   chart_->RecalculateBounds();
   chart_->Update();
+  if (has_marker_) setMarker(marker_);
+}
+
+int ChannelChart::curveCount() const {
+  return curves_;
+}
+
+void ChannelChart::setMarker(double x) {
+  // The marker is the last plot, after the curves; show() clears it with them.
+  const vtkIdType n = chart_->GetNumberOfPlots();
+  if (n > curves_) chart_->RemovePlot(n - 1);
+  has_marker_ = std::isfinite(x);
+  marker_ = x;
+  if (!has_marker_ || curves_ == 0) return;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (vtkIdType k = 0; k < curves_; ++k) {
+    double bounds[4];
+    chart_->GetPlot(k)->GetBounds(bounds);
+    lo = std::min(lo, bounds[2]);
+    hi = std::max(hi, bounds[3]);
+  }
+  if (!(lo <= hi)) return;
+  auto table = makeXYTable("marker x", "marker");
+  setXY(table, {x, x}, {lo, hi});
+  vtkPlot* line = addLine(chart_, table, kRouteBlack, 1.0f);
+  line->SetLegendVisibility(false);
+  line->SetSelectable(false);
 }
 
 }  // namespace railflex::scene

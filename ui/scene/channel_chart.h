@@ -13,9 +13,13 @@ class vtkRenderer;
 
 namespace railflex::scene {
 
+enum class LineStyle { Solid, Dash, Dot, DashDot };
+
 struct ChartCurve {
   std::string label;
   std::vector<double> x, y;
+  int colour = -1;  // palette index; < 0: the curve's own index
+  LineStyle style = LineStyle::Solid;
 };
 
 struct ChartSpec {
@@ -34,11 +38,20 @@ class ChannelChart {
 
   // Replaces the chart's curves. On log axes the points with x <= 0 or y <= 0 are left out.
   void show(const ChartSpec& spec);
+  // A vertical line at abscissa x over the value range (a playback time); NaN hides it. Kept across show().
+  void setMarker(double x);
+  // Plotted curves (those with at least two points on the chart's axes).
+  int curveCount() const;
   vtkRenderer* renderer() const;
+  vtkContextView* view() const { return view_; }
+  vtkChartXY* chart() const { return chart_; }
 
  private:
   vtkNew<vtkContextView> view_;
   vtkNew<vtkChartXY> chart_;
+  double marker_ = 0;
+  bool has_marker_ = false;
+  int curves_ = 0;
 };
 
 }  // namespace railflex::scene
