@@ -13,6 +13,8 @@ target_compile_definitions(railflex_test_support INTERFACE
 
 # Leaks inside third-party libraries are not ours to fix (tests/lsan.supp).
 set(RAILFLEX_TEST_ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+# The GUI's runs go to the build tree, not beside the examples in the source tree (docs/gui.md "Results").
+list(APPEND RAILFLEX_TEST_ENVIRONMENT "RAILFLEX_RESULTS_ROOT=${PROJECT_BINARY_DIR}/test-runs")
 
 function(railflex_add_test_folder folder)
   cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})

@@ -1,4 +1,4 @@
-// railflex-gui [SCENARIO]: the desktop application.
+// railflex-gui [SCENARIO] [RESULT.h5 ...]: the desktop application.
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
@@ -35,13 +35,18 @@ int main(int argc, char** argv) {
   parser.setApplicationDescription("RailFlex: railway vehicles with elastic wheelsets on elastic track.");
   parser.addHelpOption();
   parser.addVersionOption();
-  parser.addPositionalArgument("scenario", "Scenario file to open (.json)", "[SCENARIO]");
+  parser.addPositionalArgument("files", "Scenario file to open (.json) and result files to plot (.h5)",
+                               "[SCENARIO] [RESULT.h5 ...]");
   parser.process(app);
 
   railflex::widgets::MainWindow window;
-  const QStringList files = parser.positionalArguments();
-  const QString file = files.isEmpty() ? bundledExample() : files.front();
+  QStringList scenarios, results;
+  for (const QString& f : parser.positionalArguments())
+    (f.endsWith(".json", Qt::CaseInsensitive) ? scenarios : results).append(f);
+  // Result files alone open beside a new scenario (each file's own scenario is shown read-only).
+  const QString file = !scenarios.isEmpty() ? scenarios.front() : results.isEmpty() ? bundledExample() : QString();
   if (file.isEmpty() || !window.openFile(file)) window.newScenario();
   window.show();
+  for (const QString& r : results) window.openResult(r);
   return QApplication::exec();
 }

@@ -5,13 +5,18 @@
 #include <QCloseEvent>
 #include <QDateTime>
 #include <QDir>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QProgressBar>
 #include <QSettings>
 #include <QSlider>
@@ -20,8 +25,12 @@
 #include <QStyle>
 #include <QTimer>
 #include <QToolBar>
+#include <QTreeWidget>
 #include <QUndoStack>
 #include <QVBoxLayout>
+
+#include <cmath>
+#include <limits>
 
 #include <vtkContextInteractorStyle.h>
 #include <vtkContextScene.h>
@@ -32,11 +41,14 @@
 #include "core/base/version.h"
 #include "core/engine/model.h"
 #include "core/engine/wheelset_reduction.h"
+#include "core/results/result_display.h"
 #include "ui/scene/track_structure_view.h"
 #include "ui/widgets/background_job.h"
 #include "ui/widgets/modal_import_wizard.h"
 #include "ui/widgets/profile_window.h"
 #include "ui/widgets/property_editor.h"
+#include "ui/widgets/result_browser.h"
+#include "ui/widgets/result_plot_panel.h"
 #include "ui/widgets/scenario_document.h"
 #include "ui/widgets/scenario_tree.h"
 #include "ui/widgets/track_document.h"
@@ -58,8 +70,13 @@ QString toQString(const std::filesystem::path& p) {
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent)
-    : QMainWindow(parent), document_(new ScenarioDocument(this)), reduction_job_(new BackgroundJob(this)) {
+    : QMainWindow(parent),
+      document_(new ScenarioDocument(this)),
+      result_job_(new BackgroundJob(this)),
+      runs_job_(new BackgroundJob(this, BackgroundJob::Overlap::Serial)),
+      reduction_job_(new BackgroundJob(this)) {
   setWindowIcon(style()->standardIcon(QStyle::SP_ComputerIcon));
+  setAcceptDrops(true);
   createLayout();
   createActions();
   connect(document_, &ScenarioDocument::documentReset, this, &MainWindow::onDocumentReset);
@@ -72,6 +89,7 @@ MainWindow::MainWindow(QWidget* parent)
   connect(&runner_, &RunController::finished, this, &MainWindow::onFinished);
   resize(1440, 900);
   updateRecentMenu();
+  newPlot();  // Plot 1, empty: where channels of the Results panel go
 }
 
 MainWindow::~MainWindow() {
@@ -143,6 +161,21 @@ void MainWindow::createLayout() {
   main_split->setSizes({540, 300});
   setCentralWidget(main_split);
 
+  // Results: the channel browser, the Runs list and the run information (right); plots dock at the bottom.
+  browser_ = new ResultBrowser(this);
+  results_dock_ = new QDockWidget(tr("Results"), this);
+  results_dock_->setObjectName("results-dock");
+  results_dock_->setWidget(browser_);
+  addDockWidget(Qt::RightDockWidgetArea, results_dock_);
+  resizeDocks({results_dock_}, {340}, Qt::Horizontal);
+  connect(browser_, &ResultBrowser::channelActivated, this, &MainWindow::plotChannel);
+  connect(browser_, &ResultBrowser::runOpenRequested, this, &MainWindow::openResult);
+  connect(browser_, &ResultBrowser::refreshRunsRequested, this, &MainWindow::refreshRuns);
+  connect(result_job_, &BackgroundJob::failed, this, [this](const QString& message) {
+    status_text_->setText(tr("Cannot open the result file"));
+    QMessageBox::warning(this, tr("Cannot open the result file"), message);
+  });
+
   status_text_ = new QLabel(tr("Ready"), this);
   output_label_ = new QLabel(this);
   output_label_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -185,6 +218,7 @@ void MainWindow::createActions() {
   });
   open_action->setShortcut(QKeySequence::Open);
   recent_menu_ = file->addMenu(tr("Open &Recent"));
+  createResultActions(file);
   save_action_ =
       file->addAction(style()->standardIcon(QStyle::SP_DialogSaveButton), tr("&Save"), this, [this] { save(); });
   save_action_->setShortcut(QKeySequence::Save);
@@ -243,6 +277,43 @@ void MainWindow::createActions() {
   follow->setChecked(true);
   connect(follow, &QAction::toggled, this, [this](bool on) { scene_.setFollow(on); });
 
+  auto* plot = menuBar()->addMenu(tr("&Plot"));
+  plot->addAction(tr("&New Plot"), this, [this] { newPlot(); })
+      ->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N));
+  psd_action_ = plot->addAction(tr("Power &Spectral Density"));
+  psd_action_->setCheckable(true);
+  psd_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_F));
+  psd_action_->setToolTip(tr("Show the current plot's channels as their PSD on log axes (Ctrl+Shift+F)"));
+  connect(psd_action_, &QAction::toggled, this, [this](bool on) {
+    if (current_plot_) current_plot_->setPsd(on);
+  });
+  plot->addAction(tr("&Reset Zoom"), this,
+                  [this] {
+                    if (current_plot_) current_plot_->resetZoom();
+                  })
+      ->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
+  plot->addAction(tr("&Clear Plot"), this, [this] {
+    if (current_plot_) current_plot_->clear();
+  });
+  plot->addSeparator();
+  plot->addAction(tr("Export &Picture (PNG)..."), this, &MainWindow::exportPlotPicture)
+      ->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E));
+  plot->addAction(tr("Export &Data (CSV)..."), this, &MainWindow::exportPlotData)
+      ->setShortcut(QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_E));
+  plot->addSeparator();
+  auto* results_toggle = results_dock_->toggleViewAction();
+  results_toggle->setText(tr("&Results Panel"));
+  results_toggle->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R));
+  plot->addAction(results_toggle);
+  plot->addAction(tr("&Find Channel"), this,
+                  [this] {
+                    results_dock_->show();
+                    browser_->setCurrentIndex(0);
+                    browser_->filter()->setFocus();
+                    browser_->filter()->selectAll();
+                  })
+      ->setShortcut(QKeySequence::Find);
+
   auto* tools_menu = menuBar()->addMenu(tr("&Tools"));
   tools_menu->addAction(tr("&Profile View..."), this, &MainWindow::openProfileView)
       ->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_P));
@@ -265,6 +336,7 @@ void MainWindow::createActions() {
   tools->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
   tools->addAction(new_action);
   tools->addAction(open_action);
+  tools->addAction(open_result_action_);
   tools->addAction(save_action_);
   tools->addSeparator();
   tools->addAction(undo);
@@ -447,7 +519,9 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 }
 
 void MainWindow::onDocumentReset() {
+  refreshRuns();
   samples_.clear();
+  playback_result_.reset();
   last_outcome_.reset();
   playback_->setEnabled(false);
   playback_label_->setText(tr("t = -"));
@@ -592,14 +666,14 @@ void MainWindow::startRun() {
     showIssues(tr("The scenario cannot run"), e.issues());
     return;
   }
-  const QString stem = document_->file().empty() ? QString("untitled") : toQString(document_->file().stem());
-  const QString folder = QDir::temp().filePath(
-      QString("railflex-runs/%1-%2").arg(stem, QDateTime::currentDateTime().toString("yyyyMMdd-hhmmss-zzz")));
-  if (!QDir().mkpath(folder)) {
-    QMessageBox::critical(this, tr("Cannot run"), tr("Cannot create the output folder %1").arg(folder));
+  QString why;
+  const std::filesystem::path folder = runFolder(&why);
+  if (!QDir().mkpath(toQString(folder))) {
+    QMessageBox::critical(this, tr("Cannot run"), tr("Cannot create the output folder %1").arg(toQString(folder)));
     return;
   }
-  const std::filesystem::path result = std::filesystem::path(folder.toStdString()) / scenario->output.file;
+  const std::filesystem::path result = folder / scenario->output.file;
+  if (!why.isEmpty()) statusBar()->showMessage(why, 15000);
 
   scene_.build(*run_model_);
   std::vector<std::string> names;
@@ -660,6 +734,9 @@ void MainWindow::onFinished(const engine::RunOutcome& outcome) {
     playback_->setEnabled(true);
     playback_label_->setText(tr("t = %1 s").arg(samples_.back().t, 0, 'f', 3));
   }
+  // The run's results go into the Results panel and its Runs list (read on a worker).
+  if (std::filesystem::exists(outcome.result_file)) openResult(toQString(outcome.result_file));
+  refreshRuns();
   if (outcome.status == engine::RunStatus::Failed)
     QMessageBox::critical(this, tr("Run failed"),
                           tr("%1\n\nThe results up to the failure are kept in\n%2")
@@ -667,11 +744,21 @@ void MainWindow::onFinished(const engine::RunOutcome& outcome) {
 }
 
 void MainWindow::onPlayback(int index) {
-  if (index < 0 || static_cast<size_t>(index) >= samples_.size()) return;
-  const auto& s = samples_[static_cast<size_t>(index)];
-  scene_.setPose(s.t, s.values);
-  plot_.setTimeMarker(s.t);
-  playback_label_->setText(tr("t = %1 s").arg(s.t, 0, 'f', 3));
+  double t = 0;
+  if (!samples_.empty()) {
+    if (index < 0 || static_cast<size_t>(index) >= samples_.size()) return;
+    const auto& s = samples_[static_cast<size_t>(index)];
+    scene_.setPose(s.t, s.values);
+    plot_.setTimeMarker(s.t);
+    t = s.t;
+  } else if (playback_result_) {  // an opened result file: the plots' time marker follows the slider
+    if (index < 0 || static_cast<size_t>(index) >= playback_result_->time.size()) return;
+    t = playback_result_->time[static_cast<size_t>(index)];
+  } else {
+    return;
+  }
+  for (auto* p : plots()) p->setTimeMarker(t);
+  playback_label_->setText(tr("t = %1 s").arg(t, 0, 'f', 3));
   scene_view_->render();
   plot_view_->render();
 }
@@ -686,6 +773,211 @@ void MainWindow::openModalImport() {
   auto* wizard = new ModalImportWizard(this);  // non-modal: the main window stays usable
   wizard->setAttribute(Qt::WA_DeleteOnClose);
   wizard->show();
+}
+
+void MainWindow::createResultActions(QMenu* file_menu) {
+  open_result_action_ = file_menu->addAction(
+      style()->standardIcon(QStyle::SP_FileDialogContentsView), tr("Open R&esult..."), this, [this] {
+        const QString dir =
+            document_->file().empty() ? QDir::currentPath() : toQString(document_->file().parent_path());
+        const QString f = QFileDialog::getOpenFileName(this, tr("Open result file"), dir,
+                                                       tr("Result files (*.h5 *.hdf5);;All files (*)"));
+        if (!f.isEmpty()) openResult(f);
+      });
+  open_result_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
+  open_result_action_->setToolTip(tr("Open a result file for plotting and playback (Ctrl+Shift+O)"));
+}
+
+std::filesystem::path MainWindow::runFolder(QString* why) const {
+  const QString stamp = QDateTime::currentDateTime().toString("yyyyMMdd-hhmmss-zzz");
+  const std::string stem = document_->file().empty() ? "untitled" : document_->file().stem().string();
+  const QByteArray root = qgetenv("RAILFLEX_RESULTS_ROOT");
+  if (!root.isEmpty()) return std::filesystem::path(root.toStdString()) / (stem + "-" + stamp.toStdString());
+  if (!document_->file().empty()) {
+    const auto folder = results::runFolder(document_->file(), stamp.toStdString());
+    if (QDir().mkpath(toQString(folder.parent_path())) && QFileInfo(toQString(folder.parent_path())).isWritable())
+      return folder;
+    if (why) *why = tr("%1 cannot be written: the results go to the temp folder").arg(toQString(folder.parent_path()));
+  } else if (why) {
+    *why = tr("The scenario is not saved: the results go to the temp folder (save it to keep them beside it)");
+  }
+  return std::filesystem::path(QDir::temp().filePath("railflex-runs").toStdString()) /
+         (stem + "-" + stamp.toStdString());
+}
+
+void MainWindow::openResult(const QString& file) {
+  const std::filesystem::path path = QFileInfo(file).absoluteFilePath().toStdString();
+  const int id = next_result_id_++;
+  status_text_->setText(tr("Reading %1...").arg(file));
+  result_job_->start([this, path, id]() -> BackgroundJob::Delivery {
+    std::shared_ptr<const OpenResult> result = loadResult(path, id);
+    return [this, result] { onResultLoaded(result); };
+  });
+}
+
+void MainWindow::onResultLoaded(std::shared_ptr<const OpenResult> result) {
+  // The same file opened again replaces the older copy (a running file shows what was flushed since).
+  for (const auto& old : std::vector(results_))
+    if (old->file == result->file) {
+      browser_->removeResult(old->id);
+      for (auto* p : plots()) p->removeResult(old->id);
+      std::erase(results_, old);
+    }
+  results_.push_back(result);
+  browser_->addResult(result);
+  results_dock_->show();
+  QString text = tr("Opened %1: %2, %3 channels, %4 samples")
+                     .arg(result->label, QString::fromStdString(result->info.status))
+                     .arg(result->channels.size())
+                     .arg(result->time.size());
+  if (result->isRunning()) text += tr(" (the run is still being written or was killed: what was flushed is shown)");
+  status_text_->setText(text);
+  // With no run of its own shown, the playback slider plays the opened result (the plots' time marker).
+  if (samples_.empty() && !result->time.empty()) {
+    playback_result_ = result;
+    const QSignalBlocker block(playback_);
+    playback_->setRange(0, static_cast<int>(result->time.size()) - 1);
+    playback_->setValue(playback_->maximum());
+    playback_->setEnabled(true);
+    playback_label_->setText(tr("t = %1 s").arg(result->time.back(), 0, 'f', 3));
+  }
+}
+
+std::shared_ptr<const OpenResult> MainWindow::openResultById(int id) const {
+  for (const auto& r : results_)
+    if (r->id == id) return r;
+  return nullptr;
+}
+
+bool MainWindow::isLoadingResults() const {
+  return result_job_->isRunning() || runs_job_->isRunning();
+}
+
+PlotPanel* MainWindow::currentPlot() const {
+  return current_plot_;
+}
+
+int MainWindow::runsListed() const {
+  return browser_->runList()->topLevelItemCount();
+}
+
+std::vector<PlotPanel*> MainWindow::plots() const {
+  std::vector<PlotPanel*> out;
+  for (const auto& dock : plot_docks_)
+    if (dock)
+      if (auto* p = qobject_cast<PlotPanel*>(dock->widget())) out.push_back(p);
+  return out;
+}
+
+PlotPanel* MainWindow::newPlot() {
+  auto* panel = new PlotPanel(this);
+  panel->setResolver([this](int id) { return openResultById(id); });
+  auto* dock = new QDockWidget(tr("Plot %1").arg(++plot_number_), this);
+  dock->setObjectName(QString("plot-dock-%1").arg(plot_number_));
+  dock->setAttribute(Qt::WA_DeleteOnClose);
+  dock->setWidget(panel);
+  dock->setMinimumHeight(220);
+  QDockWidget* previous = nullptr;
+  for (const auto& d : plot_docks_)
+    if (d) previous = d;
+  addDockWidget(Qt::BottomDockWidgetArea, dock);
+  if (previous) tabifyDockWidget(previous, dock);
+  dock->show();
+  dock->raise();
+  plot_docks_.push_back(dock);
+  connect(panel, &PlotPanel::activated, this, [this, panel] { setCurrentPlot(panel); });
+  connect(dock, &QDockWidget::visibilityChanged, this, [this, panel](bool visible) {
+    if (visible) setCurrentPlot(panel);
+  });
+  if (playback_->isEnabled()) {
+    const QString label = playback_label_->text();
+    // The marker starts where the slider stands.
+    onPlayback(playback_->value());
+    playback_label_->setText(label);
+  }
+  setCurrentPlot(panel);
+  return panel;
+}
+
+void MainWindow::setCurrentPlot(PlotPanel* plot) {
+  current_plot_ = plot;
+  const QSignalBlocker block(psd_action_);
+  psd_action_->setChecked(plot && plot->isPsd());
+}
+
+void MainWindow::plotChannel(int result_id, const QString& path) {
+  auto result = openResultById(result_id);
+  if (!result) return;
+  PlotPanel* plot = current_plot_ ? current_plot_.data() : newPlot();
+  plot->addChannel(std::move(result), path.toStdString());
+}
+
+void MainWindow::refreshRuns() {
+  const auto scenario = document_->file();
+  if (scenario.empty()) {
+    browser_->setRuns({}, {});
+    return;
+  }
+  const auto parsed = document_->scenario();
+  const std::string output = parsed ? parsed->output.file : std::string("results.h5");
+  const QString name = toQString(scenario.filename());
+  runs_job_->start([this, scenario, output, name]() -> BackgroundJob::Delivery {
+    auto runs = std::make_shared<std::vector<results::RunEntry>>(results::listRuns(scenario, output));
+    return [this, runs, name] { browser_->setRuns(*runs, name); };
+  });
+}
+
+void MainWindow::exportPlotPicture() {
+  if (!current_plot_) return;
+  const QString f = QFileDialog::getSaveFileName(this, tr("Export plot picture"), QDir::currentPath() + "/plot.png",
+                                                 tr("PNG images (*.png)"));
+  if (f.isEmpty()) return;
+  const QString error = current_plot_->exportPng(f);
+  if (!error.isEmpty())
+    QMessageBox::warning(this, tr("Cannot export"), error);
+  else
+    status_text_->setText(tr("Picture written to %1").arg(f));
+}
+
+void MainWindow::exportPlotData() {
+  if (!current_plot_) return;
+  const QString f = QFileDialog::getSaveFileName(this, tr("Export plot data"), QDir::currentPath() + "/plot.csv",
+                                                 tr("CSV files (*.csv)"));
+  if (f.isEmpty()) return;
+  auto* plot = current_plot_.data();
+  auto connection = std::make_shared<QMetaObject::Connection>();
+  *connection =
+      connect(plot, &PlotPanel::csvExported, this, [this, connection](const QString& file, const QString& error) {
+        disconnect(*connection);
+        if (!error.isEmpty())
+          QMessageBox::warning(this, tr("Cannot export"), error);
+        else
+          status_text_->setText(tr("Data written to %1").arg(file));
+      });
+  plot->exportCsv(f);
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (!event->mimeData()->hasUrls()) return;
+  for (const QUrl& url : event->mimeData()->urls())
+    if (url.isLocalFile()) {
+      event->acceptProposedAction();
+      return;
+    }
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  // Result files (.h5) open for plotting, a scenario (.json) opens in the editor.
+  for (const QUrl& url : event->mimeData()->urls()) {
+    if (!url.isLocalFile()) continue;
+    const QString f = url.toLocalFile();
+    if (f.endsWith(".json", Qt::CaseInsensitive)) {
+      if (maybeSave()) openFile(f);
+    } else {
+      openResult(f);
+    }
+  }
+  event->acceptProposedAction();
 }
 
 }  // namespace railflex::widgets

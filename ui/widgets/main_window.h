@@ -17,6 +17,7 @@
 #include "ui/widgets/run_controller.h"
 
 class QAction;
+class QDockWidget;
 class QDoubleSpinBox;
 class QLabel;
 class QMenu;
@@ -26,7 +27,10 @@ class QSlider;
 namespace railflex::widgets {
 
 class BackgroundJob;
+class PlotPanel;
 class PropertyEditor;
+class ResultBrowser;
+struct OpenResult;
 class ScenarioDocument;
 class ScenarioTree;
 class TrackLayoutEditor;
@@ -42,6 +46,19 @@ class MainWindow : public QMainWindow {
   // Opens a scenario file; shows a dialog and returns false on error.
   bool openFile(const QString& file);
   void newScenario();
+  // Opens a result file for plotting and playback (read on a worker; the Results panel shows it when read).
+  // Errors go to a dialog. A file of a run still being written or killed (status running) opens too.
+  void openResult(const QString& file);
+  // A new plot panel (a dock at the bottom), which becomes the current plot.
+  PlotPanel* newPlot();
+  // Plots a channel of an open result in the current plot (a new one when there is none).
+  void plotChannel(int result_id, const QString& path);
+  // Re-reads the Runs list of the scenario (on a worker).
+  void refreshRuns();
+  // The folder a run of the current scenario writes to: `<scenario folder>/results/<name>-<date-time>`
+  // (RAILFLEX_RESULTS_ROOT, when set, replaces `<scenario folder>/results`); `why` says when it is
+  // elsewhere (an unsaved scenario, an unwritable folder: the temp folder, said in the status bar).
+  std::filesystem::path runFolder(QString* why = nullptr) const;
 
   // For tests and scripting.
   QAction* runAction() const { return run_action_; }
@@ -58,9 +75,22 @@ class MainWindow : public QMainWindow {
   ScenarioTree* scenarioTree() const { return tree_; }
   VehicleEditorActions* vehicleActions() const { return vehicle_actions_; }
   const scene::TrackScene& scene() const { return scene_; }
+  ResultBrowser* resultBrowser() const { return browser_; }
+  QDockWidget* resultsDock() const { return results_dock_; }
+  PlotPanel* currentPlot() const;
+  std::vector<PlotPanel*> plots() const;
+  const std::vector<std::shared_ptr<const OpenResult>>& openResults() const { return results_; }
+  std::shared_ptr<const OpenResult> openResultById(int id) const;
+  bool isLoadingResults() const;  // result files or the Runs list being read
+  int runsListed() const;         // rows of the Runs list
+  QSlider* playbackSlider() const { return playback_; }
+  QAction* openResultAction() const { return open_result_action_; }
+  QAction* psdAction() const { return psd_action_; }
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
 
  private:
   void createActions();
@@ -93,6 +123,11 @@ class MainWindow : public QMainWindow {
   void syncTrackEditor();  // the open track editor shows the scenario's track
   void openWheelsetEditor();
   void openModalImport();  // Tools > Import Modal Model...
+  void createResultActions(QMenu* file_menu);
+  void onResultLoaded(std::shared_ptr<const OpenResult> result);
+  void setCurrentPlot(PlotPanel* plot);
+  void exportPlotPicture();
+  void exportPlotData();
 
   ScenarioDocument* document_;
   ScenarioTree* tree_ = nullptr;
@@ -113,6 +148,19 @@ class MainWindow : public QMainWindow {
   QAction* pause_action_ = nullptr;
   QAction* stop_action_ = nullptr;
   QAction* save_action_ = nullptr;
+  QAction* open_result_action_ = nullptr;
+  QAction* psd_action_ = nullptr;
+
+  ResultBrowser* browser_ = nullptr;
+  QDockWidget* results_dock_ = nullptr;
+  std::vector<QPointer<QDockWidget>> plot_docks_;
+  QPointer<PlotPanel> current_plot_;
+  std::vector<std::shared_ptr<const OpenResult>> results_;
+  std::shared_ptr<const OpenResult> playback_result_;  // the opened result the slider plays when no run is shown
+  int next_result_id_ = 1;
+  int plot_number_ = 0;
+  BackgroundJob* result_job_ = nullptr;  // reads result files
+  BackgroundJob* runs_job_ = nullptr;    // reads the Runs list
 
   scene::TrackScene scene_;
   scene::ResultPlot plot_;
