@@ -58,10 +58,10 @@ std::filesystem::path runFolder(const std::filesystem::path& scenario_file, cons
   return scenario_file.parent_path() / "results" / (stem + "-" + stamp);
 }
 
-std::vector<RunEntry> listRuns(const std::filesystem::path& scenario_file, const std::string& output_file,
-                               size_t limit) {
+std::vector<RunEntry> listRuns(const std::filesystem::path& scenario_file, const std::string& output_file, size_t limit,
+                               const std::filesystem::path& results_dir) {
   std::vector<RunEntry> runs;
-  const auto dir = scenario_file.parent_path() / "results";
+  const auto dir = results_dir.empty() ? scenario_file.parent_path() / "results" : results_dir;
   const std::string prefix = scenario_file.stem().string() + "-";
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec)) return runs;

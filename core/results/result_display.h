@@ -33,9 +33,10 @@ struct RunEntry {
   double wall_seconds = 0;
   double steps = 0;
 };
-// The last `limit` runs of the scenario (newest first) that hold `output_file` (the scenario's output.file).
-// Reads each file's /run/status, wall time and solver steps; a file that cannot be read is listed so.
+// The last `limit` runs of the scenario (newest first) that hold `output_file` (the scenario's output.file),
+// in `results_dir` (default: `<scenario folder>/results`). Reads each file's /run/status, wall time and
+// solver steps; a file that cannot be read is listed so.
 std::vector<RunEntry> listRuns(const std::filesystem::path& scenario_file, const std::string& output_file,
-                               size_t limit = 20);
+                               size_t limit = 20, const std::filesystem::path& results_dir = {});
 
 }  // namespace railflex::results

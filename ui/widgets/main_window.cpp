@@ -921,8 +921,9 @@ void MainWindow::refreshRuns() {
   const auto parsed = document_->scenario();
   const std::string output = parsed ? parsed->output.file : std::string("results.h5");
   const QString name = toQString(scenario.filename());
-  runs_job_->start([this, scenario, output, name]() -> BackgroundJob::Delivery {
-    auto runs = std::make_shared<std::vector<results::RunEntry>>(results::listRuns(scenario, output));
+  const std::filesystem::path root = qEnvironmentVariable("RAILFLEX_RESULTS_ROOT").toStdString();
+  runs_job_->start([this, scenario, output, name, root]() -> BackgroundJob::Delivery {
+    auto runs = std::make_shared<std::vector<results::RunEntry>>(results::listRuns(scenario, output, 20, root));
     return [this, runs, name] { browser_->setRuns(*runs, name); };
   });
 }

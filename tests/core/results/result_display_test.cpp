@@ -61,6 +61,7 @@ TEST(ResultDisplay, RunFolderAndRunListOfAScenario) {
   EXPECT_EQ(runs[0].folder, "bogie-20260102-090000");  // newest first
   EXPECT_EQ(runs[0].status.rfind("unreadable: ", 0), 0u) << runs[0].status;
   EXPECT_EQ(listRuns(scenario, "results.h5", 1).size(), 1u);
+  EXPECT_EQ(listRuns(dir / "elsewhere" / "bogie.json", "results.h5", 20, dir / "results").size(), 2u);  // another root
   std::filesystem::remove_all(dir);
 }
 

@@ -19,7 +19,10 @@
 
 #include <QAction>
 #include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QLineEdit>
+#include <QMimeData>
 #include <QPlainTextEdit>
 #include <QSignalSpy>
 #include <QSlider>
@@ -143,6 +146,23 @@ TEST(ResultsGui, OpenFromTheCommandLineAndPlotAChannelChosenInTheBrowser) {
   ASSERT_EQ(curve.y.size(), y.size());  // 1601 < the display limit: not decimated
   for (size_t i = 0; i < y.size(); i += 100) EXPECT_DOUBLE_EQ(curve.y[i], 1e3 * y[i]);
   EXPECT_EQ(plot->chart().curveCount(), 1);
+
+  // A channel dragged from the browser onto the plot joins it (the tree's own drag data, dropped as Qt does).
+  browser->filter()->clear();
+  auto* fn_item = browser->channelItem(result->id, "/wheelset1/contact/left/fn");
+  ASSERT_NE(fn_item, nullptr);
+  std::unique_ptr<QMimeData> mime(tree->model()->mimeData({tree->indexFromItem(fn_item)}));
+  ASSERT_TRUE(mime && mime->hasFormat(widgets::kChannelMime));
+  const QPoint inside = plot->rect().center();
+  QDragEnterEvent enter(inside, Qt::CopyAction, mime.get(), Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(plot, &enter);
+  EXPECT_TRUE(enter.isAccepted());
+  QDropEvent drop(QPointF(inside), Qt::CopyAction, mime.get(), Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(plot, &drop);
+  ASSERT_TRUE(waitIdle(window));
+  ASSERT_EQ(plot->shownSpec().curves.size(), 2u);
+  EXPECT_EQ(plot->shownSpec().curves[1].label, "/wheelset1/contact/left/fn [kN]");
+  EXPECT_EQ(plot->shownSpec().y_label, "value (units in the legend)");
 
   // Playback: the slider moves the plots' time marker.
   ASSERT_TRUE(window.playbackSlider()->isEnabled());
