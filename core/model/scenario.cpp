@@ -206,8 +206,8 @@ Scenario scenarioFromJson(const json& document, const std::string& file) {
   const auto& c = doc["contact"];
   s.contact = {c["E"], c["nu"], c["creep_model"]};
   const auto& m = doc["simulation"];
-  s.simulation = {m["speed"], m["end_time"], m["output_rate"], m["integrator"],
-                  m["rtol"],  m["atol"],     m["max_step"],    m["gravity"]};
+  s.simulation = {m["speed"], m["end_time"], m["output_rate"], m["integrator"],   m["rtol"],
+                  m["atol"],  m["max_step"], m["gravity"],     m["initial_state"]};
   const auto& o = doc["output"];
   s.output = {o["file"], o["flush_interval"]};
   return s;
@@ -293,7 +293,8 @@ json toJson(const Scenario& s) {
             {"rtol", m.rtol},
             {"atol", m.atol},
             {"max_step", m.max_step},
-            {"gravity", m.gravity}}},
+            {"gravity", m.gravity},
+            {"initial_state", m.initial_state}}},
           {"output", {{"file", s.output.file}, {"flush_interval", s.output.flush_interval}}}};
 }
 

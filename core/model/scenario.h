@@ -135,6 +135,9 @@ struct SimulationSpec {
   double atol = 1e-9;
   double max_step = 0.005;  // [s]
   double gravity = 9.81;    // [m/s^2]
+  // equilibrium: the run starts from the vehicle's steady rolling equilibrium on its track (a static solve
+  // before the first step, core/engine/equilibrium.h); given: from the state the scenario writes.
+  std::string initial_state = "equilibrium";
 };
 
 struct OutputSpec {

@@ -15,10 +15,17 @@ Spec wheelsetInitialSpec() {
       "initial conditions",
       "Initial state of the wheelset relative to the track centre line.",
       {
-          number("y", "m", "Lateral displacement of the wheelset centre, positive to the left.").defaults(0.0),
-          number("yaw", "rad", "Yaw angle about the vertical axis.").defaults(0.0),
-          number("vy", "m/s", "Lateral velocity.").defaults(0.0),
-          number("yaw_rate", "rad/s", "Yaw rate.").defaults(0.0),
+          number("y", "m",
+                 "Lateral displacement of the wheelset centre, positive to the left. With simulation.initial_state "
+                 "\"equilibrium\" a non-zero y or yaw is a deliberate perturbation (e.g. to start a kinematic "
+                 "oscillation): both are held at their values during the static solve and released at t = 0; with "
+                 "both zero the solve finds them (e.g. the wheelset's steady curving position).")
+              .defaults(0.0),
+          number("yaw", "rad",
+                 "Yaw angle about the vertical axis (held during the static solve when it or y is non-zero).")
+              .defaults(0.0),
+          number("vy", "m/s", "Lateral velocity (kept by the static solve).").defaults(0.0),
+          number("yaw_rate", "rad/s", "Yaw rate (kept by the static solve).").defaults(0.0),
       }});
 }
 
@@ -275,6 +282,18 @@ Spec simulationSpec() {
                          .positive(),
                      number("max_step", "s", "Largest integrator step.").defaults(0.005).positive(),
                      number("gravity", "m/s^2", "Acceleration of gravity.").defaults(9.81).nonNegative(),
+                     choice("initial_state", {"equilibrium", "given"},
+                            "Where the run starts. \"equilibrium\": from the steady rolling equilibrium of the "
+                            "vehicle on its track at the forward speed, found by a static solve before the first "
+                            "step (suspension deflections, contact approaches, rail deflections, the modal "
+                            "coordinates of elastic wheelsets; velocities at their steady values: the forward "
+                            "speed, the wheels' pure-rolling spin, bearings that do not turn with the axle, the "
+                            "curve's yaw rate), so the results show no start-up transient. A wheelset's non-zero "
+                            "initial y or yaw is held during the solve (docs/methods/equilibrium.md); an "
+                            "equilibrium that cannot be found fails the run with what did not settle. \"given\": "
+                            "from the state the scenario writes (wheelsets resting under their own weight, bodies "
+                            "where they are placed, joints at their initial values).")
+                         .defaults("equilibrium"),
                  }});
 }
 
