@@ -20,11 +20,9 @@ StaticDeflection staticDeflection(const TrackModel& model, const std::vector<dou
   return d;
 }
 
-StaticDeflection staticDeflection(const ElasticTrack& track, const std::vector<double>& x,
-                                  const std::vector<double>& wheel_load) {
+StaticDeflection staticDeflection(const ElasticTrack& track, std::span<const RailPointLoad> loads) {
   Eigen::VectorXd f = Eigen::VectorXd::Zero(track.dofs());
-  for (size_t i = 0; i < x.size(); ++i)
-    for (int rail : {kLeftRail, kRightRail}) track.addPointLoad(track.shapeAt(rail, x[i]), 0.0, -wheel_load[i], 0.0, f);
+  for (const auto& load : loads) track.addPointLoad(track.shapeAt(load.rail, load.x), load.fy, load.fz, 0.0, f);
   StaticDeflection d;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> statics(track.stiffness());
   d.q = statics.solve(f);
@@ -39,6 +37,15 @@ StaticDeflection staticDeflection(const ElasticTrack& track, const std::vector<d
       d.q = next;
     }
   }
+  return d;
+}
+
+StaticDeflection staticDeflection(const ElasticTrack& track, const std::vector<double>& x,
+                                  const std::vector<double>& wheel_load) {
+  std::vector<RailPointLoad> loads;
+  for (size_t i = 0; i < x.size(); ++i)
+    for (int rail : {kLeftRail, kRightRail}) loads.push_back({rail, x[i], 0.0, -wheel_load[i]});
+  StaticDeflection d = staticDeflection(track, loads);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(track.dofs());
   for (size_t i = 0; i < x.size(); ++i)
     d.rail_drop.push_back(-0.5 * (railMotion(track.shapeAt(kLeftRail, x[i]), d.q, zero).z +

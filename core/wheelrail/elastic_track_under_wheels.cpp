@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "core/base/error.h"
+#include "core/track/static_deflection.h"
 
 namespace railflex::wheelrail {
 
@@ -17,6 +18,21 @@ std::unique_ptr<TrackScratch> ElasticTrackUnderWheels::makeScratch() const {
 
 std::unique_ptr<TrackRunState> ElasticTrackUnderWheels::makeRunState() const {
   return std::make_unique<ElasticTrackRun>(track_, settings_, 2 * wheelsets_, q_static_);
+}
+
+std::unique_ptr<TrackRunState> ElasticTrackUnderWheels::makeRunStateAtRest(
+    std::span<const WheelsetFrame> frames, std::span<const RailPointState> rails) const {
+  // Lateral and vertical forces at the rail's neutral axis, as the run's contact coupling applies them.
+  std::vector<track::RailPointLoad> loads;
+  for (size_t c = 0; c < rails.size(); ++c)
+    loads.push_back({static_cast<int>(c % 2), frames[c / 2].frame.s - settings_.section_origin,
+                     rails[c].force_local.y(), rails[c].force_local.z()});
+  const auto statics = track::staticDeflection(*track_, loads);
+  if (!statics.converged)
+    throw NumericalError(0.0, "elastic track",
+                         "the static deflection under the wheels' equilibrium loads does not converge with this pad "
+                         "table (its slopes differ too much from the slope at the preload)");
+  return std::make_unique<ElasticTrackRun>(track_, settings_, 2 * wheelsets_, statics.q);
 }
 
 void ElasticTrackUnderWheels::railsUnderWheels(double t, const Eigen::Ref<const Eigen::VectorXd>&,

@@ -28,6 +28,8 @@ class ElasticTrackUnderWheels final : public TrackUnderWheels {
 
   double updatePeriod() const override { return settings_.step; }
   std::unique_ptr<TrackRunState> makeRunState() const override;
+  std::unique_ptr<TrackRunState> makeRunStateAtRest(std::span<const WheelsetFrame> frames,
+                                                    std::span<const RailPointState> rails) const override;
   void closeStep(std::span<const RailPointState> rails, TrackRunState& run) const override;
   void openStep(double t, std::span<const WheelsetFrame> frames, TrackRunState& run) const override;
 

@@ -24,6 +24,7 @@ class LumpedTrackUnderWheels final : public TrackUnderWheels {
   const char* name() const override { return inertial_ ? "inertial" : "massless"; }
   int stateSize() const override { return inertial_ ? 2 * dofs_ : dofs_; }
   void initialState(Eigen::Ref<Eigen::VectorXd> x_track) const override;
+  bool secondOrderStates() const override { return inertial_; }
   std::unique_ptr<TrackScratch> makeScratch() const override;
   void railsUnderWheels(double t, const Eigen::Ref<const Eigen::VectorXd>& x_track,
                         Eigen::Ref<Eigen::VectorXd> xdot_track, std::span<const WheelsetFrame> frames,

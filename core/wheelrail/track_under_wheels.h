@@ -57,6 +57,10 @@ class TrackUnderWheels {
   // States in the ODE state vector (after the multibody states) and their initial values.
   virtual int stateSize() const { return 0; }
   virtual void initialState(Eigen::Ref<Eigen::VectorXd> x_track) const { (void)x_track; }
+  // True when the states are [displacements, their rates] halves (second order, the inertial rail); false
+  // when each is a first-order state (the massless rail). The static equilibrium (core/engine/equilibrium.h)
+  // solves the displacements for vanishing accelerations, or the states for vanishing rates.
+  virtual bool secondOrderStates() const { return false; }
   virtual std::unique_ptr<TrackScratch> makeScratch() const { return nullptr; }
 
   // Stage "rails under wheels": rails[c] (displacement, velocity, slope; not the force) under every wheel,
@@ -78,6 +82,15 @@ class TrackUnderWheels {
   // t), and the next step opens for the wheels' positions one period ahead. 0: no periodic update.
   virtual double updatePeriod() const { return 0; }
   virtual std::unique_ptr<TrackRunState> makeRunState() const { return nullptr; }
+  // The run state at rest under the wheels' static forces on the rails (rails[c].force_local, local axes)
+  // with the wheelsets where `frames` places them: the track's static deflection for the static equilibrium
+  // of the vehicle on it (core/engine/equilibrium.h). Null for a model without a run state. Throws
+  // NumericalError when the static deflection does not converge (a nonlinear pad table).
+  virtual std::unique_ptr<TrackRunState> makeRunStateAtRest(std::span<const WheelsetFrame> frames,
+                                                            std::span<const RailPointState> rails) const {
+    (void)frames, (void)rails;
+    return nullptr;
+  }
   virtual void closeStep(std::span<const RailPointState> rails, TrackRunState& run) const { (void)rails, (void)run; }
   virtual void openStep(double t, std::span<const WheelsetFrame> frames, TrackRunState& run) const {
     (void)t, (void)frames, (void)run;
