@@ -76,7 +76,8 @@ AdvanceStatus advance(const Model& model, State& state, double until, Monitor& m
   if (periodic && !state.track) state.track = system->makeTrackRunState();
   if (!state.integrator) {
     const auto& sim = model.scenario().simulation;
-    solver::IntegratorSettings settings{sim.integrator, sim.rtol, sim.atol, sim.max_step, model.endTime()};
+    solver::IntegratorSettings settings{sim.integrator, sim.rtol,        sim.atol,
+                                        sim.max_step,   model.endTime(), sim.initial_state == "equilibrium"};
     if (!state.workspace) state.workspace = std::make_unique<wheelrail::RailVehicleWorkspace>(system->makeWorkspace());
     wheelrail::RailVehicleWorkspace* ws = state.workspace.get();
     const wheelrail::TrackRunState* run = state.track.get();

@@ -1,5 +1,6 @@
 #include "core/solver/cvode_integrator.h"
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 
@@ -15,6 +16,8 @@
 namespace railflex::solver {
 
 namespace {
+
+constexpr double kQuietFirstStep = 1e-6;  // [s]
 
 class CvodeIntegrator final : public Integrator {
  public:
@@ -32,6 +35,17 @@ class CvodeIntegrator final : public Integrator {
     check(CVodeSetMaxStep(mem, s.max_step), "CVodeSetMaxStep");
     check(CVodeSetStopTime(mem, s.end_time), "CVodeSetStopTime");
     check(CVodeSetMaxNumSteps(mem, 1000000), "CVodeSetMaxNumSteps");
+    if (s.quiet_start) {
+      // A start at rest (docs/integrators.md, "A start at rest"). CVODE takes its first step from the second
+      // derivative at t0, next to nothing there: the long step passes its error test but sets the contact
+      // modes ringing (1.2 kN of lateral force in a bogie's steady curve, at rtol 1e-6 and 1e-10); it starts
+      // at 1 us instead and grows by up to 10x per step. And on the quiet solution BDF climbs to order 5 and
+      // long steps, where its stability region leaves out the lightly damped contact modes near the imaginary
+      // axis: they grow until the error test catches them (the same bogie's wheel lifted after 9.5 s); the
+      // stability limit detection (STALD) lowers the order when that starts.
+      check(CVodeSetInitStep(mem, std::min(kQuietFirstStep, s.max_step)), "CVodeSetInitStep");
+      check(CVodeSetStabLimDet(mem, SUNTRUE), "CVodeSetStabLimDet");
+    }
     SUNMatrix A = SUNDenseMatrix(n, n, sundials_.context());
     SUNLinearSolver ls =
         sundials_.adoptLinearSolver(A, SUNLinSol_Dense(y_, A, sundials_.context()), &linear_solver_seconds_);

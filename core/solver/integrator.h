@@ -32,6 +32,9 @@ struct IntegratorSettings {
   double atol = 1e-9;
   double max_step = 0.01;
   double end_time = 1.0;  // never step beyond it
+  // The start is at rest (a static equilibrium, core/engine/equilibrium.h): CVODE then takes a first step of
+  // at most 1 us and detects its stability limit (docs/integrators.md, "A start at rest"); the others ignore it.
+  bool quiet_start = false;
 };
 
 // A change of the state's coordinates between two steps (the Euler approach of an elastic wheelset,
