@@ -56,6 +56,7 @@ int run(const Options& o) {
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
 
+  if (outcome.equilibrium.solved) fmt::print("{}\n", outcome.equilibrium.summary());
   fmt::print("results: {}\n", std::filesystem::absolute(outcome.result_file).lexically_normal().string());
   fmt::print("status: {} ({} samples, {:.2f} s wall)\n", engine::toString(outcome.status), outcome.samples,
              outcome.wall_seconds);

@@ -54,10 +54,10 @@ int run(const Options& o) {
   view.build(*model);
   view.setDisplacementScale(o.scale);
   view.setCameraPreset(preset);
-  if (o.time > 0) {
+  if (o.time > 0 || scenario.simulation.initial_state == "equilibrium") {  // the state a run has at o.time
     engine::State state = engine::initialState(*model);
     Monitor plain;
-    engine::advance(*model, state, o.time, plain);
+    if (o.time > 0) engine::advance(*model, state, o.time, plain);
     Eigen::VectorXd values(static_cast<Eigen::Index>(model->channels().size()));
     model->evaluateChannels(state.t, state.x, values, state.track.get());
     view.setPose(state.t, std::span<const double>(values.data(), static_cast<size_t>(values.size())));

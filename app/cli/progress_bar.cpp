@@ -20,6 +20,12 @@ void ProgressBar::update(const Progress& p, bool force) {
   if (!force && drawn_ && now - last_ < std::chrono::milliseconds(200)) return;
   last_ = now;
   drawn_ = true;
+  if (p.phase == RunPhase::Equilibrium) {
+    fmt::print(stderr, "\rstatic equilibrium: iteration {}, residual {:.3g} of the tolerance  wall {}   ",
+               p.equilibrium_iterations, p.equilibrium_residual, clock(p.wall_seconds));
+    std::fflush(stderr);
+    return;
+  }
   const double f = std::clamp(p.fraction(), 0.0, 1.0);
   constexpr int kWidth = 30;
   const int filled = static_cast<int>(f * kWidth);

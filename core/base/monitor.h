@@ -9,13 +9,21 @@
 
 namespace railflex {
 
+// What a run is doing: the static equilibrium solve before the first step, or the integration.
+enum class RunPhase { Integration, Equilibrium };
+
 struct Progress {
+  RunPhase phase = RunPhase::Integration;
   double time = 0;          // simulated time reached [s]
   double start_time = 0;    // simulated start [s]
   double end_time = 0;      // simulated end [s]
   double wall_seconds = 0;  // wall time since the run started [s]
   long steps = 0;           // accepted integrator steps so far
   long rejected_steps = 0;
+  // The equilibrium solve (phase Equilibrium): its iterations (Newton, or relaxation steps) so far and its
+  // largest residual relative to its tolerance (<= 1: settled).
+  int equilibrium_iterations = 0;
+  double equilibrium_residual = 0;
 
   double fraction() const {
     const double span = end_time - start_time;

@@ -6,6 +6,7 @@
 
 #include "core/base/error.h"
 #include "core/base/version.h"
+#include "core/engine/equilibrium.h"
 #include "core/engine/model.h"
 #include "core/wheelrail/rail_vehicle_system.h"
 
@@ -24,6 +25,12 @@ struct StatField {
   const char* name;
   const char* unit;
 };
+// The static equilibrium the run started from (simulation.initial_state "equilibrium", EquilibriumReport).
+constexpr StatField kEquilibriumStats[] = {
+    {"unknowns", ""},      {"newton_iterations", ""}, {"evaluations", ""}, {"relaxation_time", "s"},
+    {"track_updates", ""}, {"residual", ""},          {"seconds", "s"},
+};
+
 constexpr StatField kStats[] = {
     {"steps", ""},
     {"rejected_steps", ""},
@@ -65,6 +72,7 @@ struct Recorder::Impl {
   std::vector<hid_t> stats;
   hid_t status = -1, message = -1, wall = -1;
   std::vector<hid_t> track_stats;  // steps, solves, shifts, seconds
+  std::vector<hid_t> equilibrium;  // kEquilibriumStats
   hid_t deformation_time = -1, deformation_origin = -1, deformation_q = -1;
   hsize_t track_dofs = 0;
 
@@ -72,6 +80,7 @@ struct Recorder::Impl {
     for (hid_t d : datasets) H5Dclose(d);
     for (hid_t d : stats) H5Dclose(d);
     for (hid_t d : track_stats) H5Dclose(d);
+    for (hid_t d : equilibrium) H5Dclose(d);
     for (hid_t d : {deformation_time, deformation_origin, deformation_q})
       if (d >= 0) H5Dclose(d);
     for (hid_t d : {status, message, wall})
@@ -244,6 +253,10 @@ Recorder::Recorder(const std::filesystem::path& file, const Model& model, double
   for (const auto& s : kStats) impl_->stats.push_back(impl_->scalar(std::string("/solver/") + s.name, s.unit));
   if (model.system().track().dynamics == wheelrail::TrackDynamics::Elastic)
     impl_->createTrackDatasets(model.system().track());
+  H5Dclose(impl_->fixedText("/run/initial_state", 16, model.scenario().simulation.initial_state));
+  if (model.scenario().simulation.initial_state == "equilibrium")
+    for (const auto& s : kEquilibriumStats)
+      impl_->equilibrium.push_back(impl_->scalar(std::string("/equilibrium/") + s.name, s.unit));
 
   check(H5Fstart_swmr_write(impl_->fid), "start of SWMR writing", file);
   buffer_.reserve(kBufferSamples * (1 + model.channels().size()));
@@ -305,6 +318,14 @@ void Recorder::recordTrackStats(const wheelrail::ElasticTrackStats& stats) {
   if (impl_->track_stats.empty()) return;
   const double values[] = {double(stats.steps), double(stats.solves), double(stats.shifts), stats.seconds};
   for (size_t i = 0; i < impl_->track_stats.size(); ++i) impl_->writeScalar(impl_->track_stats[i], values[i]);
+}
+
+void Recorder::recordEquilibrium(const EquilibriumReport& r) {
+  if (impl_->equilibrium.empty()) return;
+  const double values[] = {double(r.unknowns), double(r.newton_iterations), double(r.evaluations),
+                           r.relaxation_time,  double(r.track_updates),     r.residual,
+                           r.seconds};
+  for (size_t i = 0; i < impl_->equilibrium.size(); ++i) impl_->writeScalar(impl_->equilibrium[i], values[i]);
 }
 
 void Recorder::writeStats(const solver::SolverStats& stats) {

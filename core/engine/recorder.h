@@ -8,6 +8,8 @@
 //   /run/message, /run/program_version, /run/scenario (the scenario JSON it ran), /run/wall_seconds
 //   /solver/<statistic>           integrator statistics, updated at every flush
 //   /track_solver/<statistic>     elastic track: steps, solves, shifts, seconds (docs/track.md 9.5)
+//   /run/initial_state            "equilibrium" | "given" (simulation.initial_state)
+//   /equilibrium/<statistic>      the static equilibrium the run started from (docs/methods/equilibrium.md)
 //   /track_deformation/...        elastic track: the DOF vector q per deformation sample with time and
 //                                 section origin, and the index maps of rail nodes and sleepers (docs/results.md)
 // The file is opened in HDF5's single-writer / multiple-reader mode, so it stays readable after a
@@ -30,6 +32,7 @@ struct ElasticTrackStats;
 namespace railflex::engine {
 
 class Model;
+struct EquilibriumReport;
 
 class Recorder {
  public:
@@ -48,6 +51,8 @@ class Recorder {
   // Elastic track: one deformation sample (written at once; they are few), the track's statistics.
   void appendDeformation(const wheelrail::TrackDeformationSample& sample);
   void recordTrackStats(const wheelrail::ElasticTrackStats& stats);
+  // The static equilibrium's statistics (written at once; a run with initial_state "given" has none).
+  void recordEquilibrium(const EquilibriumReport& report);
   long deformationSamples() const { return deformation_written_; }
 
  private:

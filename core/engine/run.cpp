@@ -31,7 +31,7 @@ RunOutcome runModel(const Model& model, const std::filesystem::path& result_file
   const auto started = std::chrono::steady_clock::now();
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
 
-  State state = initialState(model);
+  State state;
   Eigen::VectorXd values(static_cast<Eigen::Index>(model.channels().size()));
   Progress progress;
   progress.start_time = model.startTime();
@@ -62,8 +62,12 @@ RunOutcome runModel(const Model& model, const std::filesystem::path& result_file
   const double dt = model.outputInterval();
   const long last = static_cast<long>(std::floor((model.endTime() - model.startTime()) / dt + 1e-9));
   try {
-    emit();
-    for (long i = 1; i <= last + 1; ++i) {
+    state = initialState(model, observer, &outcome.equilibrium);
+    recorder.recordEquilibrium(outcome.equilibrium);
+    const bool cancelled = outcome.equilibrium.cancelled;  // stopped during the static equilibrium
+    if (cancelled) outcome.status = RunStatus::Cancelled;
+    if (!cancelled) emit();
+    for (long i = 1; i <= last + 1 && !cancelled; ++i) {
       const double target = i <= last ? model.startTime() + i * dt : model.endTime();
       if (target <= state.t) break;  // end time is a sample already
       if (advance(model, state, target, observer) == AdvanceStatus::Stopped) {

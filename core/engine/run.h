@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "core/base/monitor.h"
+#include "core/engine/equilibrium.h"
 #include "core/engine/model.h"
 
 namespace railflex::engine {
@@ -30,10 +31,13 @@ struct RunOutcome {
   std::string message;  // failure reason, empty otherwise
   long samples = 0;
   double wall_seconds = 0;
+  EquilibriumReport equilibrium;  // simulation.initial_state "equilibrium": the static solve before the first step
 };
 
-// Runs the model, writing `result_file` (created or replaced). A NumericalError during the run is
-// caught: the file keeps what was computed, says "failed" and the outcome carries the message.
+// Runs the model, writing `result_file` (created or replaced): first the initial state (the static
+// equilibrium, when the scenario asks for it: its progress goes to the observer, a stop request during it
+// cancels the run), then the integration. A NumericalError during either is caught: the file keeps what was
+// computed, says "failed" and the outcome carries the message.
 // Throws SystemError when the result file cannot be created (before anything is computed).
 RunOutcome runModel(const Model& model, const std::filesystem::path& result_file, RunObserver& observer);
 

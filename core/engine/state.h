@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "core/base/monitor.h"
 #include "core/solver/solver_stats.h"
 #include "core/wheelrail/rail_vehicle_system.h"
 
@@ -52,7 +53,15 @@ struct State {
   StateSnapshot snapshot() const { return {t, x, stats}; }
 };
 
-// Initial state of a finalized model.
+struct EquilibriumReport;
+
+// The state the scenario writes at the start time (wheelsets resting under their own weight, bodies where
+// they are placed, joints at their initial values).
+State givenState(const class Model& model);
+// The state a run starts from: with simulation.initial_state "equilibrium" the steady rolling equilibrium
+// (core/engine/equilibrium.h: throws NumericalError when there is none, reports its progress to `monitor`,
+// returns the given state when the monitor asks to stop, `report` says which), else the given state.
+State initialState(const class Model& model, Monitor& monitor, EquilibriumReport* report = nullptr);
 State initialState(const class Model& model);
 
 }  // namespace railflex::engine

@@ -300,7 +300,8 @@ void TrackScene::buildScene(const model::Scenario& scenario, const std::vector<e
 void TrackScene::build(const engine::Model& model) {
   route_ = RouteMap(model.system().track().route);
   buildScene(model.scenario(), model.channels());
-  const engine::State state = engine::initialState(model);
+  // The scenario as it stands (no static solve: this draws on the GUI thread on every edit).
+  const engine::State state = engine::givenState(model);
   Eigen::VectorXd values(static_cast<Eigen::Index>(model.channels().size()));
   model.evaluateChannels(state.t, state.x, values);
   setPose(state.t, std::span<const double>(values.data(), static_cast<size_t>(values.size())));

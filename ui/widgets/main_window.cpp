@@ -637,6 +637,15 @@ void MainWindow::onSamples(const std::vector<RunSample>& samples) {
 }
 
 void MainWindow::onProgress(const Progress& p) {
+  if (p.phase == RunPhase::Equilibrium) {  // the static solve before the first step (on the engine thread)
+    progress_->setRange(0, 0);             // busy: no fraction known
+    status_text_->setText(tr("Static equilibrium: iteration %1, residual %2 of the tolerance, %3 s wall")
+                              .arg(p.equilibrium_iterations)
+                              .arg(p.equilibrium_residual, 0, 'g', 3)
+                              .arg(p.wall_seconds, 0, 'f', 1));
+    return;
+  }
+  if (progress_->maximum() == 0) progress_->setRange(0, 1000);
   progress_->setValue(static_cast<int>(1000 * p.fraction()));
   if (!runner_.isPaused())
     status_text_->setText(tr("Running: t = %1 s of %2 s, %3 steps, %4 s wall")
@@ -650,8 +659,13 @@ void MainWindow::onFinished(const engine::RunOutcome& outcome) {
   last_outcome_ = outcome;
   updateActions();
   const QString status = QString::fromUtf8(engine::toString(outcome.status));
-  status_text_->setText(
-      tr("Run %1: %2 samples in %3 s").arg(status).arg(outcome.samples).arg(outcome.wall_seconds, 0, 'f', 2));
+  QString text = tr("Run %1: %2 samples in %3 s").arg(status).arg(outcome.samples).arg(outcome.wall_seconds, 0, 'f', 2);
+  if (outcome.equilibrium.solved)
+    text += tr(" (started in equilibrium: %1 Newton iterations, %2 s)")
+                .arg(outcome.equilibrium.newton_iterations)
+                .arg(outcome.equilibrium.seconds, 0, 'f', 3);
+  status_text_->setText(text);
+  if (progress_->maximum() == 0) progress_->setRange(0, 1000);
   if (outcome.status == engine::RunStatus::Completed) progress_->setValue(progress_->maximum());
   if (!samples_.empty()) {
     const QSignalBlocker block(playback_);
