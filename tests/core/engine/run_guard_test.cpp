@@ -28,10 +28,12 @@ std::shared_ptr<const engine::Model> example(const char* name, const std::functi
 }  // namespace
 
 // The typo of issue 15: an axle box spinning at 9.2e18 rad/s. Before the check the run took 1.38 million
-// steps in 100 s without reaching 1 ms of its 0.05 s.
+// steps in 100 s without reaching 1 ms of its 0.05 s. (From the given state: the start in equilibrium sets
+// every bearing to its steady rate, which would hide the typo.)
 TEST(RunGuard, ACollapsingStepSizeStopsTheRunWithItsCause) {
   const auto model = example("bogie.json", [](nlohmann::json& d) {
     d["simulation"]["end_time"] = 0.05;
+    d["simulation"]["initial_state"] = "given";
     d["vehicle"]["joints"][0]["initial_velocity"][5] = 9.2e18;
   });
   engine::RunObserver observer;

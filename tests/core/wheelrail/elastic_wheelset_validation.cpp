@@ -53,6 +53,23 @@ std::vector<RunValues> runScenario(const std::filesystem::path& file, double end
   return out;
 }
 
+// The channels at the start (the run's initial state: its static equilibrium unless the scenario says
+// "given").
+RunValues atStart(const std::filesystem::path& file) {
+  const auto model = engine::Model::load(file);
+  const engine::State state = engine::initialState(*model);
+  RunValues r{model, Eigen::VectorXd(static_cast<Eigen::Index>(model->channels().size()))};
+  model->evaluateChannels(state.t, state.x, r.values, state.track.get());
+  return r;
+}
+
+// The scenario started from its own given state: (1) and (1b) compare the elastic wheelset with the rigid
+// one from the same start, both undeformed at the same pose.
+nlohmann::json fromGiven(nlohmann::json scenario) {
+  scenario["simulation"]["initial_state"] = "given";
+  return scenario;
+}
+
 std::filesystem::path withModal(const std::filesystem::path& dir) {
   std::filesystem::copy_file(coarseWheelsetModal(), dir / "ws.rfmodal");
   return dir;
@@ -99,20 +116,24 @@ nlohmann::json staticScenario(const std::string& rule, double box_mass, double y
 // moments; rounding and integrator error at rtol 1e-6): 1e-6 m in y, 1e-3 N/N in the contact force
 // (measured 3.8e-10 m and 1e-5). Then with the 18 modes: the Klingel motion (0.5 s) must stay within 2 %
 // of the rigid one, as the wheelset's elasticity barely changes the tread kinematics (measured 0.55 %;
-// the normal force differs by 0.7 % through the contact's elastic vibration).
+// the normal force differs by 0.7 % through the contact's elastic vibration). Both start from the same
+// given state (undeformed, the same pose); from their own static equilibria (the elastic one deformed under
+// its loads at the held 3 mm) they differ by 2.2 % of y over the 0.5 s.
 TEST(ElasticWheelsetValidation, RigidLimitReproducesTheRigidWheelset) {
   const auto dir = withModal(railflex::testing::scratchDir());
   using railflex::testing::singleWheelsetScenario;
   using railflex::testing::writeScenario;
-  const auto zero = writeScenario(
-      dir, "zero.json",
-      singleWheelsetScenario({{"type", "elastic"}, {"elastic", {{"modal", "ws.rfmodal"}, {"max_modes", 0}}}}, 0.5));
+  const auto zero =
+      writeScenario(dir, "zero.json",
+                    fromGiven(singleWheelsetScenario(
+                        {{"type", "elastic"}, {"elastic", {{"modal", "ws.rfmodal"}, {"max_modes", 0}}}}, 0.5)));
   const auto [mass, inertia] = meshInertia(zero);
   const auto rigid = writeScenario(
       dir, "rigid.json",
-      singleWheelsetScenario({{"mass", mass}, {"inertia", {inertia.x(), inertia.y(), inertia.z()}}}, 0.5));
+      fromGiven(singleWheelsetScenario({{"mass", mass}, {"inertia", {inertia.x(), inertia.y(), inertia.z()}}}, 0.5)));
   const auto elastic = writeScenario(
-      dir, "elastic.json", singleWheelsetScenario({{"type", "elastic"}, {"elastic", {{"modal", "ws.rfmodal"}}}}, 0.5));
+      dir, "elastic.json",
+      fromGiven(singleWheelsetScenario({{"type", "elastic"}, {"elastic", {{"modal", "ws.rfmodal"}}}}, 0.5)));
   const auto a = runScenario(rigid, 0.5, 0.05), b = runScenario(zero, 0.5, 0.05), c = runScenario(elastic, 0.5, 0.05);
   double dy0 = 0, dfn0 = 0, dy_el = 0, y_max = 0, dfn_el = 0;
   for (size_t i = 0; i < a.size(); ++i) {
@@ -142,7 +163,8 @@ TEST(ElasticWheelsetValidation, RigidLimitReproducesTheRigidWheelset) {
 // contact took the roll rate into the contact point's velocity: the posed profile's elastic roll then fed
 // a lateral creepage of the wrong lever, and the 87 and 134 Hz modes fluttered (normal force 0 to 90 kN
 // from t = 5 ms). Measured: rigid limit 6e-10 m; 18 modes 1.2e-5 m of 3e-3 m, see the printed values.
-// The wheelset is meshed with S1002 (the rim check refuses the polyline tread of the fixture's mesh).
+// The wheelset is meshed with S1002 (the rim check refuses the polyline tread of the fixture's mesh). As in
+// (1), both start from the same given state (from their own equilibria: 2.4 % of y).
 TEST(ElasticWheelsetValidation, OnRealProfilesTheRigidLimitAndEveryForceRuleFollowTheRigidWheelset) {
   const auto dir = railflex::testing::scratchDir();
   // The coarse wheelset meshed with the S1002 profile the contact uses (its rim must be the profile's),
@@ -160,13 +182,13 @@ TEST(ElasticWheelsetValidation, OnRealProfilesTheRigidLimitAndEveryForceRuleFoll
   const nlohmann::json profile = {{"model", "profile"}};
   const auto zero =
       writeScenario(dir, "zero.json",
-                    singleWheelsetScenario(
-                        {{"type", "elastic"}, {"contact", profile}, {"elastic", elastic({{"max_modes", 0}})}}, 0.5));
+                    fromGiven(singleWheelsetScenario(
+                        {{"type", "elastic"}, {"contact", profile}, {"elastic", elastic({{"max_modes", 0}})}}, 0.5)));
   const auto [mass, inertia] = meshInertia(zero);
   const auto rigid = writeScenario(
       dir, "rigid.json",
-      singleWheelsetScenario(
-          {{"mass", mass}, {"inertia", {inertia.x(), inertia.y(), inertia.z()}}, {"contact", profile}}, 0.5));
+      fromGiven(singleWheelsetScenario(
+          {{"mass", mass}, {"inertia", {inertia.x(), inertia.y(), inertia.z()}}, {"contact", profile}}, 0.5)));
   const auto a = runScenario(rigid, 0.5, 0.01), b = runScenario(zero, 0.5, 0.01);
   double dy = 0, dfn = 0, fn_min = 0, fn_rms = 0;
   auto compare = [&](const std::vector<RunValues>& c) {
@@ -191,8 +213,8 @@ TEST(ElasticWheelsetValidation, OnRealProfilesTheRigidLimitAndEveryForceRuleFoll
   for (const char* rule : {"shape_functions", "inverse_distance", "pose_transpose"}) {
     const auto file = writeScenario(
         dir, fmt::format("{}.json", rule),
-        singleWheelsetScenario(
-            {{"type", "elastic"}, {"contact", profile}, {"elastic", elastic({{"contact_forces", rule}})}}, 0.5));
+        fromGiven(singleWheelsetScenario(
+            {{"type", "elastic"}, {"contact", profile}, {"elastic", elastic({{"contact_forces", rule}})}}, 0.5)));
     compare(runScenario(file, 0.5, 0.01));
     std::printf(
         "profile contact, 18 modes, %s: max |dy| %.2e m, |dfn|/fn max %.2e, RMS after 50 ms %.2e, min fn %.0f N\n",
@@ -230,14 +252,24 @@ struct StaticComparison {
   double vertical = 0, weight = 0;                      // contact forces' vertical sum, total weight [N]
 };
 
-StaticComparison staticComparison(const std::filesystem::path& dir, double flange) {
+// How the engine's static state is reached: from the given state, settling for 1 s with 30 % modal damping
+// (a dynamic check independent of the static solve), or the start in equilibrium itself, at t = 0 with the
+// body's own 1 % damping.
+enum class StaticState { Settled, Equilibrium };
+
+StaticComparison staticComparison(const std::filesystem::path& dir, double flange,
+                                  StaticState how = StaticState::Settled) {
   StaticComparison out;
   const double box_mass = 2000, y_journal = 0.97, g = 9.81;
   // The rule whose nodal loads the FE reference rebuilds below.
-  const nlohmann::json s = staticScenario("pose_transpose", box_mass, y_journal);
+  nlohmann::json s = staticScenario("pose_transpose", box_mass, y_journal);
+  if (how == StaticState::Settled) {
+    s["simulation"]["initial_state"] = "given";
+  } else {
+    s["vehicle"]["wheelsets"][0]["elastic"]["damping_ratio"] = -1;
+  }
   const auto file = railflex::testing::writeScenario(dir, "static.json", s);
-  const auto runs = runScenario(file, 1.0, 0.5);
-  const RunValues& r = runs.back();
+  const RunValues r = how == StaticState::Settled ? runScenario(file, 1.0, 0.5).back() : atStart(file);
   const auto& sys = r.model->system();
   const auto& eb = sys.tree().elasticBodies()[0];
   const auto& rims = dynamic_cast<const wheelrail::ElasticWheelsetBody&>(*sys.wheelsets()[0].wheelset).rims();
@@ -414,7 +446,9 @@ void printComparison(const char* what, const StaticComparison& c) {
 }  // namespace
 
 // (2) Static: the wheelset stands (creeps at 1 cm/s) on rigid rails carrying two 2 t axle boxes on
-// revolute joints at its journals, under gravity; modal damping 30 %, 1 s to settle on its contacts.
+// revolute joints at its journals, under gravity; from the given state (the wheelset undeformed), modal
+// damping 30 %, 1 s to settle on its contacts (vertically: the lateral spread of the wheels under the spin
+// creep settles in ~10 s at this speed, see (2d)).
 // Reference: the full FE model (all 20799 DOFs, the same mesh, material and lumped masses) under the same
 // loads: gravity on every node, each axle box's weight spread over its journal's nodes in proportion to
 // their mass, and the engine's contact forces applied as the engine applies them (least-squares weights of
@@ -440,6 +474,60 @@ TEST(ElasticWheelsetValidation, StaticJournalLoadsBendTheAxleAsTheFullFeModel) {
   EXPECT_NEAR(c.engine.von_mises / c.modal.von_mises, 1.0, 0.01);
   EXPECT_NEAR(c.engine.drop() / c.fe.drop(), 1.0, 0.25);
   EXPECT_NEAR(c.engine.von_mises / c.fe.von_mises, 1.0, 0.30);
+}
+
+// (2d) The start in equilibrium (core/engine/equilibrium.h) of the static case of (2), measured at t = 0,
+// right after the static solve, with the body's own 1 % modal damping (no settling). Reference: the static
+// solution of the engine's modes under the same loads, w = Omega^-2 H^T f (staticComparison's "modes", as in
+// (2a)). The equilibrium holds what (2)'s second of settling has not reached: at 1 cm/s the lateral creep
+// acts as a damper of some 1e9 N s/m, so the wheels' lateral spread under the spin creep's lateral forces
+// (+-2 kN, the profile shifted 0.13 mm and rolled 0.27 mrad) settles in ~10 s; after (2)'s 1 s it is a tenth
+// of it (axle stress 5.0 MPa against the equilibrium's 8.76 MPa, which the run then keeps). Bounds as in
+// (2a): 1 % (measured 0.07 %), the contact forces carry the weight to 1e-4 (measured 1e-5). Against the full
+// FE the equilibrium's drop is -13 %, its stress +12 % (the 18 modes' truncation, as in (2b)). Then the run
+// from it must not ring: over 0.2 s (1 ms samples) the axle stress and
+// the journal drop stay within 0.5 % of their t = 0 values (the contact moves 0.25 deg round the rim), where
+// the same run from the given state (the wheelset resting undeformed) swings by more than 50 % at 1 %
+// damping.
+TEST(ElasticWheelsetValidation, EquilibriumStartIsTheStaticSolutionOfTheModesAndDoesNotRing) {
+  const auto dir = withModal(railflex::testing::scratchDir());
+  const auto c = staticComparison(dir, 0, StaticState::Equilibrium);
+  printComparison("equilibrium at t = 0", c);
+  EXPECT_NEAR(c.vertical / c.weight, 1.0, 1e-4);
+  EXPECT_NEAR(c.engine.drop() / c.modal.drop(), 1.0, 0.01);
+  EXPECT_NEAR(c.engine.von_mises / c.modal.von_mises, 1.0, 0.01);
+  auto drop = [](const RunValues& r) {
+    double d = 0;
+    for (const char* side : {"left", "right"})
+      d += 0.5 * (r.channel(fmt::format("/ws/elastic/{}/dz", side)) -
+                  r.channel(fmt::format("/ws/elastic/journal_{}/uz", side)));
+    return d;
+  };
+  auto scenario = [&](const std::string& initial_state) {
+    nlohmann::json s = staticScenario("shape_functions", 2000, 0.97);
+    s["vehicle"]["wheelsets"][0]["elastic"]["damping_ratio"] = -1;
+    s["simulation"]["initial_state"] = initial_state;
+    return railflex::testing::writeScenario(dir, initial_state + ".json", s);
+  };
+  // Both runs against the start in equilibrium (the given start is undeformed).
+  const RunValues start = atStart(scenario("equilibrium"));
+  const double vm0 = start.channel("/ws/elastic/axle_mid_bottom/von_mises"), drop0 = drop(start);
+  auto swing = [&](const std::string& initial_state) {
+    std::pair<double, double> worst{0, 0};
+    for (const auto& r : runScenario(scenario(initial_state), 0.2, 0.001)) {
+      worst.first = std::max(worst.first, std::abs(r.channel("/ws/elastic/axle_mid_bottom/von_mises") / vm0 - 1));
+      worst.second = std::max(worst.second, std::abs(drop(r) / drop0 - 1));
+    }
+    return worst;
+  };
+  const auto from_equilibrium = swing("equilibrium"), from_given = swing("given");
+  std::printf(
+      "over 0.2 s at 1 %% damping, largest change of the axle von Mises / journal drop: from the equilibrium "
+      "%.2e / %.2e, from the given state %.2e / %.2e\n",
+      from_equilibrium.first, from_equilibrium.second, from_given.first, from_given.second);
+  EXPECT_LT(from_equilibrium.first, 5e-3);
+  EXPECT_LT(from_equilibrium.second, 5e-3);
+  EXPECT_GT(from_given.first, 0.5);
 }
 
 namespace {
