@@ -97,73 +97,45 @@ class Solver {
     return changed;
   }
 
-  // The unknowns a Newton pass moves: all, or (first pass) all but the spin rates and the coasting
-  // accelerations, which stay at their start (pure rolling at the builder's radius, towed at constant
-  // speed). On real profiles the creep forces saturate in a curve; settling the positions first and the
-  // rolling after is the robust order (measured: a bogie on S1002/60E1 in a curve took the dynamic
-  // relaxation, 4 s, in one pass and 20 iterations in two).
-  std::vector<int> activeSet(bool positions_first) const {
-    std::vector<int> active;
-    for (int j = 0; j < p_.size(); ++j)
-      if (!positions_first || !p_.unknown(j).rolling) active.push_back(j);
-    return active;
-  }
-
-  double worst(const VectorXd& r, const std::vector<int>& active) const {
-    double w = 0;
-    for (int j : active) w = std::max(w, std::abs(r[j]) / p_.unknown(j).tolerance);
-    return w;
-  }
-
-  double merit(const VectorXd& r, const std::vector<int>& active) const {
+  double merit(const VectorXd& r) const {
     double phi = 0;
-    for (int j : active) phi += std::pow(r[j] / p_.unknown(j).tolerance, 2);
+    for (int j = 0; j < p_.size(); ++j) phi += std::pow(r[j] / p_.unknown(j).tolerance, 2);
     return 0.5 * phi;
   }
 
-  // Newton's method from u; r is r(u) on return. True when settled (the active unknowns' residuals).
-  bool newton(VectorXd& u, VectorXd& r, int iterations, bool positions_first = false) {
+  // Newton's method from u; r is r(u) on return. True when settled.
+  bool newton(VectorXd& u, VectorXd& r, int iterations) {
     if (!p_.residual(u, nullptr, r, run)) return false;
     MatrixXd J;
     VectorXd u_try, r_try;
-    std::vector<int> active = activeSet(positions_first);
     for (int it = 0;; ++it) {
-      const double w_now = worst(r, active);
-      reportProgress(w_now);
-      if (w_now <= 1) return true;
+      const double worst = p_.worst(r);
+      reportProgress(worst);
+      if (worst <= 1) return true;
       if (it >= iterations || stopped()) return false;
       if (!jacobian(u, r, J)) return false;
       if (holdUnrestrained(u, r, J)) {
-        active = activeSet(positions_first);
         if (!p_.residual(u, nullptr, r, run)) return false;
         continue;
       }
       // The step of the scaled system (rows over their tolerances); rank-deficient: the least-norm one.
-      const int m = static_cast<int>(active.size());
-      MatrixXd A(m, m);
-      VectorXd b(m);
-      for (int i = 0; i < m; ++i) {
-        const double w = 1.0 / p_.unknown(active[static_cast<size_t>(i)]).tolerance;
-        b[i] = -w * r[active[static_cast<size_t>(i)]];
-        for (int k = 0; k < m; ++k) A(i, k) = w * J(active[static_cast<size_t>(i)], active[static_cast<size_t>(k)]);
-      }
+      const int m = p_.size();
+      VectorXd w(m);
+      for (int j = 0; j < m; ++j) w[j] = 1.0 / p_.unknown(j).tolerance;
+      const MatrixXd A = w.asDiagonal() * J;
+      const VectorXd b = -(w.asDiagonal() * r);
       Eigen::ColPivHouseholderQR<MatrixXd> qr(A);
-      const VectorXd step =
-          qr.rank() == m ? VectorXd(qr.solve(b)) : VectorXd(A.completeOrthogonalDecomposition().solve(b));
-      VectorXd delta = VectorXd::Zero(p_.size());
+      VectorXd delta = qr.rank() == m ? VectorXd(qr.solve(b)) : VectorXd(A.completeOrthogonalDecomposition().solve(b));
       double scale = 1;
-      for (int i = 0; i < m; ++i) {
-        const int j = active[static_cast<size_t>(i)];
-        delta[j] = step[i];
-        scale = std::min(scale, p_.unknown(j).step_limit / std::max(std::abs(step[i]), 1e-300));
-      }
+      for (int j = 0; j < m; ++j)
+        scale = std::min(scale, p_.unknown(j).step_limit / std::max(std::abs(delta[j]), 1e-300));
       delta *= scale;
-      const double phi = merit(r, active);
+      const double phi = merit(r);
       double lambda = 1;
       bool accepted = false;
       for (int k = 0; k < kLineSearchHalvings && !accepted; ++k, lambda *= 0.5) {
         u_try = u + lambda * delta;
-        accepted = p_.residual(u_try, nullptr, r_try, run) && merit(r_try, active) <= (1 - 1e-4 * lambda) * phi;
+        accepted = p_.residual(u_try, nullptr, r_try, run) && merit(r_try) <= (1 - 1e-4 * lambda) * phi;
       }
       if (!accepted) {
         p_.residual(u, nullptr, r, run);
@@ -239,9 +211,6 @@ class Solver {
   }
 
   bool settle(VectorXd& u, VectorXd& r) {
-    // (Its line search only lowers the positions' residuals: its end is the better start either way.)
-    newton(u, r, options_.newton_iterations, true);
-    if (report_.cancelled) return false;
     if (newton(u, r, options_.newton_iterations)) return true;
     if (report_.cancelled) return false;
     report_.method = "relaxation + newton";

@@ -78,7 +78,6 @@ EquilibriumProblem::EquilibriumProblem(const Model& model, const Eigen::VectorXd
     if (vehicles.towed[v] >= 0) {
       Unknown& a = coasting[v];
       a.vehicle = static_cast<int>(v);
-      a.rolling = true;
       a.mass = massAlong(a.force);
       a.tolerance = kAccelerationTolerance * a.mass;
       a.step_limit = kAccelerationStepLimit;
@@ -290,7 +289,6 @@ void EquilibriumProblem::addBody(int b, const Model& model, const Vehicles& vehi
       if (j.parent == b && bearing >= 0 && isIdentity(j.A_parent_joint)) spin.value.push_back({n + bearing, -1.0});
     }
     spin.force.push_back({pitch, 1.0});
-    spin.rolling = true;
     push(spin, kSpinStepLimit, model.stateEntryName(n + pitch), "N m");
     return;
   }

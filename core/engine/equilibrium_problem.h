@@ -49,7 +49,6 @@ class EquilibriumProblem {
     double mass = 1;               // the residual per unit acceleration (relaxation, tolerance): kg, kg m^2, 1
     double tolerance = 0;          // |r| at which it counts as settled
     double step_limit = HUGE_VAL;  // largest Newton step
-    bool rolling = false;          // a spin rate or a coasting acceleration (solved after the positions)
     int vehicle = -1;              // >= 0: this unknown is that vehicle's along-track acceleration [m/s^2]
     std::string name;              // for messages
     std::string unit;              // of the residual

@@ -173,8 +173,8 @@ TEST(Equilibrium, HoldsAFrictionDampersBristle) {
 }
 
 // Every track model composes. Rigid: nothing to solve on the track. Massless and inertial: the rail
-// displacement under each wheel is its load over the rail's stiffness (u = F / k, Hooke). Elastic: the
-// track's static deflection under the equilibrium's wheel forces (its run state), the weight carried.
+// displacement under each wheel is its load over the rail's stiffness (u = F / k, Hooke; measured 1e-8, 2e-9). Elastic:
+// the track's static deflection under the equilibrium's wheel forces (its run state), the weight carried.
 TEST(Equilibrium, ComposesWithEveryTrackModel) {
   const double k = 1e8;
   for (const char* type : {"rigid", "massless", "inertial", "elastic"}) {
@@ -193,7 +193,9 @@ TEST(Equilibrium, ComposesWithEveryTrackModel) {
                 report.summary().c_str());
     EXPECT_NEAR(load / (1500 * 9.81), 1.0, 1e-6) << type;
     if (std::string(type) == "massless" || std::string(type) == "inertial") {
-      EXPECT_NEAR(z, fz / k, 1e-9 * std::abs(fz / k));
+      // (to the solve's tolerance: 1e-9 m/s of the massless rail's rate is 1e-8 of the load through its
+      // damper, 1e-5 m/s^2 of the inertial rail's acceleration 3e-7 through its 200 kg)
+      EXPECT_NEAR(z, fz / k, 1e-6 * std::abs(fz / k));
     }
     if (std::string(type) == "rigid") {
       EXPECT_EQ(z, 0.0);
