@@ -1,5 +1,7 @@
 // The elastic track in the engine: bad input named by its field, a run's result file with the track's
 // statistics and deformation samples read back through core/results.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include <Eigen/SparseCholesky>
@@ -80,7 +82,8 @@ TEST(ElasticTrackEngine, ResultFileHoldsTrackStatisticsAndDeformation) {
   const auto times = results.trackDeformationTimes();
   EXPECT_NEAR(times[5], 5e-3, 1e-9);
 
-  // Sample 0 is the static deflection under the wheelset's weight, in the layout's numbering.
+  // Sample 0 is the static deflection under the wheelset's weight, in the layout's numbering (the start in
+  // equilibrium's: under the solved wheel forces, which carry the weight to the solve's tolerance, 1e-6).
   track::ElasticTrackSpec spec;
   spec.sleepers = 20;
   const track::ElasticTrack t(spec, 1.5);
@@ -96,7 +99,8 @@ TEST(ElasticTrackEngine, ResultFileHoldsTrackStatisticsAndDeformation) {
   ASSERT_EQ(static_cast<int>(layout.sleeper_z.size()), spec.sleepers);
   const int middle = t.railNodes() / 2;
   EXPECT_EQ(layout.rail_w[0][middle], t.railDof(0, middle, track::kRailW));
-  EXPECT_NEAR(first.q[layout.rail_w[0][middle]], q[t.railDof(0, middle, track::kRailW)], 1e-15);
+  EXPECT_NEAR(first.q[layout.rail_w[0][middle]], q[t.railDof(0, middle, track::kRailW)],
+              1e-6 * std::abs(q[t.railDof(0, middle, track::kRailW)]));
   EXPECT_LT(first.q[layout.rail_w[1][middle]], -1e-5);  // pressed down under the wheel
   EXPECT_EQ(layout.rail_w[0][0], -1);                   // clamped end
   EXPECT_THROW(results.readTrackDeformation(20), InputError);
