@@ -76,6 +76,9 @@ TEST(MainWindowGui, RunThroughTheUiShowsSceneAndPlots) {
   ASSERT_TRUE(window.lastOutcome().has_value());
   EXPECT_EQ(window.lastOutcome()->status, engine::RunStatus::Completed) << window.lastOutcome()->message;
   EXPECT_EQ(window.recordedSamples(), 1601u);  // 8 s at 200 Hz, both ends
+  // The static equilibrium ran first, on the engine's thread (docs/methods/equilibrium.md), and the status says so.
+  EXPECT_TRUE(window.lastOutcome()->equilibrium.solved);
+  EXPECT_TRUE(window.statusText().contains("started in equilibrium")) << window.statusText().toStdString();
   EXPECT_TRUE(std::filesystem::exists(window.lastOutcome()->result_file));
   EXPECT_TRUE(window.runAction()->isEnabled());
   QTest::qWait(200);
