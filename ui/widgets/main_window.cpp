@@ -749,7 +749,8 @@ void MainWindow::onFinished(const engine::RunOutcome& outcome) {
     playback_label_->setText(tr("t = %1 s").arg(samples_.back().t, 0, 'f', 3));
   }
   // The run's results go into the Results panel and its Runs list (read on a worker).
-  if (std::filesystem::exists(outcome.result_file)) openResult(toQString(outcome.result_file));
+  // Quietly: the status bar keeps the run's own summary (samples, wall time, the equilibrium solve).
+  if (std::filesystem::exists(outcome.result_file)) loadResultFile(toQString(outcome.result_file), false);
   refreshRuns();
   if (outcome.status == engine::RunStatus::Failed)
     QMessageBox::critical(this, tr("Run failed"),
@@ -820,16 +821,20 @@ std::filesystem::path MainWindow::runFolder(QString* why) const {
 }
 
 void MainWindow::openResult(const QString& file) {
+  loadResultFile(file, true);
+}
+
+void MainWindow::loadResultFile(const QString& file, bool announce) {
   const std::filesystem::path path = QFileInfo(file).absoluteFilePath().toStdString();
   const int id = next_result_id_++;
-  status_text_->setText(tr("Reading %1...").arg(file));
-  result_job_->start([this, path, id]() -> BackgroundJob::Delivery {
+  if (announce) status_text_->setText(tr("Reading %1...").arg(file));
+  result_job_->start([this, path, id, announce]() -> BackgroundJob::Delivery {
     std::shared_ptr<const OpenResult> result = loadResult(path, id);
-    return [this, result] { onResultLoaded(result); };
+    return [this, result, announce] { onResultLoaded(result, announce); };
   });
 }
 
-void MainWindow::onResultLoaded(std::shared_ptr<const OpenResult> result) {
+void MainWindow::onResultLoaded(std::shared_ptr<const OpenResult> result, bool announce) {
   // The same file opened again replaces the older copy (a running file shows what was flushed since).
   for (const auto& old : std::vector(results_))
     if (old->file == result->file) {
@@ -845,7 +850,7 @@ void MainWindow::onResultLoaded(std::shared_ptr<const OpenResult> result) {
                      .arg(result->channels.size())
                      .arg(result->time.size());
   if (result->isRunning()) text += tr(" (the run is still being written or was killed: what was flushed is shown)");
-  status_text_->setText(text);
+  if (announce) status_text_->setText(text);
   // With no run of its own shown, the playback slider plays the opened result (the plots' time marker).
   if (samples_.empty() && !result->time.empty()) {
     playback_result_ = result;

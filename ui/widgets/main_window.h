@@ -124,7 +124,9 @@ class MainWindow : public QMainWindow {
   void openWheelsetEditor();
   void openModalImport();  // Tools > Import Modal Model...
   void createResultActions(QMenu* file_menu);
-  void onResultLoaded(std::shared_ptr<const OpenResult> result);
+  // `announce`: say in the status bar that the file is read and what it holds (not for a run just finished).
+  void loadResultFile(const QString& file, bool announce);
+  void onResultLoaded(std::shared_ptr<const OpenResult> result, bool announce);
   void setCurrentPlot(PlotPanel* plot);
   void exportPlotPicture();
   void exportPlotData();
