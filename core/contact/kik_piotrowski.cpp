@@ -46,9 +46,12 @@ double stripInfluence(double L, double s0, double s1) {
   };
   const double lo = std::min(std::abs(s0), std::abs(s1)), hi = std::max(std::abs(s0), std::abs(s1));
   const double width = hi - lo;
-  if (lo > 2.0 * width) return width * f(0.5 * (lo + hi));  // smooth: midpoint
-  // Near the singular point s = 0 (log singularity): the leading term 2 (ln(4L/s) - 1) exactly,
-  // the smooth remainder by 3-point Gauss.
+  const double midpoint = lo > 2.0 * width ? width * f(0.5 * (lo + hi)) : 0.0;
+  if (lo >= 3.0 * width) return midpoint;  // smooth far from s = 0: the midpoint rule
+  // Near the singular point s = 0 (log singularity): the leading term 2 (ln(4L/s) - 1) exactly, the smooth
+  // remainder by 3-point Gauss. Between 2 and 3 strip widths from s = 0 the two rules are blended smoothly:
+  // a switch from one to the other made the load jump by 3e-4 of itself as the strips slid past the deepest
+  // point, which stalls the implicit wheel-rail solves.
   auto sing = [L](double h) { return h > 0 ? 2.0 * h * std::log(4.0 * L / h) : 0.0; };  // int_0^h 2(ln(4L/s)-1)
   double total = sing(hi) - sing(lo);
   const double g[3] = {-0.7745966692414834, 0.0, 0.7745966692414834}, w[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
@@ -56,7 +59,9 @@ double stripInfluence(double L, double s0, double s1) {
     const double s = 0.5 * (lo + hi) + 0.5 * width * g[i];
     total += 0.5 * width * w[i] * (f(s) - 2.0 * (std::log(4.0 * L / s) - 1.0));
   }
-  return total;
+  if (lo <= 2.0 * width) return total;
+  const double x = lo / width - 2.0, blend = x * x * (3.0 - 2.0 * x);
+  return (1.0 - blend) * total + blend * midpoint;
 }
 
 }  // namespace
@@ -73,12 +78,14 @@ NormalPatch kikPiotrowskiFromApproach(const SeparationProfile& sep, double appro
   const double d0 = settings.reduction * out.approach;  // virtual penetration
   const double e_star = contactModulus(m);
   double influence = 0.0, load_per_p0 = 0.0, area = 0.0, l_max = 0.0;
-  double s_lo = 1e300, s_hi = -1e300;
+  int first = -1, last = -1;  // the outermost strips inside the virtual penetration
   PatchStrips& st = out.strips;
   st.count = 0;
   for (int j = 0; j < sep.count && st.count < kMaxStrips; ++j) {
     const double f0 = d0 - sep.h[j];
     if (f0 <= 0.0 || sep.A[j] <= 0.0) continue;
+    if (first < 0) first = j;
+    last = j;
     const double L = std::sqrt(f0 / sep.A[j]);
     const double w = std::sqrt(f0 / d0);  // pressure factor of the strip
     double s0 = sep.s[j] - 0.5 * sep.ds, s1 = sep.s[j] + 0.5 * sep.ds;
@@ -91,8 +98,6 @@ NormalPatch kikPiotrowskiFromApproach(const SeparationProfile& sep, double appro
     load_per_p0 += w * 0.5 * std::numbers::pi * L * sep.ds;
     area += 2.0 * L * sep.ds;
     l_max = std::max(l_max, L);
-    s_lo = std::min(s_lo, s0);
-    s_hi = std::max(s_hi, s1);
     const int k = st.count++;
     st.s[k] = sep.s[j];
     st.ds[k] = sep.ds;
@@ -107,8 +112,26 @@ NormalPatch kikPiotrowskiFromApproach(const SeparationProfile& sep, double appro
   out.self_influence = influence;
   out.normal_force = p0 * load_per_p0;
   out.area = area;
-  // Equivalent ellipse: same area and the same length-to-width ratio.
-  const double half_width = 0.5 * (s_hi - s_lo);
+  // Equivalent ellipse: same area and the same length-to-width ratio. The width runs between the points
+  // where the virtual penetration meets the separation, interpolated between strip centres, so that it does
+  // not jump by a strip as a strip enters or leaves (that jump reached FASTSIM through a/b and stalled the
+  // implicit wheel-rail solves).
+  // (Distance of the edge beyond strip j's centre; strips may run either way in s.)
+  auto edge = [&](int j, int dir) {
+    const double f_in = d0 - sep.h[j];
+    const int k = j + dir;
+    double f_out, reach = 1.0;  // to the next strip's centre
+    if (k >= 0 && k < sep.count) {
+      f_out = d0 - sep.h[k];
+    } else {
+      const int inner = j - dir;  // beyond the window's end (half a strip away): extrapolate linearly
+      f_out = (inner >= 0 && inner < sep.count) ? 2.0 * f_in - (d0 - sep.h[inner]) : -f_in;
+      reach = 0.5;
+    }
+    const double t = f_out < 0.0 ? std::min(f_in / (f_in - f_out), reach) : reach;
+    return t * sep.ds;
+  };
+  const double half_width = 0.5 * (std::abs(sep.s[last] - sep.s[first]) + edge(last, +1) + edge(first, -1));
   const double ratio = l_max / half_width;
   out.a = std::sqrt(area * ratio / std::numbers::pi);
   out.b = out.a / ratio;
@@ -127,13 +150,16 @@ double patchInfluenceAt(const NormalPatch& patch, double dx, double ds, double d
     // Strip at lateral distance sqrt(d2), offset off_x along x: the analytic x-integral (off_x is small
     // against the distance for a point outside the patch and is added to the distance).
     const double d = std::sqrt(d2 + off_x * off_x);
-    double strip;
-    if (d > 12.0 * L) {
-      // Far field: int sqrt(L^2 - x^2) dx / d = (pi L^2 / 2) / d, relative error ~ L^2 / (8 d^2) < 1e-3.
-      strip = 0.5 * std::numbers::pi * L * L / d;
-    } else {
+    // Far field: int sqrt(L^2 - x^2) dx / d = (pi L^2 / 2) / d, relative error ~ L^2 / (8 d^2) < 1e-3 beyond
+    // 10 L; blended smoothly into the exact strip over 10 L ... 14 L so that the patches' interaction has no
+    // jump where a strip changes rule.
+    const double far = 0.5 * std::numbers::pi * L * L / d;
+    const double w = std::clamp((d / L - 10.0) / 4.0, 0.0, 1.0);
+    double strip = far;
+    if (w < 1.0) {
       const double q = std::sqrt(L * L + d * d);
-      strip = 2.0 * q * fastKMinusE(d / q);
+      const double blend = w * w * (3.0 - 2.0 * w);
+      strip = (1.0 - blend) * 2.0 * q * fastKMinusE(d / q) + blend * far;
     }
     total += (st.p_peak[k] / patch.p_max) * strip / L * st.ds[k];
   }

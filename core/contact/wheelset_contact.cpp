@@ -316,10 +316,10 @@ double WheelsetContact::windowEdge(const Frame& fr, int side, int k0, const Cont
   // Illinois false position on h(u) - depth (smooth and monotone between inner and outer).
   double f_in = -depth, f_out = g_outer - g_star - depth;
   int last = 0;
-  for (int it = 0; it < 6; ++it) {
+  for (int it = 0; it < 30; ++it) {
     const double u = outer - f_out * (outer - inner) / (f_out - f_in);
     const double f = gap(u) - g_star - depth;
-    if (std::abs(f) < 1e-3 * depth) {
+    if (std::abs(f) < 1e-9 * depth) {
       outer = u;
       break;
     }

@@ -45,6 +45,7 @@ constexpr StatField kStats[] = {
     {"jacobian_rhs_evaluations", ""},
     {"jacobian_seconds", "s"},
     {"linear_solver_seconds", "s"},
+    {"newton_floor_accepts", ""},
 };
 
 std::vector<double> statValues(const solver::SolverStats& s) {
@@ -60,7 +61,8 @@ std::vector<double> statValues(const solver::SolverStats& s) {
           s.solver_seconds,
           double(s.jacobian_rhs_evaluations),
           s.jacobian_seconds,
-          s.linear_solver_seconds};
+          s.linear_solver_seconds,
+          double(s.newton_floor_accepts)};
 }
 }  // namespace
 

@@ -62,7 +62,7 @@ class ParkIntegrator final : public Integrator {
     }
     for (auto& v : xh_) v = x0;
     for (auto* v : {&xdot_n_, &xdot_prev_, &x_new_, &x_pred_, &hist_sum_, &residual_, &delta_, &f_, &weights_,
-                    &newton_weights_, &xdot_new_})
+                    &newton_weights_, &tolerance_weights_, &xdot_new_})
       v->setZero(n);
     J_.setZero(n, n);
     M_.setZero(n, n);
@@ -213,6 +213,7 @@ class ParkIntegrator final : public Integrator {
     const double alpha0 = alpha_[0];
     setWeights(newton_weights_, options_.fixed_step ? std::min(settings_.rtol, 1e-10) : settings_.rtol,
                options_.fixed_step ? std::min(settings_.atol, 1e-13) : settings_.atol);
+    if (options_.fixed_step) setWeights(tolerance_weights_, settings_.rtol, settings_.atol);
     for (int attempt = 0; attempt < 2; ++attempt) {
       // With a fixed step the leading coefficient changes only during start-up: refactor on any real change.
       const double refactor_ratio = options_.fixed_step ? 1e-6 : kRefactorRatio;
@@ -242,6 +243,18 @@ class ParkIntegrator final : public Integrator {
         const double norm = (delta_.array() * newton_weights_.array()).matrix().norm() / std::sqrt(double(n_));
         if (it > 0) {
           rate = norm / previous;
+          // Fixed step: the strict tolerance can lie below what a piecewise smooth right-hand side (profile
+          // contact: FASTSIM's slip cells, strips entering the patch) lets modified Newton reach; once the
+          // contraction stalls, the iterate is accepted if it meets the run's own tolerance.
+          if (options_.fixed_step && rate > kSlowRate) {
+            const double user_norm =
+                (delta_.array() * tolerance_weights_.array()).matrix().norm() / std::sqrt(double(n_));
+            if (user_norm * std::min(1.0, rate) <= kNewtonTolerance) {
+              converged = true;
+              ++stats_.newton_floor_accepts;
+              break;
+            }
+          }
           if (rate > kDivergenceRate) break;
         }
         if (norm * std::min(1.0, rate) <= kNewtonTolerance || norm == 0.0) {
@@ -366,6 +379,7 @@ class ParkIntegrator final : public Integrator {
   int order_ = 1;
   double error_constant_ = 0;
   Eigen::VectorXd x_new_, x_pred_, hist_sum_, residual_, delta_, f_, weights_, newton_weights_, xdot_new_;
+  Eigen::VectorXd tolerance_weights_;  // fixed step: the run's rtol, atol (newton_weights_ are stricter)
   // Newton matrix alpha0 I - J and its factorization; J from column-grouped finite differences.
   FdJacobian fd_;
   Eigen::MatrixXd J_, M_;

@@ -7,6 +7,8 @@ struct SolverStats {
   long rejected_steps = 0;  // error-test failures
   long newton_iterations = 0;
   long newton_failures = 0;
+  // Park, fixed step: Newton iterations accepted at the run's tolerance (stalled short of the strict one).
+  long newton_floor_accepts = 0;
   long rhs_evaluations = 0;           // right-hand side / residual evaluations, including the Jacobians'
   long jacobian_rhs_evaluations = 0;  // of those, the finite-difference Jacobians'
   long jacobian_evaluations = 0;

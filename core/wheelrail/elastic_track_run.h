@@ -15,6 +15,7 @@
 // the periodic update, elastic_track_under_wheels.h); the system is not changed by it.
 #include <algorithm>
 #include <deque>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -137,7 +138,7 @@ class ElasticTrackRun final : public TrackRunState {
 struct ElasticContactScratch final : TrackScratch {
   void clearCaches() override { warm = false; }
   bool warm = false;  // F holds the last solve's forces
-  Eigen::VectorXd F, a, b, u, v, slope_a, slope, phi, residual, delta;
+  Eigen::VectorXd F, a, b, u, v, slope_a, slope, phi, residual, delta, step, F_start;
   Eigen::MatrixXd D, J;  // D: 2m x 2 blocks dPhi_c/du_c; J = I - D G
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   int iterations = 0;  // of the last solve
@@ -162,7 +163,8 @@ bool solveElasticContacts(const ElasticTrackRun& run, double t, ElasticContactSc
   const double kappa = tau * 2.0 / h;
   if (s.F.size() != n) {
     s.F.setZero(n);
-    for (auto* v : {&s.a, &s.b, &s.u, &s.v, &s.slope_a, &s.slope, &s.phi, &s.residual, &s.delta}) v->setZero(n);
+    for (auto* v : {&s.a, &s.b, &s.u, &s.v, &s.slope_a, &s.slope, &s.phi, &s.residual, &s.delta, &s.step, &s.F_start})
+      v->setZero(n);
     s.D.setZero(n, 2);
     s.J.setZero(n, n);
     s.lu = Eigen::PartialPivLU<Eigen::MatrixXd>(n);
@@ -183,8 +185,8 @@ bool solveElasticContacts(const ElasticTrackRun& run, double t, ElasticContactSc
   s.delta.noalias() = G * run.forcesAtStart();
   s.a -= (1 - tau) * s.delta;
   constexpr double kProbe = 1e-9;  // [m], against a static approach of ~5e-5 m
-  double scale = 1.0;
-  for (s.iterations = 0; s.iterations < 30; ++s.iterations) {
+  // The rail motion and the residual F - Phi at the forces s.F; returns the residual's largest entry.
+  auto evaluate = [&] {
     s.delta.noalias() = G * s.F;  // G F
     s.u = s.a + s.delta;
     s.v = s.b + kappa * s.delta;
@@ -194,8 +196,17 @@ bool solveElasticContacts(const ElasticTrackRun& run, double t, ElasticContactSc
       s.phi.segment<2>(2 * c) = phi(c, Eigen::Vector2d(s.u.segment<2>(2 * c)), Eigen::Vector2d(s.v.segment<2>(2 * c)),
                                     Eigen::Vector2d(s.slope.segment<2>(2 * c)));
     s.residual = s.F - s.phi;
-    scale = std::max(1.0, s.phi.cwiseAbs().maxCoeff());
-    if (s.residual.cwiseAbs().maxCoeff() <= 1e-11 * scale) return true;
+    return s.residual.cwiseAbs().maxCoeff();
+  };
+  double residual = evaluate();
+  double scale = std::max(1.0, s.phi.cwiseAbs().maxCoeff());
+  double previous = std::numeric_limits<double>::infinity();
+  for (s.iterations = 0; s.iterations < 30; ++s.iterations) {
+    if (residual <= 1e-11 * scale) return true;
+    // Near a kink the finite-difference D no longer gives a good direction and the residual stalls at a
+    // floor of ~1e-9 of the force: accept it there (the forces are then good to micronewtons).
+    if (residual <= 1e-8 * scale && residual > 0.5 * previous) return true;
+    previous = residual;
     for (int c = 0; c < m; ++c)
       for (int k = 0; k < 2; ++k) {
         Eigen::Vector2d u = s.u.segment<2>(2 * c), v = s.v.segment<2>(2 * c);
@@ -208,10 +219,24 @@ bool solveElasticContacts(const ElasticTrackRun& run, double t, ElasticContactSc
     s.J *= -1.0;
     s.J.diagonal().array() += 1.0;
     s.lu.compute(s.J);
-    s.delta.noalias() = s.lu.solve(s.residual);
-    s.F -= s.delta;
+    s.step.noalias() = s.lu.solve(s.residual);
+    // Backtracking: the contact force is only piecewise smooth (FASTSIM's slip cells, the Kik-Piotrowski
+    // strips entering the patch, Kalker's creepage-weighted flexibility), and a full Newton step across a
+    // kink can cycle between two iterates; halve the step until the residual falls.
+    s.F_start = s.F;
+    double alpha = 1.0;
+    for (int halving = 0;; ++halving) {
+      s.F = s.F_start - alpha * s.step;
+      const double trial = evaluate();
+      if (trial < (1.0 - 1e-4 * alpha) * residual || halving == 10) {
+        residual = trial;
+        break;
+      }
+      alpha *= 0.5;
+    }
+    scale = std::max(1.0, s.phi.cwiseAbs().maxCoeff());
   }
-  return s.residual.cwiseAbs().maxCoeff() <= 1e-6 * scale;
+  return residual <= 1e-6 * scale;
 }
 
 }  // namespace railflex::wheelrail

@@ -217,3 +217,27 @@ TEST(ParkValidation, AgreesWithCvodeOnDampedOscillator) {
   EXPECT_LT(max_err_park, 2e-4);
   EXPECT_LT(max_err_cvode, 2e-5);
 }
+
+// A right-hand side that is only piecewise smooth (here a decay with a fine triangle-wave ripple of 2.5e-6
+// relative amplitude and 1e-8 period, whose slope is a third of the Newton matrix's 1.5/h, like the kinks
+// of a profile contact's FASTSIM cells): the fixed step's strict Newton tolerance (rtol 1e-10) lies below what
+// modified Newton can reach on it and the iteration stalls; the step is then accepted at the run's own
+// tolerance (counted), where it used to fail with "does not converge".
+TEST(ParkValidation, FixedStepAcceptsAStalledNewtonAtTheRunsTolerance) {
+  auto rhs = [](double, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> f) {
+    constexpr double kPeriod = 1e-8, kAmplitude = 2.5e-6;
+    const double phase = x[0] / kPeriod - std::floor(x[0] / kPeriod);  // in [0, 1)
+    f[0] = -x[0] * (1.0 + kAmplitude * (std::abs(2.0 * phase - 1.0) - 0.5));
+  };
+  ParkOptions opt;
+  opt.fixed_step = true;
+  Eigen::VectorXd x0(1), x;
+  x0 << 1.0;
+  auto park = makeParkIntegrator(1, rhs, settings(1e-6, 1e-9, 1e-3, 1.0), 0.0, x0, opt);
+  while (park->time() < 1.0) park->step();
+  park->interpolate(1.0, x);
+  std::printf("x(1) = %.9f (exp(-1) = %.9f), floor accepts %ld of %ld steps\n", x[0], std::exp(-1.0),
+              park->stats().newton_floor_accepts, park->stats().steps);
+  EXPECT_NEAR(x[0], std::exp(-1.0), 5e-6);  // the ripple shifts the decay rate by up to 1.25e-6
+  EXPECT_GT(park->stats().newton_floor_accepts, 0);
+}
