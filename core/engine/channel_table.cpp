@@ -233,6 +233,22 @@ ChannelTable ChannelTable::build(const wheelrail::RailVehicleSystem& sys) {
     addBodyChannels(sys, b, -1, kBodyChannelCount - 1, table);
     addAccelerationChannels(sys, b, false, table);
   }
+  if (const auto* control = sys.speedControl()) {
+    // Only with the controller on: a coasting run's result keeps its channels (docs/results.md).
+    double mean_radius = 0;
+    for (double r : control->radius) mean_radius += r;
+    mean_radius /= static_cast<double>(control->radius.size());
+    table.add({{"/speed_control/error", "m/s",
+                "speed error: simulation.speed minus the mean forward velocity of the wheelsets along the track"},
+               {"/speed_control/force", "N", "total traction force of the speed controller (negative brakes)"},
+               {"/speed_control/torque", "N m",
+                "total traction torque about the axles, the sum over the wheelsets (negative brakes)"}},
+              [mean_radius](const ChannelSample& s, std::span<double> out) {
+                out[0] = s.ws.speed_error;
+                out[1] = s.ws.traction_force;
+                out[2] = s.ws.traction_force * mean_radius;
+              });
+  }
   for (size_t i = 0; i < sys.forceElements().size(); ++i) {
     const auto& e = *sys.forceElements()[i].element;
     std::vector<Channel> group;

@@ -60,6 +60,7 @@ std::string Model::stateEntryName(int i) const {
   for (size_t w = 0; w < system_->wheelsets().size(); ++w)
     if (system_->turnState(w) == i)
       return fmt::format("{} Euler turn", tree.bodies()[system_->wheelsets()[w].body].name);
+  if (i == system_->speedControlState()) return "speed control integral of the speed error";
   return fmt::format("state entry {}", i);
 }
 

@@ -478,10 +478,30 @@ std::shared_ptr<const wheelrail::RailVehicleSystem> buildSystem(const model::Sce
     if (ok) elements.push_back(std::move(slot));
   }
   if (!issues.empty()) return nullptr;
+  std::optional<wheelrail::SpeedController> speed_control;
+  if (s.simulation.speed_control.mode == "traction") {
+    // The default gains: a critically damped loop with both poles at -1/time_constant for the mass the
+    // traction force accelerates, every body's plus the wheelsets' rotary inertia about the axle over r^2.
+    double mass = 0;
+    for (const auto& b : bodies) mass += b.mass;
+    wheelrail::SpeedController c;
+    c.target_speed = s.simulation.speed;
+    for (size_t i = 0; i < s.wheelsets.size(); ++i) {
+      const double r = s.wheelsets[i].radius;
+      mass += bodies[static_cast<size_t>(wheelsets[i].body)].inertia.y() / (r * r);
+      c.radius.push_back(r);
+    }
+    const auto& spec = s.simulation.speed_control;
+    const double tau = spec.time_constant;
+    c.kp = spec.kp.value_or(2 * mass / tau);
+    c.ki = spec.ki.value_or(mass / (tau * tau));
+    speed_control = c;
+  }
   try {
     mbs::MultibodySystem multibody(mbs::MultibodyTree(std::move(bodies), std::move(joints), std::move(elastic)),
                                    std::move(elements), s.simulation.gravity);
-    return std::make_shared<wheelrail::RailVehicleSystem>(std::move(multibody), std::move(wheelsets), std::move(track));
+    return std::make_shared<wheelrail::RailVehicleSystem>(std::move(multibody), std::move(wheelsets), std::move(track),
+                                                          std::move(speed_control));
   } catch (const InputError& e) {
     for (const auto& issue : e.issues()) issues.add("/vehicle/joints (" + issue.location + ")", issue.message);
     return nullptr;

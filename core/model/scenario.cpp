@@ -207,8 +207,13 @@ Scenario scenarioFromJson(const json& document, const std::string& file) {
   const auto& c = doc["contact"];
   s.contact = {c["E"], c["nu"], c["creep_model"]};
   const auto& m = doc["simulation"];
-  s.simulation = {m["speed"], m["end_time"], m["output_rate"], m["integrator"],   m["rtol"],
-                  m["atol"],  m["max_step"], m["gravity"],     m["initial_state"]};
+  s.simulation = {m["speed"], m["end_time"], m["output_rate"], m["integrator"],    m["rtol"],
+                  m["atol"],  m["max_step"], m["gravity"],     m["initial_state"], {}};
+  const auto& control = m["speed_control"];
+  s.simulation.speed_control.mode = control["mode"];
+  s.simulation.speed_control.time_constant = control["time_constant"];
+  if (control.contains("kp")) s.simulation.speed_control.kp = control["kp"].get<double>();
+  if (control.contains("ki")) s.simulation.speed_control.ki = control["ki"].get<double>();
   const auto& o = doc["output"];
   s.output = {o["file"], o["flush_interval"]};
   return s;
@@ -279,6 +284,9 @@ json toJson(const Scenario& s) {
   for (const auto& b : s.bodies) bodies.push_back(toJson(b));
   for (const auto& j : s.joints) joints.push_back(toJson(j));
   const auto& m = s.simulation;
+  json speed_control = {{"mode", m.speed_control.mode}, {"time_constant", m.speed_control.time_constant}};
+  if (m.speed_control.kp) speed_control["kp"] = *m.speed_control.kp;
+  if (m.speed_control.ki) speed_control["ki"] = *m.speed_control.ki;
   return {{"format", kScenarioFormat},
           {"version", kScenarioVersion},
           {"name", s.name},
@@ -296,7 +304,8 @@ json toJson(const Scenario& s) {
             {"atol", m.atol},
             {"max_step", m.max_step},
             {"gravity", m.gravity},
-            {"initial_state", m.initial_state}}},
+            {"initial_state", m.initial_state},
+            {"speed_control", speed_control}}},
           {"output", {{"file", s.output.file}, {"flush_interval", s.output.flush_interval}}}};
 }
 

@@ -3,6 +3,7 @@
 // JSON scenario file (docs/scenario.md). Plain data; the engine finalizes it into a Model.
 #include <array>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -128,6 +129,16 @@ struct ContactSpec {
   std::string creep_model = "kalker_linear";
 };
 
+// simulation.speed_control (docs/scenario.md "Constant speed"): "none" lets the vehicle coast from its initial
+// speed; "traction" holds simulation.speed with a PI controller on the speed error that drives every wheelset
+// with an equal share of a traction/braking torque about its axle.
+struct SpeedControlSpec {
+  std::string mode = "none";
+  double time_constant = 1;  // of the speed loop, for the default gains [s]
+  std::optional<double> kp;  // proportional gain [N/(m/s)]; absent: 2 m / time_constant
+  std::optional<double> ki;  // integral gain [N/m]; absent: m / time_constant^2
+};
+
 struct SimulationSpec {
   double speed = 10;         // forward speed [m/s]
   double end_time = 5;       // [s]
@@ -140,6 +151,7 @@ struct SimulationSpec {
   // equilibrium: the run starts from the vehicle's steady rolling equilibrium on its track (a static solve
   // before the first step, core/engine/equilibrium.h); given: from the state the scenario writes.
   std::string initial_state = "equilibrium";
+  SpeedControlSpec speed_control;
 };
 
 struct OutputSpec {

@@ -268,6 +268,30 @@ Spec contactSpec() {
                  }});
 }
 
+Spec speedControlSpec() {
+  return std::make_shared<ObjectSpec>(ObjectSpec{
+      "speed_control",
+      "Holding the forward speed (docs/scenario.md, \"Constant speed\").",
+      {
+          choice("mode", {"none", "traction"},
+                 "\"none\": simulation.speed is the initial speed only and the vehicle coasts (curving resistance "
+                 "slows it down). \"traction\": a PI controller on the speed error (simulation.speed minus the mean "
+                 "forward velocity of the wheelsets along the track) applies a traction or braking torque about the "
+                 "axle of every wheelset, an equal share of the total force each, reacting on inertial space.")
+              .defaults("none"),
+          number("time_constant", "s",
+                 "Time constant of the speed loop for the default gains: kp = 2 m / time_constant, ki = m / "
+                 "time_constant^2, with m the vehicle's mass plus its wheelsets' rotary inertia about the axle over "
+                 "the radius squared (a critically damped loop, both poles at -1/time_constant).")
+              .defaults(1.0)
+              .positive(),
+          number("kp", "N s/m", "Proportional gain: traction force per speed error; absent: from time_constant.")
+              .nonNegative(),
+          number("ki", "N/m", "Integral gain: traction force per integrated speed error; absent: from time_constant.")
+              .nonNegative(),
+      }});
+}
+
 Spec simulationSpec() {
   return std::make_shared<ObjectSpec>(
       ObjectSpec{"simulation",
@@ -301,6 +325,8 @@ Spec simulationSpec() {
                             "from the state the scenario writes (wheelsets resting under their own weight, bodies "
                             "where they are placed, joints at their initial values).")
                          .defaults("equilibrium"),
+                     object("speed_control", speedControlSpec(),
+                            "Speed control: coast from the initial speed (the default) or hold it with traction."),
                  }});
 }
 

@@ -41,8 +41,13 @@ class RailVehicleSystem::ContactProbe final : public RailForceProbe {
 };
 
 RailVehicleSystem::RailVehicleSystem(mbs::MultibodySystem multibody, std::vector<WheelsetOnTrack> wheelsets,
-                                     TrackSetup track)
-    : multibody_(std::move(multibody)), wheelsets_(std::move(wheelsets)), track_(std::move(track)) {
+                                     TrackSetup track, std::optional<SpeedController> speed_control)
+    : multibody_(std::move(multibody)),
+      wheelsets_(std::move(wheelsets)),
+      track_(std::move(track)),
+      speed_control_(std::move(speed_control)) {
+  if (speed_control_ && (wheelsets_.empty() || speed_control_->radius.size() != wheelsets_.size()))
+    throw InputError("", "simulation/speed_control", "the speed controller needs the rolling radius of every wheelset");
   for (const auto& w : wheelsets_) {
     if (!w.wheelset || !w.contact)
       throw InputError("", tree().bodies()[w.body].name, "a wheelset needs its body model and its contact model");
@@ -188,9 +193,27 @@ void RailVehicleSystem::derivative(double t, const Eigen::Ref<const Eigen::Vecto
   track_model_->railsUnderWheels(t, x_track, xdot_track, ws.frames, ContactProbe(*this, ws), run, ws.track.get(),
                                  ws.rails);
   wheelRailContacts(ws);
+  if (speed_control_) applySpeedControl(x, xdot, ws);
   track_model_->trackLoads(x_track, xdot_track, ws.rails, ws.track.get());
   multibody_.applyForceElements(t, x, xdot, ws.mbs);
   multibody_.finishEvaluation(x, xdot, ws.mbs);
+}
+
+void RailVehicleSystem::applySpeedControl(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot,
+                                          RailVehicleWorkspace& ws) const {
+  const auto& c = *speed_control_;
+  double v = 0;
+  for (const auto& f : ws.frames) v += f.s_rate;
+  v /= static_cast<double>(ws.frames.size());
+  const int z = speedControlState();
+  ws.speed_error = c.target_speed - v;
+  ws.traction_force = c.kp * ws.speed_error + c.ki * x[z];
+  xdot[z] = ws.speed_error;
+  const double share = ws.traction_force / static_cast<double>(wheelsets_.size());
+  for (size_t i = 0; i < wheelsets_.size(); ++i) {
+    const int b = wheelsets_[i].body;
+    ws.mbs.wrenches[b].moment += share * c.radius[i] * ws.mbs.tree.bodies[b].A_track_body.col(1);
+  }
 }
 
 void RailVehicleSystem::periodicUpdate(double t, const Eigen::Ref<const Eigen::VectorXd>& x, TrackRunState& run,

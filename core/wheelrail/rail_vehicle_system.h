@@ -13,10 +13,10 @@
 //   5. wheel-rail contacts       per wheel: contact model -> wrench on the wheelset body, force on the rail
 //   6. track loads               the forces on the rails into the track's equations
 //   7. force elements, accelerations (mbs::MultibodySystem)
-// The state vector is [multibody states, track states, turns]; a track model with a run state (the elastic
-// track) is advanced between integrator steps by periodicUpdate. An elastic wheelset of the Euler approach
-// (euler_remap.h) has a turn state: the rotation its frame was turned back by, so that its wheel's rotation
-// angle is pitch + turn; its rate is zero and eulerRemap() changes it between steps.
+// The state vector is [multibody states, track states, turns, speed controller integral (when there is one)]; a track
+// model with a run state (the elastic track) is advanced between integrator steps by periodicUpdate. An elastic
+// wheelset of the Euler approach (euler_remap.h) has a turn state: the rotation its frame was turned back by, so that
+// its wheel's rotation angle is pitch + turn; its rate is zero and eulerRemap() changes it between steps.
 //
 // Frames: bodies move in the inertial frame (x, y horizontal, z up). The rails under a wheelset are
 // evaluated at the wheelset's projected s (the point of the centre line nearest to its centre, in plan):
@@ -24,6 +24,7 @@
 // irregularities, moved by the track model (docs/track.md section 9). Beyond the ends of the route the track
 // continues straight.
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -53,6 +54,18 @@ struct WheelsetOnTrack {
   EulerCarry euler_carry = EulerCarry::Interpolation;
 };
 
+// The speed controller (simulation.speed_control "traction", docs/scenario.md "Constant speed"): a PI law on
+// the speed error e = target_speed - v, v the mean forward velocity of the wheelsets along the track (their
+// ds/dt), gives the total traction force F = kp e + ki z, z the integral of e (a state of the system, after the
+// turns, so that every integrator carries it and a chunked run is the same run). Every wheelset i gets the
+// torque (F / N) radius[i] about its axle (body y axis), positive driving; the reaction goes to inertial space.
+struct SpeedController {
+  double target_speed = 0;     // [m/s]
+  double kp = 0;               // [N s/m]
+  double ki = 0;               // [N/m]
+  std::vector<double> radius;  // per wheelset: nominal rolling radius, force to torque [m]
+};
+
 // A body's position and motion relative to the track (the output channels).
 struct TrackRelative {
   double s = 0;                                       // projected distance along the track [m]
@@ -76,6 +89,8 @@ struct RailVehicleWorkspace {
   Eigen::VectorXd xdot_update;  // the periodic update's evaluations
   std::vector<double> turns;    // per wheelset: its turn state (0 for the Lagrange approach) [rad]
   EulerRemapWorkspace remap;    // the Euler remap between steps
+  double speed_error = 0;       // the speed controller's error e at the evaluation (0 without one) [m/s]
+  double traction_force = 0;    // its total traction force F there [N]
 
   // Forgets the caches: the next evaluation is the one a fresh workspace gives.
   void clearCaches();
@@ -83,9 +98,13 @@ struct RailVehicleWorkspace {
 
 class RailVehicleSystem {
  public:
-  RailVehicleSystem(mbs::MultibodySystem multibody, std::vector<WheelsetOnTrack> wheelsets, TrackSetup track);
+  // `speed_control`: null, the vehicle coasts (no controller state).
+  RailVehicleSystem(mbs::MultibodySystem multibody, std::vector<WheelsetOnTrack> wheelsets, TrackSetup track,
+                    std::optional<SpeedController> speed_control = std::nullopt);
 
-  int stateSize() const { return turnStateOffset() + static_cast<int>(euler_.wheelsets().size()); }
+  int stateSize() const {
+    return turnStateOffset() + static_cast<int>(euler_.wheelsets().size()) + (speed_control_ ? 1 : 0);
+  }
   const mbs::MultibodySystem& multibody() const { return multibody_; }
   const mbs::MultibodyTree& tree() const { return multibody_.tree(); }
   const std::vector<mbs::ForceElementSlot>& forceElements() const { return multibody_.forceElements(); }
@@ -99,6 +118,9 @@ class RailVehicleSystem {
   const EulerRemap& eulerRemap() const { return euler_; }
   // Index of wheelset i's turn state, or -1 (Lagrange, rigid).
   int turnState(size_t i) const { return turn_state_[i]; }
+  // The speed controller, or null; its integral state is the last state entry.
+  const SpeedController* speedControl() const { return speed_control_ ? &*speed_control_ : nullptr; }
+  int speedControlState() const { return speed_control_ ? stateSize() - 1 : -1; }
 
   track::TrackFrame trackFrame(double s) const { return track_.route.frameAt(s); }
   double project(const Eigen::Vector3d& p_inertial, double s_guess) const {
@@ -127,6 +149,8 @@ class RailVehicleSystem {
   void wheelsetFrames(double t, RailVehicleWorkspace& ws) const;
   void wheelFrames(RailVehicleWorkspace& ws) const;
   void wheelRailContacts(RailVehicleWorkspace& ws) const;
+  void applySpeedControl(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot,
+                         RailVehicleWorkspace& ws) const;
 
   mbs::MultibodySystem multibody_;
   std::vector<WheelsetOnTrack> wheelsets_;
@@ -134,6 +158,7 @@ class RailVehicleSystem {
   std::shared_ptr<const TrackUnderWheels> track_model_;
   EulerRemap euler_;
   std::vector<int> turn_state_;  // per wheelset
+  std::optional<SpeedController> speed_control_;
 };
 
 }  // namespace railflex::wheelrail

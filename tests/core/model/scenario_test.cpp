@@ -104,3 +104,31 @@ TEST(Scenario, ReferenceDocsAreUpToDate) {
   EXPECT_EQ(text.str(), model::scenarioReferenceMarkdown())
       << "regenerate with: build/bin/railflex schema --markdown > docs/scenario-reference.md";
 }
+
+TEST(Scenario, SpeedControlDefaultsToCoastingAndRoundTripsItsGains) {
+  const auto coasting = model::scenarioFromJson(minimal());
+  EXPECT_EQ(coasting.simulation.speed_control.mode, "none");
+  EXPECT_DOUBLE_EQ(coasting.simulation.speed_control.time_constant, 1.0);
+  EXPECT_FALSE(coasting.simulation.speed_control.kp);
+  EXPECT_FALSE(coasting.simulation.speed_control.ki);
+  json doc = minimal();
+  doc["simulation"]["speed_control"] = {{"mode", "traction"}, {"kp", 5000.0}, {"ki", 2500.0}};
+  const auto traction = model::scenarioFromJson(doc);
+  EXPECT_EQ(traction.simulation.speed_control.mode, "traction");
+  EXPECT_EQ(traction.simulation.speed_control.kp, 5000.0);
+  EXPECT_EQ(traction.simulation.speed_control.ki, 2500.0);
+  EXPECT_EQ(model::toJson(model::scenarioFromJson(model::toJson(traction))), model::toJson(traction));
+}
+
+TEST(Scenario, SpeedControlRejectsAnUnknownModeAndANegativeTimeConstantOrGain) {
+  json doc = minimal();
+  doc["simulation"]["speed_control"] = {{"mode", "cruise"}, {"time_constant", -1.0}, {"kp", -2.0}};
+  const std::string msg = allMessages(doc);
+  EXPECT_NE(msg.find("case.json: /simulation/speed_control/mode: "), std::string::npos) << msg;
+  EXPECT_NE(msg.find("\"cruise\""), std::string::npos) << msg;
+  EXPECT_NE(msg.find("/simulation/speed_control/time_constant: must be > 0 s, got -1"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("/simulation/speed_control/kp: must be >= 0"), std::string::npos) << msg;
+  doc["simulation"]["speed_control"] = {{"mode", "traction"}, {"time_constant", 0.0}};
+  EXPECT_NE(allMessages(doc).find("/simulation/speed_control/time_constant: must be > 0 s, got 0"), std::string::npos)
+      << allMessages(doc);
+}
