@@ -29,6 +29,7 @@ if(RAILFLEX_GUI)
   add_subdirectory(ui)
 endif()
 add_subdirectory(app)
+include(RailflexInstall)
 
 if(RAILFLEX_TESTS)
   enable_testing()

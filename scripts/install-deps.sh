@@ -20,6 +20,8 @@ packages=(
   xvfb xauth libgl1-mesa-dri mesa-utils x11-apps x11-utils imagemagick
   # code quality
   clang-format clang-tidy
+  # the Debian package and its check (dpkg-shlibdeps; metainfo validation)
+  dpkg-dev appstream
 )
 
 missing=()

@@ -72,3 +72,9 @@ add_test(NAME layers.IncludesFollowTheLayerOrder
 add_test(NAME layers.CheckCatchesAViolation
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-layers.py --self-test)
 set_tests_properties(layers.IncludesFollowTheLayerOrder layers.CheckCatchesAViolation PROPERTIES LABELS unit)
+
+# The Debian package as a user gets it (docs/development.md "Install and package"): built by CPack,
+# unpacked into a scratch root, its programs run an installed example and render a snapshot.
+add_test(NAME package.DebianPackageInstallsAndRuns COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-package.sh
+                                                           ${PROJECT_BINARY_DIR})
+set_tests_properties(package.DebianPackageInstallsAndRuns PROPERTIES LABELS package TIMEOUT 600)

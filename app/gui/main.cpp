@@ -3,6 +3,7 @@
 #include <QCommandLineParser>
 #include <QDir>
 #include <QFileInfo>
+#include <QIcon>
 
 #include "core/base/version.h"
 #include "ui/widgets/main_window.h"
@@ -30,6 +31,9 @@ int main(int argc, char** argv) {
   QApplication::setApplicationName("railflex-gui");
   QApplication::setOrganizationName("RailFlex");
   QApplication::setApplicationVersion(railflex::kVersion);
+  QIcon icon;  // resources/icons, compiled in (app/CMakeLists.txt)
+  for (int size : {16, 32, 48, 64, 128, 256}) icon.addFile(QString(":/icons/railflex-%1.png").arg(size));
+  QApplication::setWindowIcon(icon);
 
   QCommandLineParser parser;
   parser.setApplicationDescription("RailFlex: railway vehicles with elastic wheelsets on elastic track.");
