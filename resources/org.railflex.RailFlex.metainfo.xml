@@ -2,7 +2,7 @@
 <component type="desktop-application">
   <id>org.railflex.RailFlex</id>
   <metadata_license>CC0-1.0</metadata_license>
-  <project_license>LicenseRef-proprietary</project_license>
+  <project_license>GPL-2.0-or-later</project_license>
   <name>RailFlex</name>
   <summary>Railway vehicles with elastic wheelsets on elastic track</summary>
   <description>

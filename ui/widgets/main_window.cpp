@@ -38,11 +38,11 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkRenderer.h>
 
-#include "core/base/version.h"
 #include "core/engine/model.h"
 #include "core/engine/wheelset_reduction.h"
 #include "core/results/result_display.h"
 #include "ui/scene/track_structure_view.h"
+#include "ui/widgets/about_text.h"
 #include "ui/widgets/background_job.h"
 #include "ui/widgets/modal_import_wizard.h"
 #include "ui/widgets/profile_window.h"
@@ -326,9 +326,7 @@ void MainWindow::createActions() {
 
   auto* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About RailFlex"), this, [this] {
-    QMessageBox::about(this, tr("About RailFlex"),
-                       tr("<b>RailFlex</b> %1<br>Railway vehicles with elastic wheelsets on elastic track.")
-                           .arg(QString::fromUtf8(railflex::kVersion)));
+    QMessageBox::about(this, tr("About RailFlex"), aboutText());
   });
 
   auto* tools = addToolBar(tr("Main"));
