@@ -5,6 +5,7 @@
 
 #include "app/cli/command.h"
 #include "core/base/error.h"
+#include "core/base/third_party.h"
 #include "core/base/version.h"
 
 namespace railflex::cli {
@@ -14,10 +15,22 @@ std::vector<CommandInfo>& commandRegistry() {
 }
 }  // namespace railflex::cli
 
+namespace {
+
+// "railflex <version>", then the linked libraries (for bug reports), as the GUI's About box lists them.
+std::string versionText() {
+  std::string text = std::string("railflex ") + railflex::kVersion + "\nbuilt with:";
+  for (const auto& l : railflex::coreLibraries())
+    text += "\n  " + l.name + (l.version.empty() ? "" : " " + l.version) + " (" + l.licence + ")";
+  return text + "\n  CLI11 " CLI11_VERSION " (BSD-3-Clause)";
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace railflex::cli;
   CLI::App app{"RailFlex: railway vehicle dynamics with elastic wheelsets and elastic track", "railflex"};
-  app.set_version_flag("--version", std::string("railflex ") + railflex::kVersion);
+  app.set_version_flag("--version", versionText());
   app.require_subcommand(1);
 
   auto& registry = commandRegistry();

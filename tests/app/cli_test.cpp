@@ -59,6 +59,8 @@ std::string exampleWith(const std::string& from, const std::string& to) {
 TEST(Cli, VersionAndHelp) {
   EXPECT_EQ(runCli("--version").code, 0);
   EXPECT_NE(runCli("--version").output.find("railflex 0."), std::string::npos);
+  // The linked libraries with their licences, for bug reports (core/base/third_party.cpp).
+  EXPECT_NE(runCli("--version").output.find("SUNDIALS (CVODE, IDA) 6.4.1 (BSD-3-Clause)"), std::string::npos);
   for (const char* sub : {"run", "validate", "export", "schema"}) {
     const auto r = runCli(std::string(sub) + " --help");
     EXPECT_EQ(r.code, 0) << sub;
