@@ -12,6 +12,7 @@
 #include "core/engine/equilibrium.h"
 #include "core/engine/model.h"
 #include "core/engine/run.h"
+#include "core/engine/single_wheelset_scenario.h"
 #include "core/engine/state.h"
 #include "core/model/scenario.h"
 #include "core/results/result_file.h"
@@ -33,19 +34,9 @@ json example(const std::string& name) {
 }
 
 json singleWheelset(const json& track = {{"length", 100}}) {
-  return {{"format", "railflex-scenario"},
-          {"version", 1},
-          {"vehicle",
-           {{"wheelsets",
-             {{{"name", "ws"},
-               {"mass", 1500.0},
-               {"inertia", {800.0, 120.0, 800.0}},
-               {"radius", 0.46},
-               {"conicity", 0.1},
-               {"contact_distance", 1.5},
-               {"position", 10.0}}}}}},
-          {"track", track},
-          {"simulation", {{"speed", 20.0}, {"end_time", 0.02}}}};
+  json doc = railflex::testing::singleWheelsetScenario(track, 20.0, 0.02);
+  doc["vehicle"]["wheelsets"][0]["position"] = 10.0;
+  return doc;
 }
 
 double channel(const engine::Model& model, const engine::State& state, const std::string& path) {

@@ -16,6 +16,7 @@
 #include "core/engine/equilibrium.h"
 #include "core/engine/model.h"
 #include "core/engine/run.h"
+#include "core/engine/single_wheelset_scenario.h"
 #include "core/engine/state.h"
 #include "test_support.h"
 
@@ -132,18 +133,8 @@ TEST(EquilibriumValidation, CurveBogieStartsWithoutTransient) {
 // (printed).
 TEST(EquilibriumValidation, SingleWheelsetCarriesItsWeightAtTheHertzApproach) {
   for (double speed : {5.0, 0.01}) {
-    const json doc = {{"format", "railflex-scenario"},
-                      {"version", 1},
-                      {"vehicle",
-                       {{"wheelsets",
-                         {{{"name", "ws"},
-                           {"mass", 1500.0},
-                           {"inertia", {800.0, 120.0, 800.0}},
-                           {"radius", 0.46},
-                           {"conicity", 0.1},
-                           {"contact_distance", 1.5}}}}}},
-                      {"track", {{"length", 100}, {"rail_head_radius", 0.3}}},
-                      {"simulation", {{"speed", speed}, {"end_time", 0.1}}}};
+    const json doc =
+        railflex::testing::singleWheelsetScenario({{"length", 100}, {"rail_head_radius", 0.3}}, speed, 0.1);
     const auto run = runScenario(doc);
     ASSERT_EQ(run->outcome.status, engine::RunStatus::Completed) << run->outcome.message;
     const double weight = 1500.0 * kGravity;
@@ -261,21 +252,9 @@ TEST(EquilibriumValidation, CurveStartIsTheSteadyCurvingForceBalance) {
 // with a message naming what did not settle and the way out (simulation.initial_state "given");
 // engine::initialState throws NumericalError; nothing crashes. The same scenarios start with "given".
 TEST(EquilibriumValidation, NoEquilibriumFailsTheRunNamingWhatDidNotSettle) {
-  const json base = {
-      {"format", "railflex-scenario"},
-      {"version", 1},
-      {"vehicle",
-       {{"wheelsets",
-         {{{"name", "ws"},
-           {"mass", 1500.0},
-           {"inertia", {800.0, 120.0, 800.0}},
-           {"radius", 0.46},
-           {"conicity", 0.1},
-           {"contact_distance", 1.5}}}},
-        {"bodies",
-         {{{"name", "lump"}, {"mass", 1000.0}, {"inertia", {100.0, 100.0, 100.0}}, {"position", {0, 0, 1.0}}}}}}},
-      {"track", {{"length", 100}}},
-      {"simulation", {{"speed", 5.0}, {"end_time", 0.1}}}};
+  json base = railflex::testing::singleWheelsetScenario({{"length", 100}}, 5.0, 0.1);
+  base["vehicle"]["bodies"] = {
+      {{"name", "lump"}, {"mass", 1000.0}, {"inertia", {100.0, 100.0, 100.0}}, {"position", {0, 0, 1.0}}}};
   json heavy = base;
   heavy["vehicle"]["force_elements"] = {
       {{"type", "point_to_point"},
