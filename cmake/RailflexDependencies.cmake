@@ -42,7 +42,7 @@ if(RAILFLEX_GUI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Test)
   find_package(VTK 9.1 REQUIRED COMPONENTS
     CommonCore CommonDataModel CommonColor CommonTransforms FiltersCore FiltersSources FiltersGeneral
-    FiltersModeling IOImage IOGeometry ImagingCore InteractionStyle RenderingCore RenderingOpenGL2
+    FiltersModeling IOImage IOGeometry IOXML ImagingCore InteractionStyle RenderingCore RenderingOpenGL2
     RenderingFreeType RenderingAnnotation RenderingContext2D RenderingContextOpenGL2 ChartsCore
     ViewsContext2D)
   # Visual meshes of bodies (STL, OBJ, glTF, ...) for the 3D view.

@@ -99,6 +99,16 @@ void addElasticChannels(const wheelrail::RailVehicleSystem& sys, size_t i, Chann
     const auto q = modal(c);
     for (int m = 0; m < nm; ++m) out[static_cast<size_t>(m)] = q[m];
   });
+  if (w.euler_shift) {
+    // The mesh's own angle (the body channel pitch is the wheel's, euler_remap.h): where the nodes of the
+    // non-rotating mesh are, for drawing the deformed wheelset (railflex export --vtk).
+    table.add({{fmt::format("/{}/elastic/frame_pitch", name), "rad",
+                "angle of the floating frame (the mesh) about the axle; the wheel's angle pitch less the turns it "
+                "was carried back by"}},
+              [body = w.body](const ChannelSample& c, std::span<double> out) {
+                out[0] = c.ws.mbs.tree.bodies[static_cast<size_t>(body)].angles[2];
+              });
+  }
   table.add(sideChannels(name, "elastic", kPoseChannels, "wheel"), [i](const ChannelSample& c, std::span<double> out) {
     size_t k = 0;
     for (size_t side = 0; side < 2; ++side)

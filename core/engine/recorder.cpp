@@ -251,6 +251,11 @@ Recorder::Recorder(const std::filesystem::path& file, const Model& model, double
   H5Dclose(impl_->fixedText("/run/channels", list.size(), list));
   const std::string scenario = model.scenarioDocument().dump(2);
   H5Dclose(impl_->fixedText("/run/scenario", scenario.size(), scenario));
+  // Where the scenario was read from: its relative paths (profiles, meshes, modal files) resolve against it
+  // when the run is post-processed (railflex export --vtk).
+  const std::string scenario_file =
+      model.scenario().file.empty() ? std::string() : std::filesystem::absolute(model.scenario().file).string();
+  if (!scenario_file.empty()) H5Dclose(impl_->fixedText("/run/scenario_file", scenario_file.size(), scenario_file));
   impl_->wall = impl_->scalar("/run/wall_seconds", "s");
   for (const auto& s : kStats) impl_->stats.push_back(impl_->scalar(std::string("/solver/") + s.name, s.unit));
   if (model.system().track().dynamics == wheelrail::TrackDynamics::Elastic)

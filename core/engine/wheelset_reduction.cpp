@@ -90,4 +90,13 @@ fe::ModalBody reducedWheelset(const std::filesystem::path& geometry, const model
   return body;
 }
 
+fe::ModalBody elasticWheelsetModal(const model::Scenario& s, size_t index) {
+  const auto& spec = s.wheelsets.at(index).elastic;
+  if (!spec.geometry.empty()) {
+    std::filesystem::path cached;
+    return reducedWheelset(wheelsetGeometryFile(s, index), spec.reduction, cached);
+  }
+  return fe::readRfmodal(s.file.parent_path() / spec.modal);
+}
+
 }  // namespace railflex::engine

@@ -33,6 +33,10 @@ std::filesystem::path wheelsetGeometryFile(const model::Scenario& s, size_t inde
 // Reduces (or reads from the cache) the wheelset geometry `geometry` with `spec`; `cached` receives the
 // cache file. Throws InputError for an unreadable geometry file and for reduction settings that do not
 // fit it (e.g. an interface set the mesh does not have).
+// The reduced body elastic wheelset `index` of `s` runs with, all its modes: its .rfmodal file (elastic.modal)
+// or its geometry reduced as above (elastic.geometry). Throws InputError naming the file.
+fe::ModalBody elasticWheelsetModal(const model::Scenario& s, size_t index);
+
 fe::ModalBody reducedWheelset(const std::filesystem::path& geometry, const model::WheelsetReductionSpec& spec,
                               std::filesystem::path& cached);
 

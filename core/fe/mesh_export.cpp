@@ -54,6 +54,15 @@ void writeInp(const std::filesystem::path& file, const Mesh& mesh, const InpOpti
   railflex::writeTextFileAtomic(file, inpText(mesh, options));
 }
 
+int vtkCellType(ElementType type) {
+  return type == ElementType::Hex8 ? 12 : 13;
+}
+
+const std::array<int, 8>& vtkNodeOrder(ElementType type) {
+  static constexpr std::array<int, 8> kHex = {0, 1, 2, 3, 4, 5, 6, 7}, kWedge = {0, 2, 1, 3, 5, 4, -1, -1};
+  return type == ElementType::Hex8 ? kHex : kWedge;
+}
+
 void writeVtu(const std::filesystem::path& file, const Mesh& mesh) {
   std::string out;
   out += "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n";
@@ -66,14 +75,12 @@ void writeVtu(const std::filesystem::path& file, const Mesh& mesh) {
   std::string offsets, types;
   for (const auto& el : mesh.elements) {
     const int n = nodeCount(el.type);
-    // VTK's wedge lists its first triangle with the normal pointing away from the second (C3D6: towards).
-    static constexpr int kWedgeToVtk[6] = {0, 2, 1, 3, 5, 4};
-    for (int a = 0; a < n; ++a)
-      out += fmt::format("{} ", el.nodes[el.type == ElementType::Wedge6 ? kWedgeToVtk[a] : a]);
+    const auto& order = vtkNodeOrder(el.type);
+    for (int a = 0; a < n; ++a) out += fmt::format("{} ", el.nodes[order[a]]);
     out += '\n';
     offset += n;
     offsets += fmt::format("{}\n", offset);
-    types += el.type == ElementType::Hex8 ? "12\n" : "13\n";  // VTK_HEXAHEDRON, VTK_WEDGE
+    types += fmt::format("{}\n", vtkCellType(el.type));
   }
   out += "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n" + offsets;
   out += "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n" + types;

@@ -1,5 +1,6 @@
 #pragma once
 // Mesh export: CalculiX / Abaqus input deck (.inp) and VTK unstructured grid (.vtu, ASCII XML).
+#include <array>
 #include <filesystem>
 #include <string>
 
@@ -21,6 +22,12 @@ struct InpOptions {
 // optional material and frequency step.
 std::string inpText(const Mesh& mesh, const InpOptions& options);
 void writeInp(const std::filesystem::path& file, const Mesh& mesh, const InpOptions& options);
+
+// VTK's cell type of an element (VTK_HEXAHEDRON 12, VTK_WEDGE 13) and its node order: VTK cell node a is
+// element node vtkNodeOrder(type)[a] (VTK's wedge lists its first triangle with the normal pointing away from
+// the second, CalculiX's C3D6 towards it).
+int vtkCellType(ElementType type);
+const std::array<int, 8>& vtkNodeOrder(ElementType type);
 
 // VTK XML unstructured grid with point data "section" and "predecessor" when the mesh was revolved.
 void writeVtu(const std::filesystem::path& file, const Mesh& mesh);

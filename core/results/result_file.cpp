@@ -87,6 +87,7 @@ RunInfo ResultFile::runInfo() const {
   info.message = readText(id(fid_), "/run/message");
   info.program_version = readText(id(fid_), "/run/program_version");
   info.scenario = readText(id(fid_), "/run/scenario");
+  info.scenario_file = readText(id(fid_), "/run/scenario_file");
   const auto wall = read("/run/wall_seconds");
   info.wall_seconds = wall.empty() ? 0 : wall[0];
   return info;

@@ -17,7 +17,8 @@ struct RunInfo {
   std::string status;  // running | completed | cancelled | failed
   std::string message;
   std::string program_version;
-  std::string scenario;  // JSON text of the scenario that ran
+  std::string scenario;       // JSON text of the scenario that ran
+  std::string scenario_file;  // absolute path it was read from ("" for older files and in-memory scenarios)
   double wall_seconds = 0;
 };
 

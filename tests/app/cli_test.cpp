@@ -160,6 +160,19 @@ TEST(Cli, RunWritesResultFileAndSaysWhere) {
   EXPECT_NE(r.output.find("results: " + (dir / "out" / "results.h5").string()), std::string::npos) << r.output;
   railflex::results::ResultFile results(dir / "out" / "results.h5");
   EXPECT_EQ(results.runInfo().status, "completed");
+  EXPECT_EQ(fs::path(results.runInfo().scenario_file), fs::absolute(file));
+
+  // The run for ParaView (tests/ui/scene/run_export_validation.cpp checks the fields).
+  const auto vtk = runCli("export " + (dir / "out" / "results.h5").string() + " --vtk " + (dir / "vtk").string() +
+                          " --from 0.1 --to 0.2 --every 10");
+  ASSERT_EQ(vtk.code, 0) << vtk.output;
+  EXPECT_NE(vtk.output.find("vtk: " + (dir / "vtk" / "results.pvd").string() + " (3 times; parts wheelset1 rails)"),
+            std::string::npos)
+      << vtk.output;
+  const auto bad =
+      runCli("export " + (dir / "out" / "results.h5").string() + " --vtk " + (dir / "vtk").string() + " --every 0");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.output.find("--every: expected a whole number >= 1, got 0"), std::string::npos) << bad.output;
 }
 
 TEST(Cli, ValidateReportsAllErrorsWithPointers) {
