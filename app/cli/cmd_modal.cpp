@@ -20,6 +20,7 @@ namespace {
 struct ModalOptions {
   std::string mesh;
   std::string format = "auto";
+  std::string units = "m-kg-s";  // of the FE files (fe::io::UnitSystem)
   double E = 2.1e11, nu = 0.3, rho = 7850;
   bool material_given = false;
   std::string element = "hex8i";
@@ -46,11 +47,14 @@ int runModal(const ModalOptions& o) {
   if (isWheelset(o)) {
     if (!o.stiffness_matrix.empty() || !o.mass_matrix.empty() || !o.shapes.empty())
       throw InputError(o.mesh, "--stiffness-matrix/--mass-matrix/--shapes", "matrices and shapes need an FE mesh file");
+    if (o.units != "m-kg-s")
+      throw InputError(o.mesh, "--units", "a wheelset file is in SI (m-kg-s); --units applies to FE files");
     model.mesh = fe::loadMesh(o.mesh, o.format);
   } else {
     fe::io::ImportRequest req;
     req.mesh = o.mesh;
     req.format = o.format;
+    req.units = fe::io::parseUnitSystem(o.units, o.mesh, "--units");
     req.stiffness = o.stiffness_matrix;
     req.mass = o.mass_matrix;
     req.dof_map = o.dof_map;
@@ -97,6 +101,7 @@ int runModal(const ModalOptions& o) {
     j["elements"] = mesh.elementCount();
     j["dofs"] = mesh.dofCount();
     j["fixed_dofs"] = static_cast<int>(std::count(fixed.begin(), fixed.end(), true));
+    j["units"] = o.units;
     j["stiffness"] = model.hasStiffness() ? "imported" : "railflex";
     j["mass"] = model.hasMass() ? "imported" : "railflex";
     j["warnings"] = check.warnings;
@@ -144,6 +149,10 @@ const RegisterCommand registration{
       app.add_option("MESH", o->mesh, "Mesh file (.inp, .bdf/.nas, .cdb, .unv) or wheelset file (.json)")->required();
       app.add_option("--format", o->format, "auto|calculix|abaqus|nastran|ansys|unv|wheelset")
           ->check(CLI::IsMember({"auto", "calculix", "abaqus", "nastran", "ansys", "unv", "wheelset"}));
+      app.add_option("--units", o->units,
+                     fmt::format("unit system the FE files are written in ({}; default m-kg-s), converted to SI; "
+                                 "--E and --rho stay in SI",
+                                 fmt::join(fe::io::unitSystemNames(), ", ")));
       app.add_option("--E", o->E, "Young's modulus [Pa] (default: the file's MAT1, else steel)")
           ->check(CLI::PositiveNumber)
           ->each(material);

@@ -17,6 +17,7 @@ namespace {
 struct ReduceOptions {
   std::string input;
   std::string format = "auto";
+  std::string units = "m-kg-s";  // of the FE files (fe::io::UnitSystem)
   std::vector<std::string> interface_sets;
   int modes = 0;
   double fmax = 0;
@@ -46,12 +47,15 @@ int runReduce(const ReduceOptions& o) {
   if (is_wheelset) {
     if (!o.stiffness_matrix.empty() || !o.mass_matrix.empty())
       throw InputError(o.input, "--stiffness-matrix/--mass-matrix", "matrices need an FE mesh file");
+    if (o.units != "m-kg-s")
+      throw InputError(o.input, "--units", "a wheelset file is in SI (m-kg-s); --units applies to FE files");
     in.mesh = fe::loadMesh(o.input, o.format);
     if (!o.material_given) in.material = fe::readWheelsetFile(o.input).material;
   } else {
     fe::io::ImportRequest req;
     req.mesh = o.input;
     req.format = o.format;
+    req.units = fe::io::parseUnitSystem(o.units, o.input, "--units");
     req.stiffness = o.stiffness_matrix;
     req.mass = o.mass_matrix;
     req.dof_map = o.dof_map;
@@ -67,6 +71,7 @@ int runReduce(const ReduceOptions& o) {
       in.matrices = fe::io::analysisMatrices(model, in.material, in.assembly);
     for (size_t i = 1; i < model.files.size(); ++i) hashes += fe::hashFile(model.files[i]);
     in.mesh = std::move(model.mesh);
+    in.units = fe::io::toString(req.units);
   }
   in.cb.interface_sets = o.interface_sets;
   in.cb.fixed_interface_modes = o.modes > 0 ? o.modes : 20;
@@ -130,6 +135,10 @@ const RegisterCommand registration{
       app.add_option("INPUT", o->input, "Mesh file (.inp, .bdf/.nas, .cdb, .unv) or wheelset file (.json)")->required();
       app.add_option("--format", o->format, "auto|calculix|abaqus|nastran|ansys|unv|wheelset")
           ->check(CLI::IsMember({"auto", "calculix", "abaqus", "nastran", "ansys", "unv", "wheelset"}));
+      app.add_option("--units", o->units,
+                     fmt::format("unit system the FE files are written in ({}; default m-kg-s), converted to SI; "
+                                 "--E and --rho stay in SI",
+                                 fmt::join(fe::io::unitSystemNames(), ", ")));
       app.add_option("--interface", o->interface_sets, "interface node sets, each tied to a 6-DOF point")
           ->required()
           ->delimiter(',');

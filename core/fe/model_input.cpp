@@ -39,6 +39,8 @@ std::string reductionHash(const ReductionInputs& in) {
   j["damping"] = in.cb.damping_ratio;
   j["format_version"] = 1;
   if (in.matrices.K.rows() > 0) j["imported_matrices"] = true;
+  // The same files read in another unit system are another body; SI sources keep their old hash.
+  if (in.units != "m-kg-s") j["units"] = in.units;
   // Keys of the static correction only when there is one: reductions without it keep their hash.
   if (in.cb.static_correction != StaticCorrection::None) {
     // The set's name and its loads (surface, direction, harmonic, sine): a changed set reduces again.
@@ -83,6 +85,7 @@ ModalBody reduce(const ReductionInputs& in) {
   nlohmann::json p;
   p["source"] = in.source;
   p["source_hash"] = in.source_hash;
+  p["source_units"] = in.units;
   p["method"] = "Craig-Bampton, rigid interface ties, orthogonalized, rigid-body modes removed";
   p["fixed_interface_modes"] = cb.fixed_interface_hz.size();
   p["static_correction"] = b.static_correction;

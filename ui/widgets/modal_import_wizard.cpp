@@ -69,6 +69,15 @@ ModalFilesPage::ModalFilesPage(ModalSession& session, QWidget* parent)
   format_->addItem("ANSYS .cdb", "ansys");
   format_->addItem("Universal file .unv", "unv");
   form->addRow(tr("Format:"), format_);
+  units_ = new QComboBox;  // docs/fe-import.md "Units": the files carry none, the user says which
+  units_->setObjectName("units");
+  for (const auto& name : fe::io::unitSystemNames())
+    units_->addItem(
+        QString("%1 (%2)").arg(toQ(name), toQ(fe::io::derivedUnits(fe::io::parseUnitSystem(name)))), toQ(name));
+  units_->setToolTip(
+      tr("The consistent unit system the FE files are written in; mesh, matrices, mode shapes and the file's "
+         "material are converted to SI on import (the material below is always in SI)."));
+  form->addRow(tr("Units of the files:"), units_);
   stiffness_ = fileRow(form, tr("Stiffness matrix:"), tr("Matrices (*.sti *.mtx *.hb *.rb *.txt);;All files (*)"));
   mass_ = fileRow(form, tr("Mass matrix:"), tr("Matrices (*.mas *.mtx *.hb *.rb *.txt);;All files (*)"));
   dof_map_ = fileRow(form, tr("DOF map:"), tr("Equation maps (*.dof *.mapping);;All files (*)"));
@@ -175,6 +184,7 @@ QLineEdit* ModalFilesPage::fileRow(QFormLayout* form, const QString& label, cons
 void ModalFilesPage::setInputs(const ModalImportInputs& in) {
   mesh_->setText(toQ(in.request.mesh.string()));
   format_->setCurrentIndex(std::max(0, format_->findData(toQ(in.request.format))));
+  units_->setCurrentIndex(std::max(0, units_->findData(toQ(fe::io::toString(in.request.units)))));
   stiffness_->setText(toQ(in.request.stiffness.string()));
   mass_->setText(toQ(in.request.mass.string()));
   dof_map_->setText(toQ(in.request.dof_map.string()));
@@ -191,6 +201,7 @@ ModalImportInputs ModalFilesPage::inputs() const {
   const auto path = [](const QLineEdit* e) { return std::filesystem::path(e->text().trimmed().toStdString()); };
   in.request.mesh = path(mesh_);
   in.request.format = format_->currentData().toString().toStdString();
+  in.request.units = fe::io::parseUnitSystem(units_->currentData().toString().toStdString(), "", "units");
   in.request.stiffness = path(stiffness_);
   in.request.mass = path(mass_);
   in.request.dof_map = path(dof_map_);

@@ -58,7 +58,7 @@ class ModalFilesPage : public QWizardPage {
   BackgroundJob* job_;
   QWidget* inputs_box_;
   QLineEdit *mesh_, *stiffness_, *mass_, *dof_map_, *shapes_;
-  QComboBox *format_, *element_, *mass_type_;
+  QComboBox *format_, *units_, *element_, *mass_type_;
   QDoubleSpinBox *E_, *nu_, *rho_;
   QProgressBar* progress_;
   QPushButton* cancel_;

@@ -196,6 +196,7 @@ void ModalReductionPage::reduce() {
   settings.cb.damping_ratio = damping_->value() / 100;
   settings.cb.compare_full_model = compare_->isChecked();
   settings.source = session_.inputs.request.mesh.string();
+  settings.units = fe::io::toString(session_.inputs.request.units);
   const auto model = session_.model;
   const auto system = session_.system;
   const int revision = session_.revision;

@@ -181,6 +181,7 @@ ImportedModel importModel(const ImportRequest& r) {
       throw InputError(r.shapes.string(), "", "expected mode shapes in a .frd, .pch or .unv file");
     }
   }
+  convertToSi(m, r.units);
   return m;
 }
 

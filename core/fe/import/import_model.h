@@ -8,6 +8,7 @@
 
 #include "core/fe/element.h"
 #include "core/fe/import/imported_model.h"
+#include "core/fe/import/unit_system.h"
 
 namespace railflex::fe::io {
 
@@ -18,12 +19,14 @@ struct ImportRequest {
   std::filesystem::path mass;
   std::filesystem::path dof_map;  // CalculiX .dof / ANSYS .mapping (empty: beside the stiffness file, same stem)
   std::filesystem::path shapes;   // .frd / .pch (a .unv mesh brings its own modes)
+  UnitSystem units = UnitSystem::MeterKilogramSecond;  // the files' units; the model is converted to SI
 };
 
 // The mesh format of `file`: `format` unless "auto", else by extension (.inp, .bdf/.nas/.blk/.dat,
 // .cdb, .unv/.uff), else by content. Throws InputError when it cannot tell.
 std::string detectMeshFormat(const std::filesystem::path& file, const std::string& format);
 
+// Everything the request names, read and converted from `request.units` to SI.
 ImportedModel importModel(const ImportRequest& request);
 
 // K and M to analyse: the imported ones, RailFlex's own (assembled from `material`, `assembly`) where

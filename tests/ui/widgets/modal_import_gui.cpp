@@ -19,6 +19,7 @@
 
 #include <QAbstractButton>
 #include <QAction>
+#include <QComboBox>
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QLabel>
@@ -226,6 +227,27 @@ TEST(ModalImportWizard, NastranBarTakesTheFilesMaterial) {
   ASSERT_NE(wizard.session().eigen, nullptr);
   for (int i = 6; i < 16; ++i)
     EXPECT_NEAR(wizard.session().eigen->frequencies_hz[i] / wizard.session().model->frequencies_hz[i], 1.0, 1e-5);
+  wizard.close();
+}
+
+// The units combo of the files page reaches the import: the SI bar declared as written in mm-t-s becomes a
+// bar 1 mm long (coordinates x 1e-3), whose own mass with the wizard's SI material is 78.5 kg x 1e-9.
+TEST(ModalImportWizard, UnitsComboScalesTheImport) {
+  testing::guiApplication();
+  ModalImportWizard wizard;
+  wizard.filesPage()->setInputs(calculixBar());
+  auto* units = wizard.filesPage()->findChild<QComboBox*>("units");
+  ASSERT_NE(units, nullptr);
+  EXPECT_EQ(units->currentData().toString(), "m-kg-s");
+  EXPECT_EQ(units->count(), 4);
+  units->setCurrentIndex(units->findData("mm-t-s"));
+  wizard.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&wizard));
+  nextFromFiles(wizard);
+  ASSERT_EQ(wizard.currentId(), ModalImportWizard::StatisticsPage) << wizard.filesPage()->errorText().toStdString();
+  EXPECT_EQ(wizard.session().inputs.request.units, fe::io::UnitSystem::MillimeterTonneSecond);
+  EXPECT_DOUBLE_EQ(wizard.session().model->mesh.nodes[98].x(), 1e-3);
+  EXPECT_NEAR(wizard.session().statistics.mass / 78.5e-9, 1.0, 1e-10);
   wizard.close();
 }
 
