@@ -173,7 +173,7 @@ TEST_P(FeImportUnits, AbaqusMatricesImportToTheSiOnes) {
   EXPECT_LT(relativeDifference(b.M, a.M), 1e-12);
   EXPECT_NEAR(translationMass(b.M) / kBarMass, 1.0, 1e-12);
   // The entries agree to an ulp or two; the eigenvalues then agree to that times the condition
-  // lambda_max / lambda_i (1.3e4 for mode 7 of this mesh): measured 1.9e-12.
+  // lambda_max / lambda_i (large for the lowest elastic modes): measured 1.9e-12.
   const auto fa = denseFrequencies(a.K, a.M), fb = denseFrequencies(b.K, b.M);
   for (int i = 0; i < 10; ++i) EXPECT_NEAR(fb[i] / fa[i], 1.0, 1e-11) << "mode " << i + 7;
   EXPECT_GT(fa[0], 100.0);  // an elastic mode, not a rigid one
