@@ -20,9 +20,9 @@ struct ReductionInputs {
   IsotropicMaterial material;
   AssemblyOptions assembly;
   CraigBamptonOptions cb;
-  SystemMatrices matrices;  // imported full K and M over the mesh's DOFs (empty: assembled from the material)
-  std::string source_hash;  // hash of the source file(s)
-  std::string source;       // source description for the provenance
+  SystemMatrices matrices;       // imported full K and M over the mesh's DOFs (empty: assembled from the material)
+  std::string source_hash;       // hash of the source file(s)
+  std::string source;            // source description for the provenance
   std::string units = "m-kg-s";  // unit system of the source files (already converted to SI in the mesh and matrices)
 };
 

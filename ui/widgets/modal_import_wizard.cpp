@@ -72,8 +72,8 @@ ModalFilesPage::ModalFilesPage(ModalSession& session, QWidget* parent)
   units_ = new QComboBox;  // docs/fe-import.md "Units": the files carry none, the user says which
   units_->setObjectName("units");
   for (const auto& name : fe::io::unitSystemNames())
-    units_->addItem(
-        QString("%1 (%2)").arg(toQ(name), toQ(fe::io::derivedUnits(fe::io::parseUnitSystem(name)))), toQ(name));
+    units_->addItem(QString("%1 (%2)").arg(toQ(name), toQ(fe::io::derivedUnits(fe::io::parseUnitSystem(name)))),
+                    toQ(name));
   units_->setToolTip(
       tr("The consistent unit system the FE files are written in; mesh, matrices, mode shapes and the file's "
          "material are converted to SI on import (the material below is always in SI)."));

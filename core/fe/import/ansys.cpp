@@ -65,7 +65,8 @@ AnsysArchive readAnsysCdb(const std::filesystem::path& file) {
   LineReader in(file);
   std::string line;
   while (in.next(line)) {
-    const auto t = trimmed(line);
+    // A command line may end in a "!" comment (CDWRITE writes "CMBLOCK,NAME,NODE,  7  ! users node ...").
+    const auto t = trimmed(std::string_view(line).substr(0, line.find('!')));
     const auto u = upperCase(t);
     if (u.rfind("ET,", 0) == 0) {
       const auto f = splitFields(t, ',');

@@ -12,6 +12,7 @@
 #include "core/fe/import/ansys.h"
 #include "core/fe/import/calculix.h"
 #include "core/fe/import/matrix_files.h"
+#include "core/fe/import/mesh_fixup.h"
 #include "core/fe/import/nastran.h"
 #include "core/fe/import/text_fields.h"
 #include "core/fe/import/unv.h"
@@ -179,6 +180,23 @@ ImportedModel importModel(const ImportRequest& r) {
       m.frequencies_hz = u.frequencies_hz;
     } else {
       throw InputError(r.shapes.string(), "", "expected mode shapes in a .frd, .pch or .unv file");
+    }
+  }
+  // Nodes on no solid element (a deck's shells, beams, masses) have no stiffness of RailFlex's own: without
+  // the tool's matrices (which hold theirs) they are left out, and with them their rows of the modes.
+  if (!m.hasStiffness() && !m.hasMass()) {
+    const int before = m.mesh.nodeCount();
+    const auto kept = dropUnusedNodes(m.mesh);
+    if (static_cast<int>(kept.size()) < before) {
+      m.warnings.push_back(
+          fmt::format("{} of {} nodes are on no solid element (shell, beam or point nodes of the "
+                      "file): left out",
+                      before - static_cast<int>(kept.size()), before));
+      std::vector<int> dofs;
+      for (int k : kept)
+        for (int d = 0; d < 3; ++d) dofs.push_back(3 * k + d);
+      if (m.modes.size() > 0) m.modes = Eigen::MatrixXd(m.modes(dofs, Eigen::all));
+      m.fixed.assign(m.mesh.dofCount(), false);
     }
   }
   convertToSi(m, r.units);

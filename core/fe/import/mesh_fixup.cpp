@@ -1,6 +1,7 @@
 #include "core/fe/import/mesh_fixup.h"
 
 #include <utility>
+#include <vector>
 
 #include "core/fe/element.h"
 
@@ -28,6 +29,35 @@ int orientElements(Mesh& mesh) {
     ++flipped;
   }
   return flipped;
+}
+
+std::vector<int> dropUnusedNodes(Mesh& mesh) {
+  std::vector<int> renumbered(mesh.nodeCount(), -1), kept;
+  for (const auto& e : mesh.elements)
+    for (int i = 0; i < nodeCount(e.type); ++i) renumbered[e.nodes[i]] = 0;
+  for (int k = 0; k < mesh.nodeCount(); ++k)
+    if (renumbered[k] == 0) {
+      renumbered[k] = static_cast<int>(kept.size());
+      kept.push_back(k);
+    }
+  if (static_cast<int>(kept.size()) == mesh.nodeCount()) return kept;
+  if (mesh.node_ids.empty())
+    for (int k = 0; k < mesh.nodeCount(); ++k) mesh.node_ids.push_back(k + 1);
+  for (size_t i = 0; i < kept.size(); ++i) {  // kept[i] >= i: moving down never overwrites a kept node
+    mesh.nodes[i] = mesh.nodes[kept[i]];
+    mesh.node_ids[i] = mesh.node_ids[kept[i]];
+  }
+  mesh.nodes.resize(kept.size());
+  mesh.node_ids.resize(kept.size());
+  for (auto& e : mesh.elements)
+    for (int i = 0; i < nodeCount(e.type); ++i) e.nodes[i] = renumbered[e.nodes[i]];
+  for (auto& [name, set] : mesh.node_sets) {
+    std::vector<int> out;
+    for (int k : set)
+      if (renumbered[k] >= 0) out.push_back(renumbered[k]);  // stays sorted: the renumbering keeps the order
+    set = std::move(out);
+  }
+  return kept;
 }
 
 }  // namespace railflex::fe::io

@@ -259,8 +259,14 @@ PunchModes readNastranPunch(const std::filesystem::path& file, const Mesh& mesh)
         in_mode = false;
       } else if (u.rfind("$EIGENVECTOR", 0) == 0) {
         eigenvector_block = true;
-      } else if (u.rfind("$COMPLEX", 0) == 0 && eigenvector_block) {
-        in.fail("complex eigenvectors are not supported (real SOL 103 output expected)");
+      } else if ((u.rfind("$COMPLEX", 0) == 0 || u.rfind("$REAL-IMAGINARY", 0) == 0 ||
+                  u.rfind("$MAGNITUDE-PHASE", 0) == 0) &&
+                 eigenvector_block) {
+        // What SOL 107/110 punch (complex eigenvalue analysis): MSC writes "$REAL-IMAGINARY OUTPUT".
+        in.fail(
+            fmt::format("complex eigenvectors (\"{}\", SOL 107/110) are not supported; RailFlex reads the "
+                        "real eigenvectors of SOL 103 (\"$REAL OUTPUT\")",
+                        t));
       } else if (u.rfind("$EIGENVALUE", 0) == 0 && eigenvector_block) {
         const auto eq = u.find('='), mode_at = u.find("MODE");
         if (eq == std::string::npos || mode_at == std::string::npos || mode_at < eq)

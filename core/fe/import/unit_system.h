@@ -23,11 +23,11 @@ struct UnitFactors {
   double mass = 1;    // [kg]
   double time = 1;    // [s]
 
-  double force() const { return mass * length / (time * time); }  // [N]
-  double stiffness() const { return force() / length; }           // [N/m]
-  double stress() const { return force() / (length * length); }   // [Pa]
+  double force() const { return mass * length / (time * time); }        // [N]
+  double stiffness() const { return force() / length; }                 // [N/m]
+  double stress() const { return force() / (length * length); }         // [Pa]
   double density() const { return mass / (length * length * length); }  // [kg/m^3]
-  double frequency() const { return 1 / time; }                   // [Hz]
+  double frequency() const { return 1 / time; }                         // [Hz]
 };
 
 // The accepted names, in the order the documentation and the GUI list them.

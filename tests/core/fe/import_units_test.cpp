@@ -10,9 +10,9 @@
 #include <numbers>
 #include <sstream>
 
-#include <Eigen/Eigenvalues>
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include "core/fe/import/import_model.h"
 #include "core/fe/import/text_fields.h"
@@ -219,17 +219,17 @@ INSTANTIATE_TEST_SUITE_P(Systems, FeImportUnits,
 
 TEST(FeImportUnitSystem, FactorsOfTheDerivedUnits) {
   const auto mm_t_s = io::unitFactors(UnitSystem::MillimeterTonneSecond);
-  EXPECT_DOUBLE_EQ(mm_t_s.force(), 1.0);          // N
-  EXPECT_DOUBLE_EQ(mm_t_s.stress(), 1e6);         // MPa
-  EXPECT_DOUBLE_EQ(mm_t_s.density(), 1e12);       // t/mm^3
-  EXPECT_DOUBLE_EQ(mm_t_s.stiffness(), 1e3);      // N/mm
+  EXPECT_DOUBLE_EQ(mm_t_s.force(), 1.0);      // N
+  EXPECT_DOUBLE_EQ(mm_t_s.stress(), 1e6);     // MPa
+  EXPECT_DOUBLE_EQ(mm_t_s.density(), 1e12);   // t/mm^3
+  EXPECT_DOUBLE_EQ(mm_t_s.stiffness(), 1e3);  // N/mm
   const auto mm_kg_ms = io::unitFactors(UnitSystem::MillimeterKilogramMillisecond);
-  EXPECT_DOUBLE_EQ(mm_kg_ms.force(), 1e3);        // kN
-  EXPECT_DOUBLE_EQ(mm_kg_ms.stress(), 1e9);       // GPa
-  EXPECT_DOUBLE_EQ(mm_kg_ms.density(), 1e9);      // kg/mm^3
-  EXPECT_DOUBLE_EQ(mm_kg_ms.frequency(), 1e3);    // 1/ms = kHz
+  EXPECT_DOUBLE_EQ(mm_kg_ms.force(), 1e3);      // kN
+  EXPECT_DOUBLE_EQ(mm_kg_ms.stress(), 1e9);     // GPa
+  EXPECT_DOUBLE_EQ(mm_kg_ms.density(), 1e9);    // kg/mm^3
+  EXPECT_DOUBLE_EQ(mm_kg_ms.frequency(), 1e3);  // 1/ms = kHz
   const auto in_lbf_s = io::unitFactors(UnitSystem::InchPoundForceSecond);
-  EXPECT_NEAR(in_lbf_s.force(), 4.4482216152605, 1e-13);         // lbf
+  EXPECT_NEAR(in_lbf_s.force(), 4.4482216152605, 1e-13);           // lbf
   EXPECT_NEAR(in_lbf_s.stress() / 6894.757293168361, 1.0, 1e-14);  // psi
   EXPECT_NEAR(in_lbf_s.mass / 175.12683524647636, 1.0, 1e-14);     // lbf s^2/in
   // Steel: 7850 kg/m^3 is 7.345e-4 lbf s^2/in^4 (the value US decks carry).
