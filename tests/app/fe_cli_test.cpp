@@ -216,6 +216,42 @@ TEST(FeCli, ModalChecksImportedModes) {
   EXPECT_NE(k.err.find("warning: no mass matrix given"), std::string::npos) << k.err;
 }
 
+// --units: the Patran deck in inches (tests/data/fe/nastran/fsi.bdf, MAT1 1.+7 psi) gives the same
+// frequencies whatever the units; a reduction in other units is another body (new hash) with its mass in
+// kg and its units in the provenance; an unknown name lists the accepted ones.
+TEST(FeCli, UnitsOption) {
+  const auto deck = fixture("nastran/fsi.bdf");
+  const auto inches = parseJson(runCli("modal " + deck + " --units in-lbf-s --modes 10 --json"));
+  const auto plain = parseJson(runCli("modal " + deck + " --modes 10 --json"));
+  EXPECT_EQ(inches["units"], "in-lbf-s");
+  EXPECT_EQ(inches["nodes"], 27);
+  const auto fi = frequencies(inches), fp = frequencies(plain);
+  ASSERT_EQ(fi.size(), 10u);
+  for (size_t i = 6; i < 10; ++i) EXPECT_NEAR(fi[i] / fp[i], 1.0, 1e-9) << i;
+  // The bar (MAT1 7850, 1 m = 1e3 mm long) read as mm-t-s: 78.5 t of mass, 78.5e3 kg.
+  const auto dir = scratchDir();
+  const auto reduce = [&](const std::string& units) {
+    return parseJson(runCli("reduce " + fixture("nastran/bar_free.bdf") + " --interface SPC1_1 --modes 4 --units " +
+                            units + " --out " + (dir / "bar.rfmodal").string() + " --json"));
+  };
+  const auto si = reduce("m-kg-s"), mm = reduce("mm-t-s");
+  EXPECT_FALSE(mm["reused"].get<bool>());
+  EXPECT_NE(si["input_hash"], mm["input_hash"]);
+  EXPECT_NEAR(si["mass"].get<double>() / 78.5, 1.0, 1e-12);
+  EXPECT_NEAR(mm["mass"].get<double>() / 78.5e3, 1.0, 1e-12);
+  EXPECT_NE(railflex::fe::readRfmodal(dir / "bar.rfmodal").provenance.find("\"source_units\":\"mm-t-s\""),
+            std::string::npos);
+  const auto bad = runCli("modal " + deck + " --units mm-N-s");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("--units: unknown unit system \"mm-N-s\"; expected one of m-kg-s, mm-t-s, mm-kg-ms, "
+                         "in-lbf-s"),
+            std::string::npos)
+      << bad.err;
+  const auto wheelset = runCli("modal " + fixture("wheelset_coarse.json") + " --units mm-t-s");
+  EXPECT_EQ(wheelset.code, 2);
+  EXPECT_NE(wheelset.err.find("a wheelset file is in SI"), std::string::npos) << wheelset.err;
+}
+
 TEST(FeCli, ReduceWritesAnRfmodalThatReadsBack) {
   const auto dir = scratchDir();
   const auto out = dir / "bar.rfmodal";

@@ -1,5 +1,6 @@
 #include "core/fe/import/mesh_fixup.h"
 
+#include <iterator>
 #include <utility>
 #include <vector>
 
@@ -51,11 +52,13 @@ std::vector<int> dropUnusedNodes(Mesh& mesh) {
   mesh.node_ids.resize(kept.size());
   for (auto& e : mesh.elements)
     for (int i = 0; i < nodeCount(e.type); ++i) e.nodes[i] = renumbered[e.nodes[i]];
-  for (auto& [name, set] : mesh.node_sets) {
+  for (auto it = mesh.node_sets.begin(); it != mesh.node_sets.end();) {
     std::vector<int> out;
-    for (int k : set)
+    for (int k : it->second)
       if (renumbered[k] >= 0) out.push_back(renumbered[k]);  // stays sorted: the renumbering keeps the order
-    set = std::move(out);
+    it->second = std::move(out);
+    // A set of left-out nodes only (a deck's SPC1 on its shell grids) is gone with them.
+    it = it->second.empty() ? mesh.node_sets.erase(it) : std::next(it);
   }
   return kept;
 }
