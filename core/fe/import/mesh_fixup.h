@@ -16,9 +16,9 @@ Element tetraAsWedge(int a, int b, int c, int d);
 int orientElements(Mesh& mesh);
 
 // Removes the nodes no element uses (a deck's shell, beam or mass nodes beside its solids), which would
-// leave the stiffness singular, and takes them out of the node sets (a set left empty is removed); the
-// external numbers stay (node_ids
-// is filled with k + 1 first if it was empty). Returns the former index of every node kept.
+// leave the stiffness singular, and takes them out of the node sets (a set left empty is removed). The
+// external numbers stay (node_ids is filled with k + 1 first if it was empty). Returns the former index
+// of every node kept.
 std::vector<int> dropUnusedNodes(Mesh& mesh);
 
 }  // namespace railflex::fe::io
