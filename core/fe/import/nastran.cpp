@@ -262,7 +262,7 @@ PunchModes readNastranPunch(const std::filesystem::path& file, const Mesh& mesh)
       } else if ((u.rfind("$COMPLEX", 0) == 0 || u.rfind("$REAL-IMAGINARY", 0) == 0 ||
                   u.rfind("$MAGNITUDE-PHASE", 0) == 0) &&
                  eigenvector_block) {
-        // What SOL 107/110 punch (complex eigenvalue analysis): MSC writes "$REAL-IMAGINARY OUTPUT".
+        // SOL 107/110 (complex eigenvalues) punch these; MSC Nastran writes "$REAL-IMAGINARY OUTPUT".
         in.fail(
             fmt::format("complex eigenvectors (\"{}\", SOL 107/110) are not supported; RailFlex reads the "
                         "real eigenvectors of SOL 103 (\"$REAL OUTPUT\")",
