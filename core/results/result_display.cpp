@@ -7,7 +7,8 @@
 
 namespace railflex::results {
 
-DisplayUnit displayUnit(const std::string& si_unit) {
+DisplayUnit displayUnit(const std::string& si_unit, UnitSystem system) {
+  if (system == UnitSystem::SI) return {si_unit, 1.0};
   if (si_unit == "m") return {"mm", 1e3};
   if (si_unit == "N") return {"kN", 1e-3};
   if (si_unit == "N m") return {"kN m", 1e-3};

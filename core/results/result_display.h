@@ -13,8 +13,12 @@ struct DisplayUnit {
   std::string unit;    // shown, e.g. "mm"
   double scale = 1.0;  // SI value times scale = shown value
 };
-// m -> mm, N -> kN, N m -> kN m, Pa -> MPa, rad -> mrad; every other unit as it is.
-DisplayUnit displayUnit(const std::string& si_unit);
+// The units results are shown in (the GUI's preference, docs/gui.md "Preferences").
+enum class UnitSystem {
+  Engineering,  // m -> mm, N -> kN, N m -> kN m, Pa -> MPa, rad -> mrad; every other unit as it is
+  SI,           // every unit as the result file stores it
+};
+DisplayUnit displayUnit(const std::string& si_unit, UnitSystem system = UnitSystem::Engineering);
 
 // At most about `max_points` points of (x, y) with the minimum and the maximum of each of max_points / 2
 // equal index buckets, in their order: the drawn envelope is the signal's. Shorter inputs are copied.

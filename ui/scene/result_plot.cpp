@@ -46,15 +46,17 @@ void styleAxis(vtkAxis* axis, const std::string& title) {
 }  // namespace
 
 std::vector<PlotPanel> standardPanels(const std::vector<engine::Channel>& channels,
-                                      const std::vector<std::string>& wheelset_names) {
-  PlotPanel lateral{"Lateral displacement of the wheelsets", "y [mm]", {}};
-  PlotPanel normal{"Wheel-rail normal forces", "N [kN]", {}};
+                                      const std::vector<std::string>& wheelset_names, results::UnitSystem units) {
+  const auto length = results::displayUnit("m", units);
+  const auto force = results::displayUnit("N", units);
+  PlotPanel lateral{"Lateral displacement of the wheelsets", "y [" + length.unit + "]", {}};
+  PlotPanel normal{"Wheel-rail normal forces", "N [" + force.unit + "]", {}};
   for (const auto& name : wheelset_names) {
     const int y = engine::findChannel(channels, "/" + name + "/y");
-    if (y >= 0) lateral.series.push_back({name + " y", y, 1e3});
+    if (y >= 0) lateral.series.push_back({name + " y", y, length.scale});
     for (const char* side : {"left", "right"}) {
       const int fn = engine::findChannel(channels, "/" + name + "/contact/" + side + "/fn");
-      if (fn >= 0) normal.series.push_back({name + " " + side, fn, 1e-3});
+      if (fn >= 0) normal.series.push_back({name + " " + side, fn, force.scale});
     }
   }
   std::vector<PlotPanel> panels;
@@ -70,6 +72,12 @@ ResultPlot::ResultPlot() {
 }
 
 ResultPlot::~ResultPlot() = default;
+
+std::vector<PlotPanel> ResultPlot::panels() const {
+  std::vector<PlotPanel> out;
+  for (const auto& p : panels_) out.push_back(p.spec);
+  return out;
+}
 
 vtkRenderer* ResultPlot::renderer() const {
   return view_->GetRenderer();

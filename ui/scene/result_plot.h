@@ -9,6 +9,7 @@
 #include <vtkSmartPointer.h>
 
 #include "core/engine/channel.h"
+#include "core/results/result_display.h"
 
 class vtkChartMatrix;
 class vtkChartXY;
@@ -32,10 +33,11 @@ struct PlotPanel {
   std::vector<PlotSeries> series;
 };
 
-// The standard panels of a run: lateral displacement of every wheelset [mm] and the wheel-rail
-// normal forces [kN]. Series whose channel is missing are left out.
+// The standard panels of a run: lateral displacement of every wheelset and the wheel-rail normal forces,
+// in `units` (mm and kN, or m and N). Series whose channel is missing are left out.
 std::vector<PlotPanel> standardPanels(const std::vector<engine::Channel>& channels,
-                                      const std::vector<std::string>& wheelset_names);
+                                      const std::vector<std::string>& wheelset_names,
+                                      results::UnitSystem units = results::UnitSystem::Engineering);
 
 class ResultPlot {
  public:
@@ -54,6 +56,7 @@ class ResultPlot {
   void setTimeMarker(double t);
 
   size_t sampleCount() const;
+  std::vector<PlotPanel> panels() const;  // as configured
   vtkContextView* view() const { return view_; }
   vtkRenderer* renderer() const;
 

@@ -23,6 +23,7 @@ namespace railflex::widgets {
 namespace {
 constexpr int kResultRole = Qt::UserRole;
 constexpr int kPathRole = Qt::UserRole + 1;
+constexpr int kSiUnitRole = Qt::UserRole + 2;  // the channel's unit in the file, for the unit column
 
 QString statusText(const std::string& status) {
   if (status == "running") return QObject::tr("running (still being written, or the run was killed)");
@@ -146,7 +147,8 @@ void ResultBrowser::addResult(std::shared_ptr<const OpenResult> result) {
     }
     auto* item = new QTreeWidgetItem(parent);
     item->setText(0, parts.isEmpty() ? path : parts.back());
-    item->setText(1, QString::fromStdString(results::displayUnit(c.unit).unit));
+    item->setText(1, QString::fromStdString(results::displayUnit(c.unit, units_).unit));
+    item->setData(1, kSiUnitRole, QString::fromStdString(c.unit));
     item->setText(2, QString::fromStdString(c.description));
     item->setToolTip(0, path);
     item->setToolTip(2, QString::fromStdString(c.description));
@@ -184,6 +186,13 @@ void ResultBrowser::setRuns(const std::vector<results::RunEntry>& runs, const QS
     item->setToolTip(0, QString::fromStdString(run.result.string()));
   }
   for (int c = 0; c < 5; ++c) runs_->resizeColumnToContents(c);
+}
+
+void ResultBrowser::setUnits(results::UnitSystem units) {
+  units_ = units;
+  for (QTreeWidgetItemIterator it(tree_); *it; ++it)
+    if (const QVariant si = (*it)->data(1, kSiUnitRole); si.isValid())
+      (*it)->setText(1, QString::fromStdString(results::displayUnit(si.toString().toStdString(), units).unit));
 }
 
 QTreeWidgetItem* ResultBrowser::channelItem(int result_id, const QString& path) const {

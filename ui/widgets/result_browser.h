@@ -30,6 +30,8 @@ class ResultBrowser : public QTabWidget {
   void addResult(std::shared_ptr<const OpenResult> result);
   void removeResult(int result_id);
   void setRuns(const std::vector<results::RunEntry>& runs, const QString& scenario_name);
+  // The units of the channel list's unit column (Edit > Preferences).
+  void setUnits(results::UnitSystem units);
 
   QLineEdit* filter() const { return filter_; }
   QTreeWidget* channelTree() const;
@@ -56,6 +58,7 @@ class ResultBrowser : public QTabWidget {
   QLabel* info_;
   QPlainTextEdit* scenario_;
   std::vector<std::shared_ptr<const OpenResult>> results_;
+  results::UnitSystem units_ = results::UnitSystem::Engineering;
 };
 
 }  // namespace railflex::widgets

@@ -50,7 +50,8 @@ std::shared_ptr<OpenResult> loadResult(const std::filesystem::path& file, int id
   return r;
 }
 
-scene::ChartSpec plotSpec(const std::vector<PlotCurve>& curves, bool psd, size_t max_points) {
+scene::ChartSpec plotSpec(const std::vector<PlotCurve>& curves, bool psd, size_t max_points,
+                          results::UnitSystem units) {
   scene::ChartSpec spec;
   // Colour by channel, line style by run, in order of appearance.
   std::map<std::string, int> colours;
@@ -65,7 +66,7 @@ scene::ChartSpec plotSpec(const std::vector<PlotCurve>& curves, bool psd, size_t
   for (size_t k = 0; k < curves.size(); ++k) {
     const auto& c = curves[k];
     const auto& info = c.result->reader->channel(c.path);
-    const auto display = results::displayUnit(info.unit);
+    const auto display = results::displayUnit(info.unit, units);
     if (k > 0 && display.unit != unit) one_unit = false;
     unit = display.unit;
     std::vector<double> values = c.result->reader->read(c.path);
@@ -219,6 +220,12 @@ void PlotPanel::setPsd(bool psd) {
   redraw();
 }
 
+void PlotPanel::setUnits(results::UnitSystem units) {
+  if (units == units_) return;
+  units_ = units;
+  redraw();
+}
+
 void PlotPanel::setTimeMarker(double t) {
   has_marker_ = std::isfinite(t);
   marker_ = t;
@@ -243,8 +250,9 @@ void PlotPanel::redraw() {
   }
   const auto curves = curves_;
   const bool psd = psd_;
-  job_->start([this, curves, psd]() -> BackgroundJob::Delivery {
-    auto spec = std::make_shared<scene::ChartSpec>(plotSpec(curves, psd, kDisplayPoints));
+  const auto units = units_;
+  job_->start([this, curves, psd, units]() -> BackgroundJob::Delivery {
+    auto spec = std::make_shared<scene::ChartSpec>(plotSpec(curves, psd, kDisplayPoints, units));
     return [this, spec] {
       shown_ = std::move(*spec);
       chart_.show(shown_);
@@ -265,6 +273,7 @@ QString PlotPanel::exportPng(const QString& file) {
 void PlotPanel::exportCsv(const QString& file) {
   const auto curves = curves_;
   const bool psd = psd_;
+  const auto units = units_;
   const std::filesystem::path path = file.toStdString();
   auto connections = std::make_shared<std::vector<QMetaObject::Connection>>();
   auto done = [this, connections, file](const QString& error) {
@@ -272,8 +281,8 @@ void PlotPanel::exportCsv(const QString& file) {
     emit csvExported(file, error);
   };
   connections->push_back(connect(export_job_, &BackgroundJob::failed, this, done));
-  export_job_->start([curves, psd, path, done]() -> BackgroundJob::Delivery {
-    writeTextFileAtomic(path, chartCsv(plotSpec(curves, psd, 0)));
+  export_job_->start([curves, psd, units, path, done]() -> BackgroundJob::Delivery {
+    writeTextFileAtomic(path, chartCsv(plotSpec(curves, psd, 0, units)));
     return [done] { done({}); };
   });
 }

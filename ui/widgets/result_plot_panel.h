@@ -13,6 +13,7 @@
 #include <QString>
 #include <QWidget>
 
+#include "core/results/result_display.h"
 #include "core/results/result_file.h"
 #include "ui/scene/channel_chart.h"
 
@@ -49,12 +50,13 @@ struct PlotCurve {
   std::shared_ptr<const OpenResult> result;
   std::string path;
 };
-// The chart of `curves`: values in display units (results::displayUnit), each channel in its colour and
+// The chart of `curves`: values in display units (results::displayUnit in `units`), each channel in its colour and
 // each run in its line style; legend "<path> [unit]", prefixed by the run's label when the curves come
 // from more than one run. psd: Welch PSD (results::welch, as `railflex psd`) on log-log axes, each label
 // with its rms. max_points > 0 decimates every curve to about that many points (min/max per bucket).
 // Reads the files: call on a worker. Throws InputError (e.g. a PSD of non-uniform samples).
-scene::ChartSpec plotSpec(const std::vector<PlotCurve>& curves, bool psd, size_t max_points);
+scene::ChartSpec plotSpec(const std::vector<PlotCurve>& curves, bool psd, size_t max_points,
+                          results::UnitSystem units = results::UnitSystem::Engineering);
 // The spec's curves as CSV: one abscissa column when all curves share it, else an (x, y) pair per curve.
 std::string chartCsv(const scene::ChartSpec& spec);
 
@@ -70,6 +72,9 @@ class PlotPanel : public QWidget {
   void clear();
   void setPsd(bool psd);
   bool isPsd() const { return psd_; }
+  // The units the curves are shown and exported in (Edit > Preferences); redraws.
+  void setUnits(results::UnitSystem units);
+  results::UnitSystem units() const { return units_; }
   // Playback position [s]; NaN hides the marker (also hidden in the PSD view).
   void setTimeMarker(double t);
   void resetZoom();
@@ -105,6 +110,7 @@ class PlotPanel : public QWidget {
   std::function<std::shared_ptr<const OpenResult>(int)> resolver_;
   std::vector<PlotCurve> curves_;
   bool psd_ = false;
+  results::UnitSystem units_ = results::UnitSystem::Engineering;
   double marker_ = 0;
   bool has_marker_ = false;
   scene::ChannelChart chart_;

@@ -20,6 +20,15 @@ TEST(ResultDisplay, DisplayUnits) {
   EXPECT_DOUBLE_EQ(displayUnit("m/s^2").scale, 1.0);
 }
 
+TEST(ResultDisplay, SiUnitsShowTheFileValuesAsTheyAre) {
+  for (const char* unit : {"m", "N", "N m", "Pa", "rad", "m/s^2"}) {
+    EXPECT_EQ(displayUnit(unit, UnitSystem::SI).unit, unit);
+    EXPECT_DOUBLE_EQ(displayUnit(unit, UnitSystem::SI).scale, 1.0) << unit;
+  }
+  EXPECT_EQ(displayUnit("N m", UnitSystem::Engineering).unit, "kN m");
+  EXPECT_DOUBLE_EQ(displayUnit("rad", UnitSystem::Engineering).scale, 1e3);
+}
+
 TEST(ResultDisplay, DecimationKeepsEveryPeakAndBothEnds) {
   const size_t n = 100000;
   std::vector<double> x(n), y(n);
