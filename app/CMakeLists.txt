@@ -13,11 +13,8 @@ if(RAILFLEX_GUI)
 
   set(CMAKE_AUTOMOC ON)
   add_executable(railflex-gui gui/main.cpp)
-  # The window icon (the launcher's comes from the installed hicolor theme, cmake/RailflexInstall.cmake).
-  set(icon_sizes 16 32 48 64 128 256)
-  list(TRANSFORM icon_sizes PREPEND ${PROJECT_SOURCE_DIR}/resources/icons/railflex- OUTPUT_VARIABLE icon_files)
-  list(TRANSFORM icon_files APPEND .png)
-  qt_add_resources(railflex-gui icons PREFIX /icons BASE ${PROJECT_SOURCE_DIR}/resources/icons FILES ${icon_files})
+  # The window icon is compiled into railflex_widgets (ui/widgets/CMakeLists.txt); the launcher's comes from
+  # the installed hicolor theme (cmake/RailflexInstall.cmake).
   target_link_libraries(railflex-gui PRIVATE railflex_widgets railflex_warnings)
   vtk_module_autoinit(TARGETS railflex-gui MODULES ${VTK_LIBRARIES})
 endif()

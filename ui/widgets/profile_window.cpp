@@ -25,7 +25,6 @@
 #include <QSlider>
 #include <QSplitter>
 #include <QStatusBar>
-#include <QStyle>
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QTimer>
@@ -45,6 +44,7 @@
 #include "core/profile/profile_edit.h"
 #include "core/profile/profile_io.h"
 #include "core/profile/standard_profiles.h"
+#include "ui/widgets/action_icons.h"
 #include "ui/widgets/background_job.h"
 #include "ui/widgets/vtk_opengl_widget.h"
 
@@ -223,13 +223,13 @@ QWidget* ProfileWindow::createSetupPanel() {
     l->setTextFormat(Qt::RichText);
   }
   auto* wheel_buttons = new QHBoxLayout();
-  auto* open_wheel = new QPushButton(style()->standardIcon(QStyle::SP_DialogOpenButton), tr("Open..."), profiles);
+  auto* open_wheel = new QPushButton(actionIcon("open"), tr("Open..."), profiles);
   auto* s1002 = new QPushButton(tr("S1002"), profiles);
   s1002->setToolTip(tr("Generate the S1002 wheel profile (EN 13715) for the nominal radius below"));
   wheel_buttons->addWidget(open_wheel);
   wheel_buttons->addWidget(s1002);
   auto* rail_buttons = new QHBoxLayout();
-  auto* open_rail = new QPushButton(style()->standardIcon(QStyle::SP_DialogOpenButton), tr("Open..."), profiles);
+  auto* open_rail = new QPushButton(actionIcon("open"), tr("Open..."), profiles);
   auto* uic60 = new QPushButton(tr("60E1"), profiles);
   uic60->setToolTip(tr("Generate the 60E1 (UIC60) rail head; the rail inclination below turns it"));
   rail_buttons->addWidget(open_rail);
@@ -348,7 +348,7 @@ QWidget* ProfileWindow::createEditPanel() {
     scene_view_->render();
   });
 
-  auto* save = new QPushButton(style()->standardIcon(QStyle::SP_DialogSaveButton), tr("Save As..."), panel);
+  auto* save = new QPushButton(actionIcon("save"), tr("Save As..."), panel);
   save->setToolTip(tr("Save the profile: .prw / .prr (Simpack), .ban (MiniProf), .txt / .csv (table)"));
   connect(save, &QPushButton::clicked, this, [this] { saveProfileDialog(editedSide()); });
   layout->addWidget(save);
@@ -357,10 +357,10 @@ QWidget* ProfileWindow::createEditPanel() {
 
 void ProfileWindow::createActions() {
   auto* file = menuBar()->addMenu(tr("&File"));
-  auto* open_wheel = file->addAction(style()->standardIcon(QStyle::SP_DialogOpenButton), tr("Open &Wheel..."), this,
+  auto* open_wheel = file->addAction(actionIcon("open"), tr("Open &Wheel..."), this,
                                      [this] { openProfileDialog(ProfileSide::Wheel); });
-  auto* open_rail = file->addAction(style()->standardIcon(QStyle::SP_DialogOpenButton), tr("Open &Rail..."), this,
-                                    [this] { openProfileDialog(ProfileSide::Rail); });
+  auto* open_rail =
+      file->addAction(actionIcon("open"), tr("Open &Rail..."), this, [this] { openProfileDialog(ProfileSide::Rail); });
   file->addSeparator();
   file->addAction(tr("Save Wheel &As..."), this, [this] { saveProfileDialog(ProfileSide::Wheel); });
   file->addAction(tr("Save Rail A&s..."), this, [this] { saveProfileDialog(ProfileSide::Rail); });
@@ -370,10 +370,10 @@ void ProfileWindow::createActions() {
   auto* edit = menuBar()->addMenu(tr("&Edit"));
   QAction* undo = undo_->createUndoAction(this, tr("&Undo"));
   undo->setShortcut(QKeySequence::Undo);
-  undo->setIcon(style()->standardIcon(QStyle::SP_ArrowBack));
+  undo->setIcon(actionIcon("undo"));
   QAction* redo = undo_->createRedoAction(this, tr("&Redo"));
   redo->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z));
-  redo->setIcon(style()->standardIcon(QStyle::SP_ArrowForward));
+  redo->setIcon(actionIcon("redo"));
   edit->addAction(undo);
   edit->addAction(redo);
 
@@ -382,7 +382,7 @@ void ProfileWindow::createActions() {
   auto* uic60 = generate->addAction(tr("&60E1 rail"), this, &ProfileWindow::generate60E1);
 
   auto* view = menuBar()->addMenu(tr("&View"));
-  auto* reset = view->addAction(style()->standardIcon(QStyle::SP_BrowserReload), tr("&Reset view"), this, [this] {
+  auto* reset = view->addAction(actionIcon("reset-view"), tr("&Reset view"), this, [this] {
     scene_.resetCameras();
     scene_view_->render();
   });
