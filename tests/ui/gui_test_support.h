@@ -1,7 +1,11 @@
 #pragma once
 // Shared pieces of the GUI tests: the one QApplication (xcb platform under Xvfb; Qt's offscreen platform
 // crashes with QOpenGLWidget in Qt 6.4), window pictures with the GL views painted in, simple image
-// measures, and the folder screenshots are saved to.
+// measures, and the folder screenshots are saved to. Settings (QSettings) go to a folder of the test
+// process's own, removed at its end: a test never reads or changes the settings of the user running it.
+#include <unistd.h>
+
+#include <cstdlib>
 #include <filesystem>
 #include <initializer_list>
 
@@ -10,11 +14,30 @@
 #include <QImage>
 #include <QPainter>
 #include <QSet>
+#include <QSettings>
+#include <QStandardPaths>
 #include <QWidget>
 
 #include "ui/widgets/vtk_opengl_widget.h"
 
 namespace railflex::testing {
+
+// The folder this test process keeps its QSettings in (set by guiApplication()).
+inline const std::filesystem::path& settingsFolder() {
+  // Never destroyed, so the removal at exit still has it.
+  static const auto* folder = [] {
+    auto* dir = new std::filesystem::path(std::filesystem::temp_directory_path() /
+                                          ("railflex-gui-test-settings-" + std::to_string(getpid())));
+    std::filesystem::remove_all(*dir);
+    std::filesystem::create_directories(*dir);
+    std::atexit([] {
+      std::error_code ec;
+      std::filesystem::remove_all(settingsFolder(), ec);
+    });
+    return dir;
+  }();
+  return *folder;
+}
 
 inline QApplication& guiApplication() {
   static int argc = 1;
@@ -25,6 +48,11 @@ inline QApplication& guiApplication() {
   if (!app && QApplication::instance()) app = qobject_cast<QApplication*>(QApplication::instance());
   if (!app) {
     qputenv("QT_QPA_PLATFORM", "xcb");
+    // Before the first QSettings: every scope and format in the process's own folder.
+    QStandardPaths::setTestModeEnabled(true);
+    const QString settings = QString::fromStdString(settingsFolder().string());
+    for (auto format : {QSettings::NativeFormat, QSettings::IniFormat})
+      for (auto scope : {QSettings::UserScope, QSettings::SystemScope}) QSettings::setPath(format, scope, settings);
     widgets::VtkOpenGLWidget::setDefaultSurfaceFormat();
     QApplication::setOrganizationName("RailFlexTest");
     QApplication::setApplicationName("railflex_gui_test");

@@ -18,11 +18,10 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QProgressBar>
-#include <QSettings>
 #include <QSlider>
 #include <QSplitter>
+#include <QStackedWidget>
 #include <QStatusBar>
-#include <QStyle>
 #include <QTimer>
 #include <QToolBar>
 #include <QTreeWidget>
@@ -43,8 +42,11 @@
 #include "core/results/result_display.h"
 #include "ui/scene/track_structure_view.h"
 #include "ui/widgets/about_text.h"
+#include "ui/widgets/action_icons.h"
 #include "ui/widgets/background_job.h"
+#include "ui/widgets/example_catalog.h"
 #include "ui/widgets/modal_import_wizard.h"
+#include "ui/widgets/preferences_dialog.h"
 #include "ui/widgets/profile_window.h"
 #include "ui/widgets/property_editor.h"
 #include "ui/widgets/result_browser.h"
@@ -56,14 +58,12 @@
 #include "ui/widgets/track_structure_panel.h"
 #include "ui/widgets/vehicle_editor_actions.h"
 #include "ui/widgets/vtk_opengl_widget.h"
+#include "ui/widgets/welcome_page.h"
 #include "ui/widgets/wheelset_editor.h"
 
 namespace railflex::widgets {
 
 namespace {
-constexpr int kMaxRecentFiles = 8;
-const char* const kRecentKey = "recentFiles";
-
 QString toQString(const std::filesystem::path& p) {
   return QString::fromStdString(p.string());
 }
@@ -75,7 +75,8 @@ MainWindow::MainWindow(QWidget* parent)
       result_job_(new BackgroundJob(this)),
       runs_job_(new BackgroundJob(this, BackgroundJob::Overlap::Serial)),
       reduction_job_(new BackgroundJob(this)) {
-  setWindowIcon(style()->standardIcon(QStyle::SP_ComputerIcon));
+  preferences_ = Preferences::load();
+  // No window icon of its own: the application's (app/gui/main.cpp) is the one shown.
   setAcceptDrops(true);
   createLayout();
   createActions();
@@ -88,8 +89,12 @@ MainWindow::MainWindow(QWidget* parent)
   connect(&runner_, &RunController::progressed, this, &MainWindow::onProgress);
   connect(&runner_, &RunController::finished, this, &MainWindow::onFinished);
   resize(1440, 900);
-  updateRecentMenu();
   newPlot();  // Plot 1, empty: where channels of the Results panel go
+  welcome_->setActions(new_action_, open_action_, open_result_action_);
+  welcome_->setExamples(listExamples(findExamplesFolder(QCoreApplication::applicationDirPath())));
+  updateRecentMenu();
+  applyPreferences(preferences_);
+  restoreSession();
 }
 
 MainWindow::~MainWindow() {
@@ -138,6 +143,7 @@ void MainWindow::createLayout() {
   help->setMinimumHeight(90);
   connect(properties_, &PropertyEditor::fieldHelp, help, &QLabel::setText);
   auto* property_split = new QSplitter(Qt::Vertical, this);
+  property_split->setObjectName("property-split");
   property_split->addWidget(properties_);
   property_split->addWidget(help);
   property_split->setStretchFactor(0, 3);
@@ -145,6 +151,7 @@ void MainWindow::createLayout() {
   property_split->setSizes({380, 150});
 
   auto* tree_split = new QSplitter(Qt::Horizontal, this);
+  tree_split->setObjectName("tree-split");
   tree_split->addWidget(tree_);
   tree_split->addWidget(property_split);
   tree_split->addWidget(view_panel);
@@ -154,12 +161,21 @@ void MainWindow::createLayout() {
   tree_split->setSizes({230, 380, 830});
 
   auto* main_split = new QSplitter(Qt::Vertical, this);
+  main_split->setObjectName("main-split");
   main_split->addWidget(tree_split);
   main_split->addWidget(plot_view_);
   main_split->setStretchFactor(0, 3);
   main_split->setStretchFactor(1, 2);
   main_split->setSizes({540, 300});
-  setCentralWidget(main_split);
+  editor_ = main_split;
+  welcome_ = new WelcomePage(this);
+  connect(welcome_, &WelcomePage::fileChosen, this, [this](const QString& f) {
+    if (maybeSave()) openFile(f);
+  });
+  stack_ = new QStackedWidget(this);
+  stack_->addWidget(main_split);
+  stack_->addWidget(welcome_);
+  setCentralWidget(stack_);
 
   // Results: the channel browser, the Runs list and the run information (right); plots dock at the bottom.
   browser_ = new ResultBrowser(this);
@@ -205,11 +221,13 @@ void MainWindow::createLayout() {
 
 void MainWindow::createActions() {
   auto* file = menuBar()->addMenu(tr("&File"));
-  auto* new_action = file->addAction(style()->standardIcon(QStyle::SP_FileIcon), tr("&New"), this, [this] {
+  auto* new_action = file->addAction(actionIcon("new"), tr("&New"), this, [this] {
     if (maybeSave()) newScenario();
   });
   new_action->setShortcut(QKeySequence::New);
-  auto* open_action = file->addAction(style()->standardIcon(QStyle::SP_DialogOpenButton), tr("&Open..."), this, [this] {
+  new_action->setToolTip(tr("A new scenario: one wheelset, every field at its default (Ctrl+N)"));
+  new_action_ = new_action;
+  auto* open_action = file->addAction(actionIcon("open"), tr("&Open..."), this, [this] {
     if (!maybeSave()) return;
     const QString dir = document_->file().empty() ? QDir::currentPath() : toQString(document_->file().parent_path());
     const QString f =
@@ -217,10 +235,12 @@ void MainWindow::createActions() {
     if (!f.isEmpty()) openFile(f);
   });
   open_action->setShortcut(QKeySequence::Open);
+  open_action->setToolTip(tr("Open a scenario file (Ctrl+O)"));
+  open_action_ = open_action;
   recent_menu_ = file->addMenu(tr("Open &Recent"));
+  file->addAction(tr("&Welcome Page"), this, &MainWindow::showWelcomePage)->setObjectName("welcome_page");
   createResultActions(file);
-  save_action_ =
-      file->addAction(style()->standardIcon(QStyle::SP_DialogSaveButton), tr("&Save"), this, [this] { save(); });
+  save_action_ = file->addAction(actionIcon("save"), tr("&Save"), this, [this] { save(); });
   save_action_->setShortcut(QKeySequence::Save);
   auto* save_as = file->addAction(tr("Save &As..."), this, [this] { saveAs(); });
   save_as->setShortcut(QKeySequence::SaveAs);
@@ -231,21 +251,26 @@ void MainWindow::createActions() {
   auto* edit = menuBar()->addMenu(tr("&Edit"));
   auto* undo = document_->undoStack()->createUndoAction(this, tr("&Undo"));
   undo->setShortcut(QKeySequence::Undo);
-  undo->setIcon(style()->standardIcon(QStyle::SP_ArrowBack));
+  undo->setIcon(actionIcon("undo"));
   auto* redo = document_->undoStack()->createRedoAction(this, tr("&Redo"));
   redo->setShortcut(QKeySequence::Redo);
-  redo->setIcon(style()->standardIcon(QStyle::SP_ArrowForward));
+  redo->setIcon(actionIcon("redo"));
   edit->addAction(undo);
   edit->addAction(redo);
+  edit->addSeparator();
+  auto* preferences = edit->addAction(tr("&Preferences..."), this, &MainWindow::openPreferences);
+  preferences->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Comma));
+  preferences->setMenuRole(QAction::PreferencesRole);
+  preferences->setObjectName("preferences");
 
   vehicle_actions_ = new VehicleEditorActions(document_, tree_, this);
   menuBar()->addMenu(vehicle_actions_->menu());
 
   auto* sim = menuBar()->addMenu(tr("&Simulation"));
-  run_action_ = sim->addAction(style()->standardIcon(QStyle::SP_MediaPlay), tr("&Run"), this, &MainWindow::startRun);
+  run_action_ = sim->addAction(actionIcon("run"), tr("&Run"), this, &MainWindow::startRun);
   run_action_->setShortcut(Qt::Key_F5);
   run_action_->setToolTip(tr("Run the simulation (F5)"));
-  pause_action_ = sim->addAction(style()->standardIcon(QStyle::SP_MediaPause), tr("&Pause"));
+  pause_action_ = sim->addAction(actionIcon("pause"), tr("&Pause"));
   pause_action_->setCheckable(true);
   pause_action_->setShortcut(Qt::Key_F6);
   pause_action_->setToolTip(tr("Pause / resume the run (F6)"));
@@ -253,7 +278,7 @@ void MainWindow::createActions() {
     runner_.setPaused(paused);
     status_text_->setText(paused ? tr("Paused") : tr("Running..."));
   });
-  stop_action_ = sim->addAction(style()->standardIcon(QStyle::SP_MediaStop), tr("S&top"), this, [this] {
+  stop_action_ = sim->addAction(actionIcon("stop"), tr("S&top"), this, [this] {
     if (reduction_job_->isRunning()) {
       reduction_job_->cancel();
       return;
@@ -266,7 +291,7 @@ void MainWindow::createActions() {
   stop_action_->setToolTip(tr("Stop the run and keep its results (Shift+F5)"));
 
   auto* view = menuBar()->addMenu(tr("&View"));
-  auto* reset = view->addAction(style()->standardIcon(QStyle::SP_BrowserReload), tr("&Reset view"), this,
+  auto* reset = view->addAction(actionIcon("reset-view"), tr("&Reset view"), this,
                                 [this] { setCamera(scene::CameraPreset::Perspective); });
   reset->setShortcut(Qt::Key_R | Qt::CTRL);
   view->addAction(tr("&Front"), this, [this] { setCamera(scene::CameraPreset::Front); })->setObjectName("camera_front");
@@ -325,9 +350,7 @@ void MainWindow::createActions() {
       ->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_M));
 
   auto* help = menuBar()->addMenu(tr("&Help"));
-  help->addAction(tr("&About RailFlex"), this, [this] {
-    QMessageBox::about(this, tr("About RailFlex"), aboutText());
-  });
+  help->addAction(tr("&About RailFlex"), this, [this] { QMessageBox::about(this, tr("About RailFlex"), aboutText()); });
 
   auto* tools = addToolBar(tr("Main"));
   tools->setObjectName("main-toolbar");
@@ -349,7 +372,7 @@ void MainWindow::createActions() {
   scale_ = new QDoubleSpinBox(this);
   scale_->setRange(1, 1000);
   scale_->setDecimals(0);
-  scale_->setValue(10);
+  scale_->setValue(preferences_.magnification);
   scale_->setToolTip(
       tr("The 3D view draws displacements, yaw and roll magnified by this factor (positions along the track and the "
          "spin stay true)"));
@@ -417,6 +440,7 @@ void MainWindow::updateActions() {
 void MainWindow::newScenario() {
   document_->reset(ScenarioDocument::defaultDocument(), {});
   status_text_->setText(tr("New scenario"));
+  showEditor();
 }
 
 bool MainWindow::openFile(const QString& file) {
@@ -429,7 +453,8 @@ bool MainWindow::openFile(const QString& file) {
     QMessageBox::critical(this, tr("Cannot open"), tr("%1:\n%2").arg(file, e.what()));
     return false;
   }
-  addRecentFile(QFileInfo(file).absoluteFilePath());
+  rememberFile(QFileInfo(file).absoluteFilePath());
+  showEditor();
   status_text_->setText(tr("Opened %1").arg(file));
   const auto issues = document_->issues();
   if (!issues.empty()) showIssues(tr("%1 has problems").arg(QFileInfo(file).fileName()), issues);
@@ -471,31 +496,27 @@ bool MainWindow::saveAs() {
     QMessageBox::critical(this, tr("Cannot save"), e.what());
     return false;
   }
-  addRecentFile(QFileInfo(f).absoluteFilePath());
+  rememberFile(QFileInfo(f).absoluteFilePath());
   status_text_->setText(tr("Saved %1").arg(f));
   updateTitle();
   return true;
 }
 
-void MainWindow::addRecentFile(const QString& file) {
-  QSettings settings;
-  QStringList files = settings.value(kRecentKey).toStringList();
-  files.removeAll(file);
-  files.prepend(file);
-  while (files.size() > kMaxRecentFiles) files.removeLast();
-  settings.setValue(kRecentKey, files);
+void MainWindow::rememberFile(const QString& file) {
+  addRecentFile(file);
   updateRecentMenu();
 }
 
 void MainWindow::updateRecentMenu() {
   recent_menu_->clear();
-  const QStringList files = QSettings().value(kRecentKey).toStringList();
+  const QStringList files = recentFiles();
   for (const QString& f : files) {
     recent_menu_->addAction(f, this, [this, f] {
       if (maybeSave()) openFile(f);
     });
   }
   recent_menu_->setEnabled(!files.isEmpty());
+  welcome_->setRecentFiles(files);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
@@ -513,6 +534,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     event->ignore();
     return;
   }
+  saveSession();
   event->accept();
 }
 
@@ -563,8 +585,8 @@ void MainWindow::rebuildScene() {
   for (const auto& w : scenario->wheelsets) names.push_back(w.name);
   scene_.highlight(tree_->selectedPointer());
   for (const auto& warning : scene_.warnings()) statusBar()->showMessage(QString::fromStdString(warning), 10000);
-  plot_.configure(scene::standardPanels(channels, names), scenario->simulation.end_time);
   samples_.clear();
+  configureRunPlot(channels, names, scenario->simulation.end_time);
   playback_->setEnabled(false);
   scene_view_->render();
   plot_view_->render();
@@ -676,8 +698,8 @@ void MainWindow::startRun() {
   scene_.build(*run_model_);
   std::vector<std::string> names;
   for (const auto& w : scenario->wheelsets) names.push_back(w.name);
-  plot_.configure(scene::standardPanels(run_model_->channels(), names), run_model_->endTime());
   samples_.clear();
+  configureRunPlot(run_model_->channels(), names, run_model_->endTime());
   last_outcome_.reset();
   playback_->setEnabled(false);
   progress_->setValue(0);
@@ -789,14 +811,12 @@ void MainWindow::openModalImport() {
 }
 
 void MainWindow::createResultActions(QMenu* file_menu) {
-  open_result_action_ = file_menu->addAction(
-      style()->standardIcon(QStyle::SP_FileDialogContentsView), tr("Open R&esult..."), this, [this] {
-        const QString dir =
-            document_->file().empty() ? QDir::currentPath() : toQString(document_->file().parent_path());
-        const QString f = QFileDialog::getOpenFileName(this, tr("Open result file"), dir,
-                                                       tr("Result files (*.h5 *.hdf5);;All files (*)"));
-        if (!f.isEmpty()) openResult(f);
-      });
+  open_result_action_ = file_menu->addAction(actionIcon("open-result"), tr("Open R&esult..."), this, [this] {
+    const QString dir = document_->file().empty() ? QDir::currentPath() : toQString(document_->file().parent_path());
+    const QString f = QFileDialog::getOpenFileName(this, tr("Open result file"), dir,
+                                                   tr("Result files (*.h5 *.hdf5);;All files (*)"));
+    if (!f.isEmpty()) openResult(f);
+  });
   open_result_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
   open_result_action_->setToolTip(tr("Open a result file for plotting and playback (Ctrl+Shift+O)"));
 }
@@ -819,6 +839,7 @@ std::filesystem::path MainWindow::runFolder(QString* why) const {
 }
 
 void MainWindow::openResult(const QString& file) {
+  showEditor();  // the result opens beside the scenario shown
   loadResultFile(file, true);
 }
 

@@ -14,6 +14,7 @@
 #include "core/model/scenario.h"
 #include "ui/scene/result_plot.h"
 #include "ui/scene/track_scene.h"
+#include "ui/widgets/app_settings.h"
 #include "ui/widgets/run_controller.h"
 
 class QAction;
@@ -23,6 +24,8 @@ class QLabel;
 class QMenu;
 class QProgressBar;
 class QSlider;
+class QSplitter;
+class QStackedWidget;
 
 namespace railflex::widgets {
 
@@ -36,6 +39,7 @@ class ScenarioTree;
 class TrackLayoutEditor;
 class VehicleEditorActions;
 class VtkOpenGLWidget;
+class WelcomePage;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -46,6 +50,13 @@ class MainWindow : public QMainWindow {
   // Opens a scenario file; shows a dialog and returns false on error.
   bool openFile(const QString& file);
   void newScenario();
+  // The welcome page in place of the editor (File > Welcome Page; on a start without a file). Opening or
+  // creating a scenario shows the editor again.
+  void showWelcomePage();
+  bool isWelcomePageShown() const;
+  // Takes preferences at once (Edit > Preferences): result units, the 3D magnification, recent files kept.
+  void applyPreferences(const Preferences& preferences);
+  const Preferences& preferences() const { return preferences_; }
   // Opens a result file for plotting and playback (read on a worker; the Results panel shows it when read).
   // Errors go to a dialog. A file of a run still being written or killed (status running) opens too.
   void openResult(const QString& file);
@@ -75,6 +86,7 @@ class MainWindow : public QMainWindow {
   ScenarioTree* scenarioTree() const { return tree_; }
   VehicleEditorActions* vehicleActions() const { return vehicle_actions_; }
   const scene::TrackScene& scene() const { return scene_; }
+  const scene::ResultPlot& runPlot() const { return plot_; }  // the plots under the 3D view
   ResultBrowser* resultBrowser() const { return browser_; }
   QDockWidget* resultsDock() const { return results_dock_; }
   PlotPanel* currentPlot() const;
@@ -86,6 +98,11 @@ class MainWindow : public QMainWindow {
   QSlider* playbackSlider() const { return playback_; }
   QAction* openResultAction() const { return open_result_action_; }
   QAction* psdAction() const { return psd_action_; }
+  WelcomePage* welcomePage() const { return welcome_; }
+  QDoubleSpinBox* magnificationField() const { return scale_; }
+  QMenu* recentMenu() const { return recent_menu_; }
+  // The splitters whose positions the session keeps, by object name.
+  std::vector<QSplitter*> sessionSplitters() const;
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -100,8 +117,15 @@ class MainWindow : public QMainWindow {
   bool maybeSave();
   bool save();
   bool saveAs();
-  void addRecentFile(const QString& file);
-  void updateRecentMenu();
+  void rememberFile(const QString& file);  // a recent scenario
+  void updateRecentMenu();                 // and the welcome page's list
+  void openPreferences();
+  void showEditor();
+  void restoreSession();  // window geometry, docks, toolbars, splitters (app_settings.h)
+  void saveSession() const;
+  // The run plots under the 3D view for these channels, in the preferred units; replays the samples shown.
+  void configureRunPlot(const std::vector<engine::Channel>& channels, const std::vector<std::string>& wheelsets,
+                        double end_time);
   void onDocumentReset();
   void onValueChanged();
   void rebuildScene();
@@ -145,11 +169,22 @@ class MainWindow : public QMainWindow {
   QLabel* output_label_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QMenu* recent_menu_ = nullptr;
+  QStackedWidget* stack_ = nullptr;  // the welcome page or the editor
+  WelcomePage* welcome_ = nullptr;
+  QWidget* editor_ = nullptr;
+  std::vector<QPointer<QDockWidget>> docks_hidden_by_welcome_;
+  QByteArray state_before_welcome_;  // the dock layout to save while the welcome page hides the docks
+  Preferences preferences_;
+  std::vector<engine::Channel> run_plot_channels_;
+  std::vector<std::string> run_plot_wheelsets_;
+  double run_plot_end_time_ = 1;
 
   QAction* run_action_ = nullptr;
   QAction* pause_action_ = nullptr;
   QAction* stop_action_ = nullptr;
   QAction* save_action_ = nullptr;
+  QAction* new_action_ = nullptr;
+  QAction* open_action_ = nullptr;
   QAction* open_result_action_ = nullptr;
   QAction* psd_action_ = nullptr;
 
