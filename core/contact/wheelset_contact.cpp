@@ -237,7 +237,7 @@ void WheelsetContact::evaluateWheel(const WheelsetPose& pose, int side, double e
   scan(fr, side, ws);
   std::array<int, kMaxCandidates> cand{};
   const int nc = candidateMinima(ws, cand);
-  std::array<std::pair<double, double>, kMaxPatches> windows{};
+  std::array<PatchWindow, kMaxPatches> windows{};
   for (int ci = 0; ci < nc && out.count < kMaxPatches; ++ci) addPatch(fr, side, cand[ci], ws, windows, out);
   // Kik-Piotrowski patches of one wheel interact through the half-space.
   if (settings_.normal == NormalMethod::KikPiotrowski && out.count > 1) interactPatches(out);
@@ -297,32 +297,19 @@ double WheelsetContact::deepestPoint(const Frame& fr, int side, int k0, const Co
   return g_star;
 }
 
-double WheelsetContact::windowEdge(const Frame& fr, int side, int k0, const ContactWorkspace& ws, double u_star,
-                                   double g_star, double depth, int dir) const {
-  const int n = static_cast<int>(coarse_u_.size());
-  const double step_c = settings_.search_step;
+// Where the separation above the deepest point (u_star, g_star) reaches `depth` going from `inner` toward
+// `outer` (g(outer) - g_star >= depth), by Illinois false position on the exact gap.
+double WheelsetContact::depthEdge(const Frame& fr, int side, double inner, double outer, double g_star,
+                                  double depth) const {
   auto gap = [&](double u) { return locus(fr, side, u, false).gap_v; };
-  int k = k0;
-  while (k + dir >= 0 && k + dir < n && ws.coarse[k + dir].valid && ws.coarse[k + dir].gap_v >= ws.coarse[k].gap_v &&
-         ws.coarse[k + dir].gap_v - g_star < depth)
-    k += dir;
-  const bool saddle =
-      k + dir >= 0 && k + dir < n && ws.coarse[k + dir].valid && ws.coarse[k + dir].gap_v < ws.coarse[k].gap_v;
-  double inner = u_star, outer = coarse_u_[k] + dir * step_c;
-  if (saddle) outer = coarse_u_[k];
-  if ((outer - u_star) * dir <= 0.0) outer = u_star + dir * 0.5 * step_c;
-  const double g_outer = gap(outer);
-  if (!(g_outer - g_star >= depth)) return outer;  // saddle or profile end before the depth is reached
-  // Illinois false position on h(u) - depth (smooth and monotone between inner and outer).
-  double f_in = -depth, f_out = g_outer - g_star - depth;
+  double f_in = gap(inner) - g_star - depth, f_out = gap(outer) - g_star - depth;
+  if (!(f_out >= 0.0)) return outer;  // profile end before the depth is reached
+  if (!(f_in < 0.0)) return inner;
   int last = 0;
   for (int it = 0; it < 30; ++it) {
     const double u = outer - f_out * (outer - inner) / (f_out - f_in);
     const double f = gap(u) - g_star - depth;
-    if (std::abs(f) < 1e-9 * depth) {
-      outer = u;
-      break;
-    }
+    if (std::abs(f) < 1e-9 * depth) return u;
     if (f < 0) {
       inner = u;
       f_in = f;
@@ -338,8 +325,104 @@ double WheelsetContact::windowEdge(const Frame& fr, int side, int k0, const Cont
   return outer;
 }
 
+WheelsetContact::WindowEdge WheelsetContact::windowEdge(const Frame& fr, int side, int k0, const ContactWorkspace& ws,
+                                                        double u_star, double g_star, double depth, int dir) const {
+  const int n = static_cast<int>(coarse_u_.size());
+  const double step_c = settings_.search_step;
+  auto gap = [&](double u) { return locus(fr, side, u, false).gap_v; };
+  auto usable = [&](int k) { return k >= 0 && k < n && ws.coarse[k].valid; };
+  // Up the slope to the ridge toward the next minimum (or the profile's end), noting where the separation
+  // first passes the depth. The ridge is looked for beyond the depth too: a neighbouring lobe that merges
+  // must be known on both sides of the ridge, else its load fades on one side with nothing taking it over.
+  int k = k0, k_depth = -1;
+  while (usable(k + dir) && ws.coarse[k + dir].gap_v >= ws.coarse[k].gap_v) {
+    k += dir;
+    if (k_depth < 0 && ws.coarse[k].gap_v - g_star >= depth) k_depth = k;
+  }
+  const bool saddle = usable(k + dir) && ws.coarse[k + dir].gap_v < ws.coarse[k].gap_v;
+  // A neighbour beyond the ridge that cannot touch (its coarse bottom, refined by a parabola, is above the rail)
+  // never merges: the window ends where the separation passes the depth.
+  int kn = k + dir;
+  while (saddle && usable(kn + dir) && ws.coarse[kn + dir].gap_v < ws.coarse[kn].gap_v) kn += dir;
+  bool touching = false;
+  if (saddle) {
+    double bottom = ws.coarse[kn].gap_v;
+    if (usable(kn - 1) && usable(kn + 1)) {
+      const double l = ws.coarse[kn - 1].gap_v, r = ws.coarse[kn + 1].gap_v, curv = l - 2.0 * bottom + r;
+      if (curv > 0) bottom -= (l - r) * (l - r) / (8.0 * curv);
+    }
+    touching = bottom < 0.0;
+  }
+  // The outer end of the search; never on the wrong side of the deepest point.
+  auto beyond = [&](double u) { return (u - u_star) * dir > 0.0 ? u : u_star + dir * 0.5 * step_c; };
+  // Nor does one whose ridge stands higher above it than this patch's depth (coarse ridge sample <= the top,
+  // coarse bottom >= the minimum, the shallower one's virtual penetration <= this one's): merge is 0 there.
+  const bool high_ridge = saddle && k_depth >= 0 && ws.coarse[k].gap_v - std::max(g_star, ws.coarse[kn].gap_v) >= depth;
+  if (!saddle || (!touching && k_depth >= 0) || high_ridge) {
+    const int ke = k_depth >= 0 ? k_depth : k;
+    const double e =
+        depthEdge(fr, side, u_star, beyond(coarse_u_[ke] + (k_depth >= 0 ? 0.0 : dir * step_c)), g_star, depth);
+    return {e, e, 1.0};
+  }
+  // The saddle's top between the coarse samples around k, by golden section on the exact gap: a window cut
+  // at the coarse sample instead jumps by a whole search step as the pose moves, and the patch's load with
+  // it (by 10-20 % in S1002/60E1 two-point contact).
+  double lo = std::max(coarse_u_[k] - step_c, dir > 0 ? u_star : -kInf);
+  double hi = std::min(coarse_u_[k] + step_c, dir < 0 ? u_star : kInf);
+  const double gr = 0.381966011250105;
+  double x1 = lo + gr * (hi - lo), x2 = hi - gr * (hi - lo);
+  double f1 = gap(x1), f2 = gap(x2);
+  for (int it = 0; it < 40 && hi - lo > 1e-10; ++it) {
+    if (f1 > f2) {
+      hi = x2, x2 = x1, f2 = f1;
+      x1 = lo + gr * (hi - lo), f1 = gap(x1);
+    } else {
+      lo = x1, x1 = x2, f1 = f2;
+      x2 = hi - gr * (hi - lo), f2 = gap(x2);
+    }
+  }
+  const double u_saddle = beyond(0.5 * (lo + hi));
+  const double g_saddle = gap(u_saddle);
+  const double cut = depthEdge(fr, side, u_star, u_saddle, g_star, depth);
+  // The neighbouring minimum beyond the saddle (docs/contact.md, "Merging lobes"). Two minima are separate
+  // patches while the ridge between them rises higher above the shallower one than its virtual penetration;
+  // below that they merge smoothly: the shallower patch's load fades by 1 - merge and the deeper one's window
+  // reaches over the ridge, so that a lobe does not vanish with its load when its minimum and the ridge
+  // annihilate (or hide between two coarse samples). Which one is the deeper is itself blended (`deeper`),
+  // so that the roles swap without a jump when the two minima pass each other in depth.
+  double u_nb = coarse_u_[kn];
+  const double g_nb = deepestPoint(fr, side, kn, ws, u_nb);
+  const double g_shallow = std::max(g_star, g_nb);
+  const double depth_shallow = std::max(settings_.kp.reduction, 0.5) * std::max(-g_shallow, 0.0) * 1.02 + 1e-9;
+  auto smoothstep = [](double x) {
+    x = std::clamp(x, 0.0, 1.0);
+    return x * x * (3.0 - 2.0 * x);
+  };
+  // Both blends are complete a finite way before their limit (merge at a ridge a quarter of the virtual
+  // penetration above the shallower minimum, roles at a quarter of it of depth difference): a ridge that low
+  // can hide between two coarse samples, and the patch structure that the samples show then changes.
+  constexpr double kMergedBelow = 0.25;
+  const double merge = 1.0 - smoothstep(((g_saddle - g_shallow) / depth_shallow - kMergedBelow) / (1.0 - kMergedBelow));
+  if (merge == 0.0) return {cut, cut, 1.0};
+  const double deeper = smoothstep(0.5 + 2.0 * (g_nb - g_star) / depth_shallow);
+  double strips = cut;
+  if (deeper > 0.0) {
+    int kf = kn;  // reach over the ridge toward where the separation passes the depth beyond the neighbour
+    while (usable(kf + dir) && ws.coarse[kf + dir].gap_v - g_star < depth) kf += dir;
+    const double full = depthEdge(fr, side, u_saddle, beyond(coarse_u_[kf] + dir * step_c), g_star, depth);
+    // The deeper one's virtual penetration spills over the ridge once the ridge is below its level; the strips
+    // beyond it join by `reached`, from 0 there to 1 where the ridge meets the shallower bottom (the lobes'
+    // annihilation), so that the window does not jump across the lobe as the ridge passes the level.
+    const double g_deep = std::min(g_star, g_nb);
+    const double g_level = g_deep + std::max(settings_.kp.reduction, 0.5) * (-g_deep) * 1.02 + 1e-9;
+    const double reached = g_shallow < g_level ? smoothstep((g_level - g_saddle) / (g_level - g_shallow)) : 0.0;
+    strips = cut + merge * deeper * reached * (full - u_saddle);
+  }
+  return {strips, cut, 1.0 - merge * (1.0 - deeper)};
+}
+
 void WheelsetContact::addPatch(const Frame& fr, int side, int k0, const ContactWorkspace& ws,
-                               std::array<std::pair<double, double>, kMaxPatches>& windows, WheelResult& out) const {
+                               std::array<PatchWindow, kMaxPatches>& windows, WheelResult& out) const {
   const double u0 = coarse_u_[k0];
   bool inside = false;
   for (int w = 0; w < out.count; ++w) inside |= (u0 >= windows[w].first && u0 <= windows[w].second);
@@ -353,17 +436,20 @@ void WheelsetContact::addPatch(const Frame& fr, int side, int k0, const ContactW
   // gap by bisection, so narrow flange patches are not cut by the coarse sampling.
   const double eps = settings_.kp.reduction;
   const double depth = std::max(eps, 0.5) * (-g_star) * 1.02 + 1e-9;
-  const double ua = windowEdge(fr, side, k0, ws, u_star, g_star, depth, -1);
-  const double ub = windowEdge(fr, side, k0, ws, u_star, g_star, depth, +1);
+  const WindowEdge lower = windowEdge(fr, side, k0, ws, u_star, g_star, depth, -1);
+  const WindowEdge upper = windowEdge(fr, side, k0, ws, u_star, g_star, depth, +1);
+  const double ua = lower.strips, ub = upper.strips;
+  const double load_scale = lower.load_scale * upper.load_scale;
+  if (!(load_scale > 0.0)) return;
   const int ns = settings_.strips;
   const double du = (ub - ua) / ns;
   if (!(du > 0.0)) return;
   std::array<Locus, kMaxStrips> fine;
   for (int j = 0; j < ns; ++j) fine[j] = locus(fr, side, ua + (j + 0.5) * du);
-  // A second local minimum of the coarse scan may lead to the same deepest point: one patch only.
+  // A second local minimum of the coarse scan may lead to the same deepest point: one patch only. (Compared as
+  // points: a window's margin would also drop a separate, merging neighbour just beyond the ridge, and its load.)
   bool duplicate = false;
-  for (int w = 0; w < out.count; ++w)
-    duplicate |= (u_star >= windows[w].first - du && u_star <= windows[w].second + du);
+  for (int w = 0; w < out.count; ++w) duplicate |= std::abs(u_star - windows[w].deepest) < 1e-6;
   if (duplicate) return;
   const Locus c = locus(fr, side, u_star);
   if (!c.valid) return;
@@ -372,9 +458,10 @@ void WheelsetContact::addPatch(const Frame& fr, int side, int k0, const ContactW
   const double cos_d = nrm.z();
   const double approach = -c.gap_v * cos_d;
   if (approach <= 0.0) return;
-  windows[out.count] = {ua, ub};
+  windows[out.count] = {lower.cut, upper.cut, u_star};
   PatchResult& pr = out.patches[out.count++];
   pr = PatchResult{};
+  pr.merge_fade = load_scale;
   const Vector3d tx(1.0, 0.0, 0.0);
   const Vector3d ty = nrm.cross(tx);
   pr.contact_angle = std::atan(c.rail.dz);
@@ -422,6 +509,7 @@ void WheelsetContact::addPatch(const Frame& fr, int side, int k0, const ContactW
     sep.ds = sep.count > 1 ? std::abs(sep.s[sep.count - 1] - sep.s[0]) / (sep.count - 1) : du;
     pr.normal = kikPiotrowskiFromApproach(sep, approach, settings_.material, settings_.kp);
   }
+  if (load_scale < 1.0) rescalePressure(pr.normal, pr.normal.p_max * load_scale);
   // A penetration too shallow to leave any strip inside the virtual penetration carries nothing.
   if (!(pr.normal.normal_force > 0.0)) --out.count;
 }
@@ -438,8 +526,10 @@ void WheelsetContact::interactPatches(WheelResult& out) const {
     for (int j = 0; j < out.count; ++j) {
       const PatchResult& pj = out.patches[j];
       const Vector3d d = pi.p_track - pj.p_track;
+      // A patch merging into a deeper neighbour presses on the others only with its faded load.
       Mfull[i][j] = (i == j) ? pi.normal.self_influence
-                             : patchInfluenceAt(pj.normal, d.dot(pj.tx_track), d.dot(pj.ty_track), d.dot(pj.n_track));
+                             : pj.merge_fade * patchInfluenceAt(pj.normal, d.dot(pj.tx_track), d.dot(pj.ty_track),
+                                                                d.dot(pj.n_track));
     }
   }
   // Active set: a patch pushed open by its neighbours' pressure (p0 <= 0) leaves the contact.
@@ -478,7 +568,7 @@ void WheelsetContact::interactPatches(WheelResult& out) const {
   int kept = 0;
   for (int i = 0; i < out.count; ++i) {
     if (!active[i]) continue;
-    rescalePressure(out.patches[i].normal, p0[i]);
+    rescalePressure(out.patches[i].normal, p0[i] * out.patches[i].merge_fade);
     if (kept != i) out.patches[kept] = out.patches[i];
     ++kept;
   }

@@ -80,6 +80,8 @@ struct PatchResult {
   NormalPatch normal;
   TangentialResult tangential;
   bool conformal_clamped = false;  // Hertz B was below hertz_min_curvature
+  // Load factor of a patch merging into a deeper neighbour over a low ridge (1: a separate patch; 0: merged).
+  double merge_fade = 1.0;
   // Force on the wheel in the track frame [N] and spin moment about the normal [N m].
   Eigen::Vector3d force_track() const {
     return normal.normal_force * n_track + tangential.force.fx * tx_track + tangential.force.fy * ty_track;
@@ -171,10 +173,21 @@ class WheelsetContact {
   static constexpr int kMaxCandidates = 32;
   int candidateMinima(const ContactWorkspace& ws, std::array<int, kMaxCandidates>& cand) const;
   double deepestPoint(const Frame& fr, int side, int k0, const ContactWorkspace& ws, double& u_star) const;
-  double windowEdge(const Frame& fr, int side, int k0, const ContactWorkspace& ws, double u_star, double g_star,
-                    double depth, int dir) const;
+  // The profile interval a patch took (from ridge to ridge or where its separation passes the depth) and its
+  // deepest point.
+  struct PatchWindow {
+    double first = 0, second = 0, deepest = 0;
+  };
+  struct WindowEdge {
+    double strips;      // edge of the strips (reaches over a low ridge toward a shallower neighbour)
+    double cut;         // edge at the ridge (or where the separation reaches the depth)
+    double load_scale;  // 1, or 1 - merge toward a deeper neighbour over a low ridge
+  };
+  WindowEdge windowEdge(const Frame& fr, int side, int k0, const ContactWorkspace& ws, double u_star, double g_star,
+                        double depth, int dir) const;
+  double depthEdge(const Frame& fr, int side, double inner, double outer, double g_star, double depth) const;
   void addPatch(const Frame& fr, int side, int k0, const ContactWorkspace& ws,
-                std::array<std::pair<double, double>, kMaxPatches>& windows, WheelResult& out) const;
+                std::array<PatchWindow, kMaxPatches>& windows, WheelResult& out) const;
   void interactPatches(WheelResult& out) const;
   void tangentialProblem(const Frame& fr, const WheelsetMotion& motion, ContactWorkspace& ws, WheelResult& out) const;
 
