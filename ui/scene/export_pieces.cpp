@@ -13,11 +13,11 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkUnstructuredGrid.h>
+#include <Eigen/Geometry>
 
 #include "core/base/error.h"
 #include "core/fe/assembly.h"
 #include "core/fe/mesh_export.h"
-#include "core/mbs/rigid_body.h"
 
 namespace railflex::scene {
 namespace {
@@ -29,6 +29,13 @@ vtkSmartPointer<vtkDoubleArray> vectorField(const char* name, vtkIdType points) 
   a->SetNumberOfTuples(points);
   a->Fill(0.0);
   return a;
+}
+
+// A_track_body = Rz(yaw) Rx(roll) Ry(pitch), the convention of the body channels (docs/conventions.md).
+Eigen::Matrix3d bodyRotation(double yaw, double roll, double pitch) {
+  return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()) *
+          Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()))
+      .toRotationMatrix();
 }
 
 // The world pose of a body at `sample` from its track-relative channels.
@@ -44,7 +51,7 @@ class BodyPose {
 
   Eigen::Matrix4d world(size_t k, const RouteMap& route) const {
     Eigen::Matrix4d developed = Eigen::Matrix4d::Identity();
-    developed.topLeftCorner<3, 3>() = mbs::rotationFromAngles(Eigen::Vector3d(yaw_[k], roll_[k], pitch_[k]));
+    developed.topLeftCorner<3, 3>() = bodyRotation(yaw_[k], roll_[k], pitch_[k]);
     developed.topRightCorner<3, 1>() = Eigen::Vector3d(x_[k], y_[k], z_[k]);
     return route.poseToWorld(developed);
   }
