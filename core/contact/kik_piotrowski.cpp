@@ -131,7 +131,19 @@ NormalPatch kikPiotrowskiFromApproach(const SeparationProfile& sep, double appro
     const double t = f_out < 0.0 ? std::min(f_in / (f_in - f_out), reach) : reach;
     return t * sep.ds;
   };
-  const double half_width = 0.5 * (std::abs(sep.s[last] - sep.s[first]) + edge(last, +1) + edge(first, -1));
+  // Over each run of strips inside the virtual penetration: an island of it that appears beyond a gap (a lobe
+  // the window reaches over a ridge, "Merging lobes" in docs/contact.md) then adds its width from zero instead
+  // of stretching the width over the gap at once.
+  auto inside = [&](int j) { return d0 - sep.h[j] > 0.0 && sep.A[j] > 0.0; };
+  double width = 0.0;
+  for (int a = first; a <= last; ++a) {
+    if (!inside(a)) continue;
+    int b = a;
+    while (b + 1 <= last && inside(b + 1)) ++b;
+    width += std::abs(sep.s[b] - sep.s[a]) + edge(b, +1) + edge(a, -1);
+    a = b;
+  }
+  const double half_width = 0.5 * width;
   const double ratio = l_max / half_width;
   out.a = std::sqrt(area * ratio / std::numbers::pi);
   out.b = out.a / ratio;

@@ -46,6 +46,7 @@ constexpr StatField kStats[] = {
     {"jacobian_seconds", "s"},
     {"linear_solver_seconds", "s"},
     {"newton_floor_accepts", ""},
+    {"split_steps", ""},
 };
 
 std::vector<double> statValues(const solver::SolverStats& s) {
@@ -62,7 +63,8 @@ std::vector<double> statValues(const solver::SolverStats& s) {
           double(s.jacobian_rhs_evaluations),
           s.jacobian_seconds,
           s.linear_solver_seconds,
-          double(s.newton_floor_accepts)};
+          double(s.newton_floor_accepts),
+          double(s.split_steps)};
 }
 }  // namespace
 

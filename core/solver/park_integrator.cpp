@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include <fmt/format.h>
 #include <Eigen/LU>
@@ -68,7 +69,8 @@ class ParkIntegrator final : public Integrator {
     M_.setZero(n, n);
     lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(n);
     th_.fill(t0);
-    if (!evalRhs(t0, xh_[0], xdot_n_)) throw NumericalError(t0, kWhere, "the initial rates are not finite");
+    if (!evalRhs(t0, xh_[0], xdot_n_))
+      throw NumericalError(t0, kWhere, last_failure_.empty() ? "the initial rates are not finite" : last_failure_);
     xdot_prev_ = xdot_n_;
     h_ = std::min(initialStep(), s.max_step);
     if (options_.fixed_step) h_ = s.max_step;
@@ -93,10 +95,8 @@ class ParkIntegrator final : public Integrator {
       if (newton == NewtonResult::kFailed) {
         ++stats_.newton_failures;
         if (options_.fixed_step) {
-          throw NumericalError(t_, kWhere,
-                               fmt::format("the Newton iteration does not converge at the fixed step h = {:.3g} s "
-                                           "(use a smaller step or the variable step)",
-                                           h));
+          splitStep(h);
+          break;
         }
         if (++failures > kMaxConsecutiveFailures) {
           throw NumericalError(t_, kWhere,
@@ -214,7 +214,8 @@ class ParkIntegrator final : public Integrator {
     setWeights(newton_weights_, options_.fixed_step ? std::min(settings_.rtol, 1e-10) : settings_.rtol,
                options_.fixed_step ? std::min(settings_.atol, 1e-13) : settings_.atol);
     if (options_.fixed_step) setWeights(tolerance_weights_, settings_.rtol, settings_.atol);
-    for (int attempt = 0; attempt < 2; ++attempt) {
+    bool restarted = false;
+    for (int attempt = 0; attempt < 3; ++attempt) {
       // With a fixed step the leading coefficient changes only during start-up: refactor on any real change.
       const double refactor_ratio = options_.fixed_step ? 1e-6 : kRefactorRatio;
       if (!matrix_valid_ || std::abs(alpha0 / alpha0_matrix_ - 1.0) > refactor_ratio) {
@@ -245,8 +246,9 @@ class ParkIntegrator final : public Integrator {
           rate = norm / previous;
           // Fixed step: the strict tolerance can lie below what a piecewise smooth right-hand side (profile
           // contact: FASTSIM's slip cells, strips entering the patch) lets modified Newton reach; once the
-          // contraction stalls, the iterate is accepted if it meets the run's own tolerance.
-          if (options_.fixed_step && rate > kSlowRate) {
+          // contraction stalls, or the iterations run out while it still contracts slowly (a Jacobian that is
+          // only fair at a kink), the iterate is accepted if it meets the run's own tolerance.
+          if (options_.fixed_step && (rate > kSlowRate || it == max_iterations - 1)) {
             const double user_norm =
                 (delta_.array() * tolerance_weights_.array()).matrix().norm() / std::sqrt(double(n_));
             if (user_norm * std::min(1.0, rate) <= kNewtonTolerance) {
@@ -274,8 +276,17 @@ class ParkIntegrator final : public Integrator {
         return NewtonResult::kConverged;
       }
       newton_rate_ = 1.0;
-      if (jacobian_fresh_) return NewtonResult::kFailed;
-      jacobian_valid_ = false;  // stale Jacobian: refresh it at the prediction and retry once
+      if (jacobian_fresh_) {
+        // Fixed step: a Jacobian fresh at the prediction may be the slope on the near side of a kink (FASTSIM's
+        // slip, a patch's edge) that the solution lies beyond, and the iteration creeps; once more from the
+        // last iterate with the Jacobian there.
+        if (!options_.fixed_step || restarted || !x_new_.allFinite()) return NewtonResult::kFailed;
+        x_pred_ = x_new_;
+        restarted = true;
+      } else if (attempt == 1) {
+        return NewtonResult::kFailed;
+      }
+      jacobian_valid_ = false;  // stale Jacobian: refresh it (at the prediction) and retry
       matrix_valid_ = false;
     }
     return NewtonResult::kFailed;
@@ -346,6 +357,38 @@ class ParkIntegrator final : public Integrator {
     stats_.last_step = h;
   }
 
+  // Fixed step: a step whose Newton iteration does not converge (a force that changes within the step faster
+  // than the step resolves: a contact patch appearing on the elastic rim, a lobe merging) is covered by smaller
+  // steps instead, halved down to h / kMaxSplit and grown back by 2 per step, so that it still ends at t + h:
+  // the caller's lockstep (the elastic track's update period) is kept.
+  void splitStep(double h) {
+    constexpr double kMaxSplit = 64;
+    const double target = t_ + h;
+    double part = 0.5 * h;
+    ++stats_.split_steps;
+    while (t_ < target) {
+      double hs = std::min(part, target - t_);
+      if (target - (t_ + hs) < 0.25 * hs) hs = target - t_;  // no sliver left at the end
+      setUpFormula(hs);
+      predict();
+      if (solveCorrector() == NewtonResult::kFailed) {
+        ++stats_.newton_failures;
+        part = 0.5 * hs;
+        if (part < h / kMaxSplit) {
+          throw NumericalError(t_, kWhere,
+                               fmt::format("the Newton iteration does not converge at the fixed step h = {:.3g} s, "
+                                           "nor at h / {:.0f} (a force that jumps within the step?){}",
+                                           h, kMaxSplit, last_failure_.empty() ? "" : "; last: " + last_failure_));
+        }
+        continue;
+      }
+      const bool last = hs == target - t_;
+      accept(hs);
+      if (last) t_ = th_[0] = target;  // exactly: the parts' sum rounds
+      part = std::min(2.0 * hs, h);
+    }
+  }
+
   double initialStep() {
     setWeights(weights_, settings_.rtol, settings_.atol);
     if (options_.initial_step > 0) return options_.initial_step;
@@ -355,12 +398,22 @@ class ParkIntegrator final : public Integrator {
     return std::min(h0, std::max(settings_.end_time - t_, 1e-6));
   }
 
+  // False for non-finite rates; with a fixed step also for a right-hand side that fails (throws NumericalError)
+  // at a Newton iterate, so that the step is split instead of the run ending (the message is kept for the
+  // report when even the smallest part fails).
   bool evalRhs(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) {
     const auto start = std::chrono::steady_clock::now();
-    rhs_(t, x, xdot);
+    bool ok = true;
+    try {
+      rhs_(t, x, xdot);
+    } catch (const NumericalError& e) {
+      if (!options_.fixed_step) throw;
+      last_failure_ = e.what();
+      ok = false;
+    }
     ++stats_.rhs_evaluations;
     rhs_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return xdot.allFinite();
+    return ok && xdot.allFinite();
   }
 
   int n_;
@@ -369,6 +422,7 @@ class ParkIntegrator final : public Integrator {
   ParkOptions options_;
   double t_, t_prev_;
   double h_ = 0;
+  std::string last_failure_;  // the last right-hand side failure caught at a Newton iterate (fixed step)
   // History, newest first: x_n, x_{n-1}, x_{n-2} at th_[0..2]; rates at t_n and t_{n-1}.
   std::array<Eigen::VectorXd, 3> xh_;
   std::array<double, 3> th_{};

@@ -9,6 +9,8 @@ struct SolverStats {
   long newton_failures = 0;
   // Park, fixed step: Newton iterations accepted at the run's tolerance (stalled short of the strict one).
   long newton_floor_accepts = 0;
+  // Park, fixed step: steps whose Newton iteration failed and that were covered by smaller steps instead.
+  long split_steps = 0;
   long rhs_evaluations = 0;           // right-hand side / residual evaluations, including the Jacobians'
   long jacobian_rhs_evaluations = 0;  // of those, the finite-difference Jacobians'
   long jacobian_evaluations = 0;

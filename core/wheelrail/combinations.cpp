@@ -1,14 +1,13 @@
 #include "core/wheelrail/combinations.h"
 
+#include <array>
+
 namespace railflex::wheelrail {
 
 namespace {
-// Why it is refused: the elastic track's implicit force solve does not yet take the wheel's own
-// flexibility under the contact.
-constexpr RefusedCombination kRefused[] = {
-    {WheelsetKind::Elastic, std::nullopt, TrackDynamics::Elastic, "/track/model/type",
-     "elastic wheelsets on the elastic track are not coupled yet: use a rigid wheelset or another track model"},
-};
+// None today: elastic wheelsets on the elastic track run since Park's fixed step splits a step whose Newton
+// iteration fails (the wheel's rim vibrating against the rail). A new refusal goes here, with its reason.
+constexpr std::array<RefusedCombination, 0> kRefused{};
 }  // namespace
 
 std::span<const RefusedCombination> refusedCombinations() {

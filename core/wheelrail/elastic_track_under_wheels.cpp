@@ -49,11 +49,13 @@ void ElasticTrackUnderWheels::railsUnderWheels(double t, const Eigen::Ref<const 
     return probe.forceOnRail(c, rail);
   };
   const bool coupled = run && run->stepOpen();
-  if (coupled && !solveElasticContacts(*run, t, s, railForce))
+  if (coupled && !solveElasticContacts(*run, t, s, railForce)) {
+    s.warm = false;  // the next solve (an integrator retrying with a smaller step) starts from the step's forces
     throw NumericalError(t, "elastic track",
                          fmt::format("the wheel-rail forces on the elastic track do not converge in {} Newton "
                                      "iterations (use a smaller time_step)",
                                      s.iterations));
+  }
   for (size_t c = 0; c < rails.size(); ++c) {
     auto& rail = rails[c];
     rail = RailPointState{};

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
 
+#include "core/base/error.h"
 #include "core/solver/cvode_integrator.h"
 #include "core/solver/park_integrator.h"
 #include "oscillator_problem.h"
@@ -240,4 +241,52 @@ TEST(ParkValidation, FixedStepAcceptsAStalledNewtonAtTheRunsTolerance) {
               park->stats().newton_floor_accepts, park->stats().steps);
   EXPECT_NEAR(x[0], std::exp(-1.0), 5e-6);  // the ripple shifts the decay rate by up to 1.25e-6
   EXPECT_GT(park->stats().newton_floor_accepts, 0);
+}
+
+// A fixed step whose Newton iteration fails is split, not the run ended: here the right-hand side refuses
+// (throws NumericalError, as the elastic track's force solve does far from the solution) any state more
+// than 1e-3 from the exact decay exp(-t), which the predictor of a 0.1 s step misses by ~5e-3. The steps
+// are covered by parts of h/2, h/4, ... and every step still ends on the grid of h, the lockstep the
+// elastic track needs; the result is no less accurate than the unsplit run's.
+TEST(ParkValidation, FixedStepSplitsAStepWhoseNewtonFails) {
+  auto rhs = [](double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> f) {
+    if (std::abs(x[0] - std::exp(-t)) > 1e-3) throw railflex::NumericalError(t, "test", "state out of reach");
+    f[0] = -x[0];
+  };
+  ParkOptions opt;
+  opt.fixed_step = true;
+  Eigen::VectorXd x0(1), x_end;
+  x0 << 1.0;
+  constexpr double h = 0.1;
+  auto park = makeParkIntegrator(1, rhs, settings(1e-6, 1e-9, h, 1.0), 0.0, x0, opt);
+  for (int k = 1; park->time() < 1.0; ++k) {
+    park->step();
+    ASSERT_NEAR(park->time(), k * h, 1e-12) << "step " << k << " left the grid";
+  }
+  park->interpolate(1.0, x_end);
+  const auto stats = park->stats();
+  std::printf("x(1) - exp(-1) = %.2e; %ld steps split, %ld parts and steps in all\n", x_end[0] - std::exp(-1.0),
+              stats.split_steps, stats.steps);
+  EXPECT_GT(stats.split_steps, 0);
+  // The history after the parts is sound: no less accurate than the same run at the whole step throughout.
+  auto plain = [](double, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> f) { f[0] = -x[0]; };
+  auto whole = makeParkIntegrator(1, plain, settings(1e-6, 1e-9, h, 1.0), 0.0, x0, opt);
+  Eigen::VectorXd x_whole;
+  while (whole->time() < 1.0) whole->step();
+  whole->interpolate(1.0, x_whole);
+  EXPECT_LE(std::abs(x_end[0] - std::exp(-1.0)), std::abs(x_whole[0] - std::exp(-1.0)));
+
+  // Where even h / 64 fails, the error says so and names the right-hand side's own failure.
+  auto refusing = [](double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> f) {
+    if (t > 0.55) throw railflex::NumericalError(t, "test", "state out of reach");
+    f[0] = -x[0];
+  };
+  auto stuck = makeParkIntegrator(1, refusing, settings(1e-6, 1e-9, h, 1.0), 0.0, x0, opt);
+  try {
+    while (stuck->time() < 1.0) stuck->step();
+    FAIL() << "ran through a right-hand side that refuses every state";
+  } catch (const railflex::NumericalError& e) {
+    EXPECT_NE(std::string(e.what()).find("nor at h / 64"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("state out of reach"), std::string::npos) << e.what();
+  }
 }
