@@ -18,6 +18,7 @@
 #include "core/engine/run.h"
 #include "core/engine/wheelset_reduction.h"
 #include "core/fe/rfmodal.h"
+#include "run_samples.h"
 #include "test_support.h"
 
 using namespace railflex;
@@ -27,20 +28,10 @@ using railflex::testing::sourceDir;
 
 namespace {
 
-class Samples : public engine::RunObserver {
- public:
-  void onSample(double t, std::span<const double> values) override {
-    times.push_back(t);
-    rows.emplace_back(values.begin(), values.end());
-  }
-  std::vector<double> times;
-  std::vector<std::vector<double>> rows;
-};
-
 struct Run {
   std::shared_ptr<const engine::Model> model;
   engine::RunOutcome outcome;
-  Samples samples;
+  railflex::testing::RunSamples samples;
   double mean(const std::string& path) const {
     const int i = engine::findChannel(model->channels(), path);
     EXPECT_GE(i, 0) << path;

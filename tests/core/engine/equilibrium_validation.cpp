@@ -18,6 +18,7 @@
 #include "core/engine/run.h"
 #include "core/engine/single_wheelset_scenario.h"
 #include "core/engine/state.h"
+#include "run_samples.h"
 #include "test_support.h"
 
 using namespace railflex;
@@ -27,21 +28,11 @@ namespace {
 
 constexpr double kGravity = 9.81;
 
-// Every sample of a run (runModel, the path of the CLI and the GUI) and the run's outcome.
-class Samples : public engine::RunObserver {
- public:
-  void onSample(double t, std::span<const double> values) override {
-    times.push_back(t);
-    rows.emplace_back(values.begin(), values.end());
-  }
-  std::vector<double> times;
-  std::vector<std::vector<double>> rows;
-};
-
+// A run, its outcome and every output sample.
 struct RunRecord {
   std::shared_ptr<const engine::Model> model;
   engine::RunOutcome outcome;
-  Samples samples;
+  railflex::testing::RunSamples samples;
 
   double at(size_t sample, const std::string& path) const {
     const int i = engine::findChannel(model->channels(), path);
