@@ -1,5 +1,8 @@
 // railflex export RESULT.h5 --csv FILE [--channel PATH ...]: CSV export of result channels;
 // railflex export RESULT.h5 --vtk DIR [--from T --to T --every N]: the run as a ParaView time series.
+#include <unistd.h>
+
+#include <chrono>
 #include <iostream>
 
 #include "app/cli/command.h"
@@ -30,6 +33,17 @@ int exportVtk(const Options& o) {
   options.to = o.to;
   options.every = o.every;
   options.scenario = o.scenario;
+  // A count on the terminal a few times a second (Ctrl-C stops; the collection is rewritten every 50 times).
+  const bool terminal = ::isatty(STDERR_FILENO) != 0;
+  auto last = std::chrono::steady_clock::now();
+  options.progress = [&](int done, int total) {
+    const auto now = std::chrono::steady_clock::now();
+    if (terminal && (done == total || now - last > std::chrono::milliseconds(200))) {
+      last = now;
+      std::cerr << "\rvtk: " << done << " of " << total << " times" << (done == total ? "\n" : "") << std::flush;
+    }
+    return true;
+  };
   const auto summary = scene::exportVtkSeries(o.result, o.vtk, options);
   for (const auto& w : summary.warnings) std::cerr << "warning: " << w << '\n';
   std::cout << "vtk: " << summary.collection.string() << " (" << summary.times << " times; parts";
