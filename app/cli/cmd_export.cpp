@@ -77,11 +77,12 @@ const RegisterCommand registration{
       app.add_option("--csv", o->csv, "CSV file to write");
       app.add_option("--channel", o->channels, "Channel path (repeatable; default all)");
       app.add_flag("--list", o->list, "List the channels and exit");
-      app.add_option("--vtk", o->vtk, "Folder for a ParaView time series (RESULT.pvd and its .vtu files)");
-      app.add_option("--from", o->from, "--vtk: first time exported [s]");
-      app.add_option("--to", o->to, "--vtk: last time exported [s]");
-      app.add_option("--every", o->every, "--vtk: every N-th output sample");
-      app.add_option("--scenario", o->scenario, "--vtk: the scenario file the run read, when its files have moved");
+      auto* vtk = app.add_option("--vtk", o->vtk, "Folder for a ParaView time series (RESULT.pvd and its .vtu files)");
+      app.add_option("--from", o->from, "--vtk: first time exported [s]")->needs(vtk);
+      app.add_option("--to", o->to, "--vtk: last time exported [s]")->needs(vtk);
+      app.add_option("--every", o->every, "--vtk: every N-th output sample")->needs(vtk);
+      app.add_option("--scenario", o->scenario, "--vtk: the scenario file the run read, when its files have moved")
+          ->needs(vtk);
       return [o] { return exportResults(*o); };
     }};
 

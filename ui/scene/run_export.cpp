@@ -142,13 +142,13 @@ std::vector<std::unique_ptr<ExportPiece>> makePieces(const fs::path& result, con
         rigidBodyPiece(body.name, bodySurface(body, s.file, warnings), PoseChannels::of(body.name), columns, route));
 
   const auto& setup = model.system().track();
-  if (setup.elastic && file.hasTrackDeformation()) {
+  if (setup.elastic && file.hasTrackDeformation() && file.trackDeformationSamples() > 0) {
     pieces.push_back(elasticTrackPiece(file, *setup.elastic, times, route));
   } else {
     if (setup.elastic)
       warnings.push_back(
-          "the run wrote no track deformation (deformation_output_rate 0): the rails are exported "
-          "undeformed");
+          "the run wrote no track deformation (deformation_output_rate 0, or it stopped before the first "
+          "sample): the rails are exported undeformed");
     // Where the 3D view draws them: under the contact points of the first wheelset.
     const double rail_distance = setup.elastic         ? 2.0 * setup.elastic->railY(0)
                                  : s.wheelsets.empty() ? 1.5
