@@ -27,6 +27,10 @@ void setFileChooser(FileChooser c) {
   chooser() = c ? std::move(c) : FileChooser(dialogChoice);
 }
 
+QString toQString(const std::filesystem::path& p) {
+  return QString::fromStdString(p.string());
+}
+
 QString pathRelativeTo(const std::filesystem::path& file, const std::filesystem::path& folder) {
   std::error_code ec;
   const auto absolute_file = std::filesystem::weakly_canonical(file, ec);

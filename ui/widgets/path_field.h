@@ -20,6 +20,9 @@ namespace railflex::widgets {
 using FileChooser = std::function<QString(QWidget* parent, const schema::Field& field, const QString& start_folder)>;
 void setFileChooser(FileChooser chooser);  // an empty chooser restores the Qt file dialog
 
+// A path as Qt text.
+QString toQString(const std::filesystem::path& p);
+
 // `file` relative to `folder` when it lies inside it, else absolute; with '/' separators.
 QString pathRelativeTo(const std::filesystem::path& file, const std::filesystem::path& folder);
 

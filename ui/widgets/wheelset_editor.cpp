@@ -40,6 +40,7 @@
 #include "core/profile/profile_io.h"
 #include "ui/widgets/background_job.h"
 #include "ui/widgets/campbell_panel.h"
+#include "ui/widgets/path_field.h"
 #include "ui/widgets/track_property_panel.h"
 #include "ui/widgets/vtk_opengl_widget.h"
 #include "ui/widgets/wheelset_document.h"
@@ -47,10 +48,6 @@
 namespace railflex::widgets {
 
 namespace {
-
-QString toQString(const std::filesystem::path& p) {
-  return QString::fromStdString(p.string());
-}
 
 // Gmsh keeps global state: one wheelset mesh at a time, also when a cancelled one is still finishing.
 std::mutex& meshMutex() {
