@@ -14,6 +14,8 @@ packages=(
   libgmsh-dev calculix-ccx libassimp-dev
   # files, CLI, formatting
   libhdf5-dev hdf5-tools nlohmann-json3-dev libcli11-dev libfmt-dev
+  # plain HDF5 readers of result files in tests (h5dump above, h5py for /usr/bin/python3)
+  python3-h5py
   # tests and benchmarks
   libgtest-dev googletest libbenchmark-dev
   # headless rendering for tests and snapshots

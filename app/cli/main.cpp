@@ -1,5 +1,6 @@
 // railflex: the command-line front end. Subcommands register themselves (command.h).
 #include <algorithm>
+#include <csignal>
 #include <iostream>
 #include <memory>
 
@@ -29,6 +30,9 @@ std::string versionText() {
 
 int main(int argc, char** argv) {
   using namespace railflex::cli;
+  // A write past the file size limit (ulimit -f) fails with EFBIG and a message naming the file instead of
+  // killing the program (docs/reliability.md).
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"RailFlex: railway vehicle dynamics with elastic wheelsets and elastic track", "railflex"};
   app.set_version_flag("--version", versionText());
   app.require_subcommand(1);

@@ -1,4 +1,6 @@
 // railflex-gui [SCENARIO] [RESULT.h5 ...]: the desktop application.
+#include <csignal>
+
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QFileInfo>
@@ -10,6 +12,7 @@
 #include "ui/widgets/vtk_opengl_widget.h"
 
 int main(int argc, char** argv) {
+  std::signal(SIGXFSZ, SIG_IGN);  // past the file size limit a run fails with a message (docs/reliability.md)
   // VTK needs an OpenGL 3.2 core context with depth and stencil: set before QApplication.
   railflex::widgets::VtkOpenGLWidget::setDefaultSurfaceFormat();
   QApplication app(argc, argv);

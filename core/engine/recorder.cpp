@@ -2,10 +2,15 @@
 
 #include <hdf5.h>
 
+#include <cerrno>
+#include <cstring>
+
 #include <fmt/format.h>
 
+#include "core/base/disk_room.h"
 #include "core/base/error.h"
 #include "core/base/version.h"
+#include "core/base/writer_lock.h"
 #include "core/engine/equilibrium.h"
 #include "core/engine/model.h"
 #include "core/wheelrail/rail_vehicle_system.h"
@@ -13,12 +18,25 @@
 namespace railflex::engine {
 
 namespace {
-constexpr size_t kBufferSamples = 256;
+constexpr size_t kBufferSamples = 1024;  // one chunk: a flush per chunk of samples at most
 constexpr hsize_t kChunk = 1024;
 constexpr size_t kStatusLength = 16;
+// File space a flush may take beyond its samples: per dataset a chunk-index node and an object header
+// update, and a reserve for the final status so that a run stopped by a full disk can still say so.
+constexpr std::uintmax_t kMetadataPerDataset = 4096;
+constexpr std::uintmax_t kFinishReserve = 64 * 1024;
 
+// errno is cleared before the HDF5 call so that what it says afterwards is that call's (a full disk:
+// "No space left on device", the file size limit: "File too large").
 void check(herr_t status, const char* what, const std::filesystem::path& file) {
-  if (status < 0) throw SystemError(fmt::format("{}: HDF5 error in {}", file.string(), what));
+  if (status >= 0) return;
+  const int error = errno;
+  throw SystemError(fmt::format("{}: HDF5 error in {}{}", file.string(), what,
+                                error ? fmt::format(" ({})", std::strerror(error)) : std::string()));
+}
+
+std::string bytes(std::uintmax_t n) {
+  return n >= 1024 * 1024 ? fmt::format("{:.1f} MiB", n / 1048576.0) : fmt::format("{:.0f} KiB", n / 1024.0);
 }
 
 struct StatField {
@@ -70,6 +88,7 @@ std::vector<double> statValues(const solver::SolverStats& s) {
 
 struct Recorder::Impl {
   std::filesystem::path file;
+  std::unique_ptr<WriterLock> lock;  // declared first: released after the file is closed
   hid_t fid = -1;
   hid_t lcpl = -1;
   std::vector<hid_t> datasets;  // time first, then channels
@@ -91,6 +110,17 @@ struct Recorder::Impl {
       if (d >= 0) H5Dclose(d);
     if (lcpl >= 0) H5Pclose(lcpl);
     if (fid >= 0) H5Fclose(fid);
+  }
+
+  // Throws SystemError before a write of `needed` bytes that the disk or the file size limit has no room
+  // for: nothing of it reaches the file, which stays as it was at the last flush.
+  void ensureRoom(std::uintmax_t needed) const {
+    const std::uintmax_t room = roomToGrow(lock->fd(), lock->fileSize());
+    if (room >= needed + kFinishReserve) return;
+    throw SystemError(fmt::format(
+        "{}: the disk is full: {} left for this file (free space or the file size limit), the next write needs "
+        "about {}; the run stops and the file keeps every sample up to its last flush",
+        file.string(), bytes(room), bytes(needed + kFinishReserve)));
   }
 
   void textAttribute(hid_t obj, const char* name, const std::string& value) {
@@ -150,9 +180,10 @@ struct Recorder::Impl {
     const int rank = H5Sget_simple_extent_ndims(filespace);
     hid_t memspace = H5Screate_simple(rank, count, nullptr);
     H5Sselect_hyperslab(filespace, H5S_SELECT_SET, offset, nullptr, count, nullptr);
+    errno = 0;
     const herr_t written = H5Dwrite(d, H5T_NATIVE_DOUBLE, memspace, filespace, H5P_DEFAULT, values);
     H5Sclose(memspace), H5Sclose(filespace);
-    if (written < 0) throw SystemError(fmt::format("{}: cannot write results (disk full?)", file.string()));
+    check(written, "the write of results", file);
   }
 
   // The elastic track's datasets (docs/results.md, "Track deformation").
@@ -233,8 +264,14 @@ Recorder::Recorder(const std::filesystem::path& file, const Model& model, double
     : impl_(std::make_unique<Impl>()), flush_interval_(flush_interval_seconds) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by return codes
   impl_->file = file;
+  impl_->lock = std::make_unique<WriterLock>(file);  // before the truncation: a second run stops here
+  // Superblock version 2 (the 1.8 format), not 3: version 3, which SWMR writing needs, marks the file "open
+  // for write" until it is closed, and h5dump, h5py and every plain reader refuse a killed run's file then.
+  // A version 2 file flushed at each flush point opens in any reader as it is (docs/reliability.md). HDF5's
+  // own flock is off so that readers can open the file while the run goes; the WriterLock keeps writers out.
   hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
-  H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);
+  H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_V18);
+  H5Pset_file_locking(fapl, false, true);
   impl_->fid = H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
   H5Pclose(fapl);
   if (impl_->fid < 0)
@@ -267,7 +304,7 @@ Recorder::Recorder(const std::filesystem::path& file, const Model& model, double
     for (const auto& s : kEquilibriumStats)
       impl_->equilibrium.push_back(impl_->scalar(std::string("/equilibrium/") + s.name, s.unit));
 
-  check(H5Fstart_swmr_write(impl_->fid), "start of SWMR writing", file);
+  flush();  // the file is complete (with status "running" and no samples) from the start
   buffer_.reserve(kBufferSamples * (1 + model.channels().size()));
   started_ = last_flush_ = std::chrono::steady_clock::now();
 }
@@ -280,17 +317,22 @@ void Recorder::append(double t, const Eigen::VectorXd& values, const solver::Sol
   ++buffered_;
   const auto now = std::chrono::steady_clock::now();
   const bool due = std::chrono::duration<double>(now - last_flush_).count() >= flush_interval_;
-  if (buffered_ >= kBufferSamples || due) writeBuffer();
-  if (due) {
-    writeStats(stats);
-    impl_->writeScalar(impl_->wall, std::chrono::duration<double>(now - started_).count());
-    flush();
-  }
+  // Every write of samples is flushed at once: between two flushes the file on disk is the complete file
+  // of the last one, which is what a reader, or a kill, finds.
+  if (buffered_ < kBufferSamples && !due) return;
+  writeBuffer();
+  writeStats(stats);
+  impl_->writeScalar(impl_->wall, std::chrono::duration<double>(now - started_).count());
+  flush();
 }
 
 void Recorder::writeBuffer() {
   if (buffered_ == 0) return;
   const size_t columns = impl_->datasets.size();
+  const auto chunks = [](std::uintmax_t samples) { return (samples + kChunk - 1) / kChunk; };
+  const std::uintmax_t new_chunks =
+      chunks(static_cast<std::uintmax_t>(written_) + buffered_) - chunks(static_cast<std::uintmax_t>(written_));
+  impl_->ensureRoom(columns * (new_chunks * kChunk * sizeof(double) + kMetadataPerDataset));
   std::vector<double> column(buffered_);
   const hsize_t offset[1] = {static_cast<hsize_t>(written_)}, count[1] = {buffered_};
   const hsize_t newSize[1] = {static_cast<hsize_t>(written_) + buffered_};
@@ -301,12 +343,11 @@ void Recorder::writeBuffer() {
     check(H5Dset_extent(d, newSize), "dataset extension", impl_->file);
     hid_t filespace = H5Dget_space(d);
     H5Sselect_hyperslab(filespace, H5S_SELECT_SET, offset, nullptr, count, nullptr);
+    errno = 0;
     const herr_t status = H5Dwrite(d, H5T_NATIVE_DOUBLE, memspace, filespace, H5P_DEFAULT, column.data());
     H5Sclose(filespace);
-    if (status < 0) {
-      H5Sclose(memspace);
-      throw SystemError(fmt::format("{}: cannot write results (disk full?)", impl_->file.string()));
-    }
+    if (status < 0) H5Sclose(memspace);
+    check(status, "the write of results", impl_->file);
   }
   H5Sclose(memspace);
   written_ += static_cast<long>(buffered_);
@@ -317,6 +358,7 @@ void Recorder::writeBuffer() {
 void Recorder::appendDeformation(const wheelrail::TrackDeformationSample& sample) {
   if (impl_->deformation_q < 0 || static_cast<hsize_t>(sample.q.size()) != impl_->track_dofs) return;
   const auto row = static_cast<hsize_t>(deformation_written_);
+  impl_->ensureRoom((2 * kChunk + impl_->track_dofs) * sizeof(double) + 3 * kMetadataPerDataset);
   impl_->appendRow(impl_->deformation_time, row, 0, &sample.t);
   impl_->appendRow(impl_->deformation_origin, row, 0, &sample.origin);
   impl_->appendRow(impl_->deformation_q, row, impl_->track_dofs, sample.q.data());
@@ -343,6 +385,7 @@ void Recorder::writeStats(const solver::SolverStats& stats) {
 }
 
 void Recorder::flush() {
+  errno = 0;
   check(H5Fflush(impl_->fid, H5F_SCOPE_GLOBAL), "flush", impl_->file);
   last_flush_ = std::chrono::steady_clock::now();
 }
@@ -355,6 +398,20 @@ void Recorder::finish(const std::string& status, const std::string& message, con
   impl_->writeText(impl_->message, 512, message);
   impl_->writeText(impl_->status, kStatusLength, status);
   flush();
+}
+
+void Recorder::abandon(const std::string& message, const solver::SolverStats& stats, double wall_seconds) noexcept {
+  buffer_.clear();
+  buffered_ = 0;
+  try {
+    writeStats(stats);
+    impl_->writeScalar(impl_->wall, wall_seconds);
+    impl_->writeText(impl_->message, 512, message);
+    impl_->writeText(impl_->status, kStatusLength, "failed");
+    flush();
+  } catch (const SystemError&) {
+    // The file keeps status "running": what a reader finds is the file of the last flush.
+  }
 }
 
 }  // namespace railflex::engine

@@ -12,8 +12,9 @@
 //   /equilibrium/<statistic>      the static equilibrium the run started from (docs/methods/equilibrium.md)
 //   /track_deformation/...        elastic track: the DOF vector q per deformation sample with time and
 //                                 section origin, and the index maps of rail nodes and sleepers (docs/results.md)
-// The file is opened in HDF5's single-writer / multiple-reader mode, so it stays readable after a
-// crash and while the run goes on.
+// The file (HDF5 superblock version 2) is complete on disk after every flush and locked against a
+// second writer, so it opens in any HDF5 reader while the run goes on and after a kill or a full disk, with
+// everything up to the last flush (docs/reliability.md).
 #include <chrono>
 #include <filesystem>
 #include <memory>
@@ -47,6 +48,9 @@ class Recorder {
   // Writes buffered samples, statistics and status, and flushes the file.
   void finish(const std::string& status, const std::string& message, const solver::SolverStats& stats,
               double wall_seconds);
+  // After a failure to write (a full disk): drops the buffered samples and marks the file "failed" with
+  // `message` by writes in place only (they need no new space); never throws.
+  void abandon(const std::string& message, const solver::SolverStats& stats, double wall_seconds) noexcept;
   long samples() const { return written_ + static_cast<long>(buffered_); }
   // Elastic track: one deformation sample (written at once; they are few), the track's statistics.
   void appendDeformation(const wheelrail::TrackDeformationSample& sample);

@@ -79,6 +79,9 @@ RunOutcome runModel(const Model& model, const std::filesystem::path& result_file
   } catch (const NumericalError& e) {
     outcome.status = RunStatus::Failed;
     outcome.message = e.what();
+  } catch (const SystemError& e) {  // the result file cannot be written (a full disk): the file says so if it can
+    recorder.abandon(e.what(), state.stats, wall());
+    throw;
   }
   outcome.wall_seconds = wall();
   recorder.finish(toString(outcome.status), outcome.message, state.stats, outcome.wall_seconds);
