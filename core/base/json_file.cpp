@@ -1,5 +1,7 @@
 #include "core/base/json_file.h"
 
+#include <algorithm>
+
 #include <fstream>
 #include <sstream>
 
@@ -29,6 +31,17 @@ nlohmann::json parseJsonText(const std::string& text, const std::string& file) {
       if (auto colon = what.find(": ", p); colon != std::string::npos) what = what.substr(colon + 2);
     }
     throw InputError(file, fmt::format("line {}, column {}", line, column), "malformed JSON: " + what);
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number beyond the range of a double ("number overflow parsing '1e999'"): the parser gives no offset,
+    // so the line is where the number's text first appears.
+    const std::string what = e.what();
+    const auto open = what.find('\''), close = what.rfind('\'');
+    const std::string token = open != std::string::npos && close > open ? what.substr(open + 1, close - open - 1) : "";
+    const size_t at = token.empty() ? std::string::npos : text.find(token);
+    const std::string location =
+        at == std::string::npos ? "" : fmt::format("line {}", 1 + std::count(text.begin(), text.begin() + at, '\n'));
+    throw InputError(file, location,
+                     fmt::format("number {} is beyond the range of a double: expected a finite number", token));
   }
 }
 

@@ -38,18 +38,33 @@ std::string boundText(const Field& f) {
   std::string text;
   const std::string unit = f.unit.empty() ? "" : " " + f.unit;
   if (f.minimum) text += fmt::format("{} {}{}", f.minimum_exclusive ? ">" : ">=", *f.minimum, unit);
-  if (f.maximum) text += fmt::format("{}<= {}{}", text.empty() ? "" : ", ", *f.maximum, unit);
+  if (f.maximum)
+    text += fmt::format("{}{} {}{}", text.empty() ? "" : ", ", f.maximum_exclusive ? "<" : "<=", *f.maximum, unit);
+  for (size_t i = 0; i < f.element_limits.size(); ++i)
+    text += fmt::format("{}|[{}]| <= {}{}{}", text.empty() ? "" : ", ", i, f.element_limits[i].value,
+                        *f.element_limits[i].unit ? " " : "", f.element_limits[i].unit);
   return text;
 }
 
-void checkNumberRange(const Field& f, double v, const std::string& where, IssueList& issues) {
+void checkNumberRange(const Field& f, double v, const std::string& where, IssueList& issues, int element = -1) {
   if (!std::isfinite(v)) {
     issues.add(where, "expected a finite number");
     return;
   }
+  if (element >= 0 && element < static_cast<int>(f.element_limits.size())) {
+    const auto& limit = f.element_limits[static_cast<size_t>(element)];
+    if (std::abs(v) > limit.value)
+      issues.add(where, fmt::format("must be within +-{}{}{}, got {}: {}", limit.value, *limit.unit ? " " : "",
+                                    limit.unit, v, limit.why));
+    return;
+  }
+
   const bool low = f.minimum && (f.minimum_exclusive ? v <= *f.minimum : v < *f.minimum);
-  const bool high = f.maximum && v > *f.maximum;
-  if (low || high) issues.add(where, fmt::format("must be {}, got {}", boundText(f), v));
+  const bool high = f.maximum && (f.maximum_exclusive ? v >= *f.maximum : v > *f.maximum);
+  // The reason of a plausibility bound belongs to its upper side (and to both of a symmetric one).
+  const bool symmetric = f.minimum && f.maximum && *f.minimum == -*f.maximum;
+  const std::string why = !f.bound_reason.empty() && (high || symmetric) ? ": " + f.bound_reason : "";
+  if (low || high) issues.add(where, fmt::format("must be {}, got {}{}", boundText(f), v, why));
 }
 
 std::string escapePointerToken(const std::string& key) {
@@ -116,7 +131,7 @@ json normalizeValue(const json& value, const Field& f, const std::string& where,
         if (!value[i].is_number())
           issues.add(at, fmt::format("expected a number, got {}", typeName(value[i])));
         else
-          checkNumberRange(f, value[i].get<double>(), at, issues);
+          checkNumberRange(f, value[i].get<double>(), at, issues, static_cast<int>(i));
       }
       return value;
     }

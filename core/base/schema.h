@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/base/error.h"
+#include "core/base/plausible.h"
 
 namespace railflex::schema {
 
@@ -30,6 +31,11 @@ struct Field {
   std::optional<double> minimum;
   bool minimum_exclusive = false;
   std::optional<double> maximum;
+  bool maximum_exclusive = false;
+  std::string bound_reason;  // why the bounds are what they are (a plausible::Limit), said with a violation
+  // Vector: per element bounds (+- limit, size vector_size) that replace minimum / maximum, for vectors that
+  // mix units.
+  std::vector<plausible::Limit> element_limits;
   std::vector<std::string> choices;          // Enum
   int vector_size = 0;                       // Vector: fixed length, 0 = any length >= 1
   std::shared_ptr<const ObjectSpec> object;  // Object / ObjectArray element
@@ -58,6 +64,7 @@ struct Field {
   }
   Field&& atLeast(double v) && {
     minimum = v;
+    minimum_exclusive = false;
     return std::move(*this);
   }
   Field&& atMost(double v) && {
@@ -74,6 +81,31 @@ struct Field {
   Field&& range(double lo, double hi) && {
     minimum = lo;
     maximum = hi;
+    return std::move(*this);
+  }
+  // Strictly below `v` (e.g. Poisson's ratio < 0.5).
+  Field&& below(double v) && {
+    maximum = v;
+    maximum_exclusive = true;
+    return std::move(*this);
+  }
+  // Plausibility bounds (core/base/plausible.h): at most `limit`, or within +- `limit`; the error says why.
+  Field&& upTo(plausible::Limit limit) && {
+    maximum = limit.value;
+    bound_reason = limit.why;
+    return std::move(*this);
+  }
+  // (A lower bound set before, like positive(), stays.)
+  Field&& magnitude(plausible::Limit limit) && {
+    if (!minimum || *minimum < -limit.value) {
+      minimum = -limit.value;
+      minimum_exclusive = false;
+    }
+    return std::move(*this).upTo(limit);
+  }
+  // A vector of mixed units: element i within +- limits[i].
+  Field&& magnitudes(std::vector<plausible::Limit> limits) && {
+    element_limits = std::move(limits);
     return std::move(*this);
   }
 };

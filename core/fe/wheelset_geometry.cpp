@@ -23,8 +23,8 @@ Spec segmentSpec() {
       "A cylindrical piece of the axle. The nodes on its surface form a node set of its name (journals: "
       "the Craig-Bampton interface).",
       {text("name", "Name of the segment and of the node set of its surface, e.g. \"journal_left\".").isRequired(),
-       number("length", "m", "Axial length.").isRequired().positive(),
-       number("radius", "m", "Outer radius.").isRequired().positive()}});
+       number("length", "m", "Axial length.").isRequired().positive().upTo(plausible::kWheelsetSize),
+       number("radius", "m", "Outer radius.").isRequired().positive().upTo(plausible::kWheelsetSize)}});
 }
 
 Spec pointSpec() {
@@ -51,20 +51,26 @@ Spec profileSpec() {
 }
 
 Spec hubSpec() {
-  return std::make_shared<ObjectSpec>(ObjectSpec{
-      "hub",
-      "The wheel hub, pressed on an axle seat.",
-      {number("centre", "m", "Axial distance of the hub centre from the wheelset centre.").isRequired().positive(),
-       number("width", "m", "Axial width.").isRequired().positive(),
-       number("radius", "m", "Outer radius.").isRequired().positive()}});
+  return std::make_shared<ObjectSpec>(
+      ObjectSpec{"hub",
+                 "The wheel hub, pressed on an axle seat.",
+                 {number("centre", "m", "Axial distance of the hub centre from the wheelset centre.")
+                      .isRequired()
+                      .positive()
+                      .upTo(plausible::kWheelsetSize),
+                  number("width", "m", "Axial width.").isRequired().positive().upTo(plausible::kWheelsetSize),
+                  number("radius", "m", "Outer radius.").isRequired().positive().upTo(plausible::kWheelsetSize)}});
 }
 
 Spec webSpec() {
   return std::make_shared<ObjectSpec>(ObjectSpec{
       "web",
       "The wheel web (disc) between hub and rim, a straight radial plate.",
-      {number("centre", "m", "Axial distance of the web centre from the wheelset centre.").isRequired().positive(),
-       number("thickness", "m", "Axial thickness.").isRequired().positive()}});
+      {number("centre", "m", "Axial distance of the web centre from the wheelset centre.")
+           .isRequired()
+           .positive()
+           .upTo(plausible::kWheelsetSize),
+       number("thickness", "m", "Axial thickness.").isRequired().positive().upTo(plausible::kWheelsetSize)}});
 }
 
 Spec wheelSpec() {
@@ -73,52 +79,69 @@ Spec wheelSpec() {
                  "Both wheels (mirror images about the wheelset centre).",
                  {number("tape_distance", "m", "Distance between the taping-line planes of the two wheels.")
                       .defaults(1.5)
-                      .positive(),
-                  number("nominal_radius", "m", "Rolling radius at the taping line.").defaults(0.46).positive(),
+                      .positive()
+                      .upTo(plausible::kWheelsetSize),
+                  number("nominal_radius", "m", "Rolling radius at the taping line.")
+                      .defaults(0.46)
+                      .positive()
+                      .upTo(plausible::kWheelsetSize),
                   object("hub", hubSpec(), "Hub.").isRequired(), object("web", webSpec(), "Web.").isRequired(),
-                  number("rim_inner_radius", "m", "Inner radius of the rim.").isRequired().positive(),
+                  number("rim_inner_radius", "m", "Inner radius of the rim.")
+                      .isRequired()
+                      .positive()
+                      .upTo(plausible::kWheelsetSize),
                   object("profile", profileSpec(), "Running surface.").isRequired()}});
 }
 
 Spec discSpec() {
-  return std::make_shared<ObjectSpec>(
-      ObjectSpec{"brake disc",
-                 "An axle-mounted brake disc, modelled as a solid ring on the axle.",
-                 {number("position", "m", "Axial centre y (body frame).").isRequired(),
-                  number("thickness", "m", "Axial thickness.").isRequired().positive(),
-                  number("outer_radius", "m", "Outer radius.").isRequired().positive()}});
+  return std::make_shared<ObjectSpec>(ObjectSpec{
+      "brake disc",
+      "An axle-mounted brake disc, modelled as a solid ring on the axle.",
+      {number("position", "m", "Axial centre y (body frame).").isRequired().magnitude(plausible::kWheelsetSize),
+       number("thickness", "m", "Axial thickness.").isRequired().positive().upTo(plausible::kWheelsetSize),
+       number("outer_radius", "m", "Outer radius.").isRequired().positive().upTo(plausible::kWheelsetSize)}});
 }
 
 Spec axleSpec() {
-  return std::make_shared<ObjectSpec>(ObjectSpec{
-      "axle",
-      "The stepped axle, from its left end (y < 0) to its right end; symmetric about y = 0.",
-      {objectArray("segments", segmentSpec(), "Cylindrical segments from left to right.").isRequired(),
-       number("bore_radius", "m", "Radius of the central bore; 0 for a solid axle.").defaults(0.0).nonNegative()}});
+  return std::make_shared<ObjectSpec>(
+      ObjectSpec{"axle",
+                 "The stepped axle, from its left end (y < 0) to its right end; symmetric about y = 0.",
+                 {objectArray("segments", segmentSpec(), "Cylindrical segments from left to right.").isRequired(),
+                  number("bore_radius", "m", "Radius of the central bore; 0 for a solid axle.")
+                      .defaults(0.0)
+                      .nonNegative()
+                      .upTo(plausible::kWheelsetSize)}});
 }
 
 Spec materialSpec() {
-  return std::make_shared<ObjectSpec>(ObjectSpec{"material",
-                                                 "Isotropic linear elastic material of the whole wheelset.",
-                                                 {number("E", "Pa", "Young's modulus.").defaults(2.1e11).positive(),
-                                                  number("nu", "", "Poisson's ratio.").defaults(0.3).range(0.0, 0.49),
-                                                  number("rho", "kg/m^3", "Density.").defaults(7850.0).positive()}});
+  return std::make_shared<ObjectSpec>(ObjectSpec{
+      "material",
+      "Isotropic linear elastic material of the whole wheelset.",
+      {number("E", "Pa", "Young's modulus.").defaults(2.1e11).positive().atLeast(1e5).upTo(plausible::kModulus),
+       number("nu", "", "Poisson's ratio.").defaults(0.3).range(0.0, 0.49),
+       number("rho", "kg/m^3", "Density.").defaults(7850.0).positive().atLeast(1.0).upTo(plausible::kDensity)}});
 }
 
 Spec meshSpec() {
-  return std::make_shared<ObjectSpec>(ObjectSpec{
-      "mesh",
-      "Mesh parameters.",
-      {number("element_size", "m", "Target element edge length in the cross-section.").defaults(0.02).positive(),
-       number("d_alpha", "rad", "Angular step of the revolution (2 deg = 0.0349066).")
-           .defaults(2.0 * std::numbers::pi / 180.0)
-           .positive()
-           .atMost(std::numbers::pi / 6),
-       number("profile_spacing", "m",
-              "Smallest distance between profile points kept as nodes (points closer to the previous kept "
-              "one are skipped; 0 keeps all).")
-           .defaults(0.004)
-           .nonNegative()}});
+  return std::make_shared<ObjectSpec>(
+      ObjectSpec{"mesh",
+                 "Mesh parameters.",
+                 {number("element_size", "m", "Target element edge length in the cross-section.")
+                      .defaults(0.02)
+                      .positive()
+                      .atLeast(1e-3)
+                      .upTo(plausible::kWheelsetSize),
+                  number("d_alpha", "rad", "Angular step of the revolution (2 deg = 0.0349066).")
+                      .defaults(2.0 * std::numbers::pi / 180.0)
+                      .positive()
+                      .atMost(std::numbers::pi / 6)
+                      .atLeast(1e-3),
+                  number("profile_spacing", "m",
+                         "Smallest distance between profile points kept as nodes (points closer to the previous kept "
+                         "one are skipped; 0 keeps all).")
+                      .defaults(0.004)
+                      .nonNegative()
+                      .upTo(plausible::kWheelsetSize)}});
 }
 
 double sum(const std::vector<AxleSegment>& s) {

@@ -6,6 +6,7 @@
 namespace railflex::model {
 
 using namespace railflex::schema;
+namespace pl = railflex::plausible;
 
 namespace {
 using Spec = std::shared_ptr<const ObjectSpec>;
@@ -20,12 +21,14 @@ Spec wheelsetInitialSpec() {
                  "\"equilibrium\" a non-zero y or yaw is a deliberate perturbation (e.g. to start a kinematic "
                  "oscillation): both are held at their values during the static solve and released at t = 0; with "
                  "both zero the solve finds them (e.g. the wheelset's steady curving position).")
-              .defaults(0.0),
+              .defaults(0.0)
+              .magnitude(pl::kOffCentre),
           number("yaw", "rad",
                  "Yaw angle about the vertical axis (held during the static solve when it or y is non-zero).")
-              .defaults(0.0),
-          number("vy", "m/s", "Lateral velocity (kept by the static solve).").defaults(0.0),
-          number("yaw_rate", "rad/s", "Yaw rate (kept by the static solve).").defaults(0.0),
+              .defaults(0.0)
+              .magnitude(pl::kAngle),
+          number("vy", "m/s", "Lateral velocity (kept by the static solve).").defaults(0.0).magnitude(pl::kSpeed),
+          number("yaw_rate", "rad/s", "Yaw rate (kept by the static solve).").defaults(0.0).magnitude(pl::kSpin),
       }});
 }
 
@@ -73,7 +76,8 @@ Spec controlNodeSpec() {
           vector("point", 3, "m",
                  "Rotating: a point of the wheelset body frame at the start (y along the axle, origin at the "
                  "centre); fixed: a point of the non-spinning wheelset frame (x forward, y along the axle, z up).")
-              .isRequired(),
+              .isRequired()
+              .magnitude(pl::kBodyDistance),
           choice("frame", {"rotating", "fixed"}, "Whether the point turns with the wheel or stays under the axle.")
               .defaults("rotating"),
       }});
@@ -89,7 +93,8 @@ Spec wheelsetReductionSpec() {
           integer("fixed_interface_modes", "Fixed-interface eigenmodes kept (when fmax is 0).").defaults(20).atLeast(0),
           number("fmax", "Hz", "Keep every fixed-interface mode up to this frequency instead; 0: use the count.")
               .defaults(0.0)
-              .nonNegative(),
+              .nonNegative()
+              .upTo(pl::kFrequency),
           number("damping_ratio", "", "Modal damping written into the reduced body (fraction of critical).")
               .defaults(0.01)
               .range(0.0, 1.0),
@@ -115,7 +120,10 @@ Spec elasticWheelsetSpec() {
               .defaults(""),
           object("reduction", wheelsetReductionSpec(), "How `geometry` is reduced."),
           integer("max_modes", "Use at most this many modes (the lowest); -1: all.").defaults(-1).atLeast(-1),
-          number("fmax", "Hz", "Use only modes up to this frequency; 0: no limit.").defaults(0.0).nonNegative(),
+          number("fmax", "Hz", "Use only modes up to this frequency; 0: no limit.")
+              .defaults(0.0)
+              .nonNegative()
+              .upTo(pl::kFrequency),
           number("damping_ratio", "", "Modal damping of every mode (fraction of critical); -1: the file's.")
               .defaults(-1.0)
               .range(-1.0, 1.0),
@@ -155,21 +163,24 @@ Spec wheelsetSpec() {
               .defaults("rigid"),
           number("mass", "kg", "Mass of a rigid wheelset (required for it; an elastic one takes its reduced body's).")
               .defaults(0.0)
-              .nonNegative(),
+              .nonNegative()
+              .upTo(pl::kMass),
           vector("inertia", 3, "kg m^2",
                  "Principal moments of inertia about x (roll), y (axle) and z (yaw) of a rigid wheelset (required "
                  "for it; an elastic one takes its reduced body's).")
               .defaults(nlohmann::json::array({0.0, 0.0, 0.0}))
-              .nonNegative(),
-          number("radius", "m", "Nominal rolling radius r0.").defaults(0.46).positive(),
+              .nonNegative()
+              .upTo(pl::kInertia),
+          number("radius", "m", "Nominal rolling radius r0.").defaults(0.46).positive().upTo(pl::kBodyDistance),
           number("conicity", "", "Conicity lambda of the treads (tangent of the cone angle).")
               .defaults(0.05)
               .positive()
               .atMost(1.0),
           number("contact_distance", "m", "Lateral distance 2 s between the left and right contact points.")
               .defaults(1.5)
-              .positive(),
-          number("position", "m", "Initial distance along the track.").defaults(0.0),
+              .positive()
+              .upTo(pl::kBodyDistance),
+          number("position", "m", "Initial distance along the track.").defaults(0.0).magnitude(pl::kTrackDistance),
           object("initial", wheelsetInitialSpec(), "Initial displacement and velocity."),
           object("contact", wheelsetContactSpec(), "Wheel-rail contact model."),
           object("elastic", elasticWheelsetSpec(), "The elastic body of an elastic wheelset (type \"elastic\")."),
@@ -183,14 +194,19 @@ Spec bodySpec() {
       "with principal axes (x forward, y left, z up). A body without a joint moves freely (6 DOF).",
       {
           text("name", "Unique name among bodies and wheelsets; force elements and joints refer to it.").isRequired(),
-          number("mass", "kg", "Mass.").isRequired().positive(),
-          vector("inertia", 3, "kg m^2", "Principal moments of inertia about x, y, z.").isRequired().positive(),
+          number("mass", "kg", "Mass.").isRequired().atLeast(pl::kMinMass.value).upTo(pl::kMass),
+          vector("inertia", 3, "kg m^2", "Principal moments of inertia about x, y, z.")
+              .isRequired()
+              .positive()
+              .upTo(pl::kInertia),
           vector("position", 3, "m",
                  "Initial position of the centre of mass in the track frame (bodies without a joint).")
-              .defaults(nlohmann::json::array({0.0, 0.0, 0.0})),
+              .defaults(nlohmann::json::array({0.0, 0.0, 0.0}))
+              .magnitudes({pl::kTrackDistance, pl::kBodyDistance, pl::kBodyDistance}),
           vector("box", 3, "m", "Size of the box drawn for the body when it has no visual mesh.")
               .defaults(nlohmann::json::array({1.0, 1.0, 1.0}))
-              .positive(),
+              .positive()
+              .upTo(pl::kBodyDistance),
           text("visual",
                "Visual mesh file (STL, OBJ, glTF, ... read with assimp), relative to the scenario; empty: the box.")
               .defaults("")
@@ -204,11 +220,11 @@ Spec prescribedSpec() {
       "A joint motion given as a function of time: q(t) = q0 + rate t + amplitude sin(2 pi frequency t + phase).",
       {
           choice("motion", {"tx", "ty", "tz", "rz", "rx", "ry"}, "The elementary motion of the joint.").isRequired(),
-          number("q0", "m or rad", "Value at t = 0.").defaults(0.0),
-          number("rate", "m/s or rad/s", "Constant rate.").defaults(0.0),
-          number("amplitude", "m or rad", "Amplitude of the harmonic part.").defaults(0.0),
-          number("frequency", "Hz", "Frequency of the harmonic part.").defaults(0.0).nonNegative(),
-          number("phase", "rad", "Phase of the harmonic part.").defaults(0.0),
+          number("q0", "m or rad", "Value at t = 0.").defaults(0.0).magnitude(pl::kAngle),
+          number("rate", "m/s or rad/s", "Constant rate.").defaults(0.0).magnitude(pl::kSpin),
+          number("amplitude", "m or rad", "Amplitude of the harmonic part.").defaults(0.0).magnitude(pl::kBodyDistance),
+          number("frequency", "Hz", "Frequency of the harmonic part.").defaults(0.0).nonNegative().upTo(pl::kFrequency),
+          number("phase", "rad", "Phase of the harmonic part.").defaults(0.0).magnitude(pl::kAngle),
       }});
 }
 
@@ -228,15 +244,20 @@ Spec jointSpec() {
           text("parent", "Parent body, wheelset or \"ground\".").defaults("ground"),
           text("child", "Child body (from /vehicle/bodies).").isRequired(),
           vector("position_parent", 3, "m", "Joint origin in the parent's frame (track frame for the ground).")
-              .defaults(nlohmann::json::array({0.0, 0.0, 0.0})),
+              .defaults(nlohmann::json::array({0.0, 0.0, 0.0}))
+              .magnitudes({pl::kTrackDistance, pl::kBodyDistance, pl::kBodyDistance}),
           vector("position_child", 3, "m", "Joint origin in the child's frame.")
-              .defaults(nlohmann::json::array({0.0, 0.0, 0.0})),
+              .defaults(nlohmann::json::array({0.0, 0.0, 0.0}))
+              .magnitude(pl::kBodyDistance),
           choice("axis", {"x", "y", "z"}, "Axis of a revolute or prismatic joint.").defaults("y"),
           text("motions", "Free motions of a generic joint, separated by spaces, e.g. \"tx tz ry\".").defaults(""),
           vector("initial_position", 6, "m, rad", "Initial values of tx, ty, tz, rz, rx, ry (free motions).")
-              .defaults(nlohmann::json::array({0.0, 0.0, 0.0, 0.0, 0.0, 0.0})),
+              .defaults(nlohmann::json::array({0.0, 0.0, 0.0, 0.0, 0.0, 0.0}))
+              .magnitudes(
+                  {pl::kTrackDistance, pl::kBodyDistance, pl::kBodyDistance, pl::kAngle, pl::kAngle, pl::kAngle}),
           vector("initial_velocity", 6, "m/s, rad/s", "Initial rates of tx, ty, tz, rz, rx, ry.")
-              .defaults(nlohmann::json::array({0.0, 0.0, 0.0, 0.0, 0.0, 0.0})),
+              .defaults(nlohmann::json::array({0.0, 0.0, 0.0, 0.0, 0.0, 0.0}))
+              .magnitudes({pl::kSpeed, pl::kSpeed, pl::kSpeed, pl::kSpin, pl::kSpin, pl::kSpin}),
           objectArray("prescribed", prescribedSpec(), "Motions prescribed as functions of time."),
       }});
 }
@@ -256,16 +277,16 @@ Spec vehicleSpec() {
 }
 
 Spec contactSpec() {
-  return std::make_shared<ObjectSpec>(
-      ObjectSpec{"contact",
-                 "Wheel-rail contact: material and creep force law.",
-                 {
-                     number("E", "Pa", "Young's modulus of wheel and rail steel.").defaults(2.1e11).positive(),
-                     number("nu", "", "Poisson's ratio of wheel and rail steel.").defaults(0.28).range(0.0, 0.5),
-                     choice("creep_model", {"kalker_linear"},
-                            "Creep force law: Kalker's linear theory with the creepage coefficients of his tables.")
-                         .defaults("kalker_linear"),
-                 }});
+  return std::make_shared<ObjectSpec>(ObjectSpec{
+      "contact",
+      "Wheel-rail contact: material and creep force law.",
+      {
+          number("E", "Pa", "Young's modulus of wheel and rail steel.").defaults(2.1e11).positive().upTo(pl::kModulus),
+          number("nu", "", "Poisson's ratio of wheel and rail steel.").defaults(0.28).nonNegative().below(0.5),
+          choice("creep_model", {"kalker_linear"},
+                 "Creep force law: Kalker's linear theory with the creepage coefficients of his tables.")
+              .defaults("kalker_linear"),
+      }});
 }
 
 Spec speedControlSpec() {
@@ -284,7 +305,8 @@ Spec speedControlSpec() {
                  "time_constant^2, with m the vehicle's mass plus its wheelsets' rotary inertia about the axle over "
                  "the radius squared (a critically damped loop, both poles at -1/time_constant).")
               .defaults(1.0)
-              .positive(),
+              .positive()
+              .upTo(pl::kEndTime),
           number("kp", "N s/m", "Proportional gain: traction force per speed error; absent: from time_constant.")
               .nonNegative(),
           number("ki", "N/m", "Integral gain: traction force per integrated speed error; absent: from time_constant.")
@@ -293,41 +315,43 @@ Spec speedControlSpec() {
 }
 
 Spec simulationSpec() {
-  return std::make_shared<ObjectSpec>(
-      ObjectSpec{"simulation",
-                 "Speed, duration and integrator settings.",
-                 {
-                     number("speed", "m/s", "Forward speed of the vehicle.").defaults(10.0).positive(),
-                     number("end_time", "s", "Simulated duration.").defaults(5.0).positive(),
-                     number("output_rate", "Hz", "Output samples per second, independent of the integrator step.")
-                         .defaults(200.0)
-                         .positive(),
-                     choice("integrator", {"cvode_bdf", "park", "ida_dense", "ida_klu"},
-                            "Integrator: \"cvode_bdf\" SUNDIALS CVODE, BDF of variable order 1-5 with Newton; \"park\" "
-                            "Park's stiffly stable 2nd-order multistep method; \"ida_dense\", \"ida_klu\" SUNDIALS "
-                            "IDA, BDF of order 1-5 on the residual form, dense or KLU sparse LU (docs/integrators.md).")
-                         .defaults("cvode_bdf"),
-                     number("rtol", "", "Relative error tolerance of the integrator.").defaults(1e-6).positive(),
-                     number("atol", "", "Absolute error tolerance of the integrator (SI units of each state).")
-                         .defaults(1e-9)
-                         .positive(),
-                     number("max_step", "s", "Largest integrator step.").defaults(0.005).positive(),
-                     number("gravity", "m/s^2", "Acceleration of gravity.").defaults(9.81).nonNegative(),
-                     choice("initial_state", {"equilibrium", "given"},
-                            "Where the run starts. \"equilibrium\": from the steady rolling equilibrium of the "
-                            "vehicle on its track at the forward speed, found by a static solve before the first "
-                            "step (suspension deflections, contact approaches, rail deflections, the modal "
-                            "coordinates of elastic wheelsets; velocities at their steady values: the forward "
-                            "speed, the wheels' pure-rolling spin, bearings that do not turn with the axle, the "
-                            "curve's yaw rate), so the results show no start-up transient. A wheelset's non-zero "
-                            "initial y or yaw is held during the solve (docs/methods/equilibrium.md); an "
-                            "equilibrium that cannot be found fails the run with what did not settle. \"given\": "
-                            "from the state the scenario writes (wheelsets resting under their own weight, bodies "
-                            "where they are placed, joints at their initial values).")
-                         .defaults("equilibrium"),
-                     object("speed_control", speedControlSpec(),
-                            "Speed control: coast from the initial speed (the default) or hold it with traction."),
-                 }});
+  return std::make_shared<ObjectSpec>(ObjectSpec{
+      "simulation",
+      "Speed, duration and integrator settings.",
+      {
+          number("speed", "m/s", "Forward speed of the vehicle.").defaults(10.0).positive().upTo(pl::kSpeed),
+          number("end_time", "s", "Simulated duration.").defaults(5.0).positive().upTo(pl::kEndTime),
+          number("output_rate", "Hz", "Output samples per second, independent of the integrator step.")
+              .defaults(200.0)
+              .positive()
+              .upTo(pl::kOutputRate),
+          choice("integrator", {"cvode_bdf", "park", "ida_dense", "ida_klu"},
+                 "Integrator: \"cvode_bdf\" SUNDIALS CVODE, BDF of variable order 1-5 with Newton; \"park\" "
+                 "Park's stiffly stable 2nd-order multistep method; \"ida_dense\", \"ida_klu\" SUNDIALS "
+                 "IDA, BDF of order 1-5 on the residual form, dense or KLU sparse LU (docs/integrators.md).")
+              .defaults("cvode_bdf"),
+          number("rtol", "", "Relative error tolerance of the integrator.").defaults(1e-6).positive().atMost(0.1),
+          number("atol", "", "Absolute error tolerance of the integrator (SI units of each state).")
+              .defaults(1e-9)
+              .positive()
+              .atMost(1.0),
+          number("max_step", "s", "Largest integrator step.").defaults(0.005).positive().atMost(1.0),
+          number("gravity", "m/s^2", "Acceleration of gravity.").defaults(9.81).nonNegative().upTo(pl::kGravity),
+          choice("initial_state", {"equilibrium", "given"},
+                 "Where the run starts. \"equilibrium\": from the steady rolling equilibrium of the "
+                 "vehicle on its track at the forward speed, found by a static solve before the first "
+                 "step (suspension deflections, contact approaches, rail deflections, the modal "
+                 "coordinates of elastic wheelsets; velocities at their steady values: the forward "
+                 "speed, the wheels' pure-rolling spin, bearings that do not turn with the axle, the "
+                 "curve's yaw rate), so the results show no start-up transient. A wheelset's non-zero "
+                 "initial y or yaw is held during the solve (docs/methods/equilibrium.md); an "
+                 "equilibrium that cannot be found fails the run with what did not settle. \"given\": "
+                 "from the state the scenario writes (wheelsets resting under their own weight, bodies "
+                 "where they are placed, joints at their initial values).")
+              .defaults("equilibrium"),
+          object("speed_control", speedControlSpec(),
+                 "Speed control: coast from the initial speed (the default) or hold it with traction."),
+      }});
 }
 
 Spec outputSpec() {
@@ -340,7 +364,8 @@ Spec outputSpec() {
                          .files("HDF5 result files (*.h5 *.hdf5)", true),
                      number("flush_interval", "s", "Wall time between flushes of the result file to disk.")
                          .defaults(2.0)
-                         .positive(),
+                         .positive()
+                         .upTo(pl::kFlushInterval),
                  }});
 }
 

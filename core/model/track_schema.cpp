@@ -3,6 +3,7 @@
 namespace railflex::model {
 
 using namespace railflex::schema;
+namespace pl = railflex::plausible;
 
 using nlohmann::json;
 
@@ -10,12 +11,13 @@ namespace {
 using Spec = std::shared_ptr<const ObjectSpec>;
 
 Spec startSpec() {
-  return std::make_shared<ObjectSpec>(
-      ObjectSpec{"route start",
-                 "Position and heading of the track centre line at s = 0.",
-                 {number("x", "m", "Start x.").defaults(0.0), number("y", "m", "Start y.").defaults(0.0),
-                  number("heading", "rad", "Start heading from the x axis towards y.").defaults(0.0),
-                  number("elevation", "m", "Start elevation.").defaults(0.0)}});
+  return std::make_shared<ObjectSpec>(ObjectSpec{
+      "route start",
+      "Position and heading of the track centre line at s = 0.",
+      {number("x", "m", "Start x.").defaults(0.0).magnitude(pl::kTrackDistance),
+       number("y", "m", "Start y.").defaults(0.0).magnitude(pl::kTrackDistance),
+       number("heading", "rad", "Start heading from the x axis towards y.").defaults(0.0).magnitude(pl::kAngle),
+       number("elevation", "m", "Start elevation.").defaults(0.0).magnitude(pl::kElevation)}});
 }
 
 Spec elementSpec() {
@@ -24,8 +26,11 @@ Spec elementSpec() {
                  "One element of the route. A transition is a clothoid whose curvature, cant and gauge widening ramp "
                  "linearly from the previous element's values to the next element's.",
                  {choice("type", {"straight", "transition", "curve"}, "Kind of element.").isRequired(),
-                  number("length", "m", "Length along the centre line.").isRequired().positive(),
-                  number("radius", "m", "Radius of a curve (required for curves).").positive(),
+                  number("length", "m", "Length along the centre line.").isRequired().positive().upTo(pl::kTrackLength),
+                  number("radius", "m", "Radius of a curve (required for curves).")
+                      .positive()
+                      .atLeast(10.0)
+                      .upTo(pl::kCurveRadius),
                   choice("direction", {"left", "right"}, "Direction a curve turns, seen in the direction of travel.")
                       .defaults("left"),
                   number("cant", "m", "Superelevation of the outer rail on a curve.").defaults(0.0).range(0.0, 0.3),
@@ -67,11 +72,17 @@ Spec irregularitySpec() {
                        "User PSD: CSV with column wavenumber [rad/m] and any of vertical, alignment, "
                        "cross_level, gauge [m^2/(rad/m)].")
                       .files("CSV tables (*.csv *.txt);;All files (*)"),
-                  number("wavelength_min", "m", "Shortest wavelength synthesized.").defaults(1.0).positive(),
-                  number("wavelength_max", "m", "Longest wavelength synthesized.").defaults(120.0).positive(),
+                  number("wavelength_min", "m", "Shortest wavelength synthesized.")
+                      .defaults(1.0)
+                      .positive()
+                      .upTo(pl::kTrackLength),
+                  number("wavelength_max", "m", "Longest wavelength synthesized.")
+                      .defaults(120.0)
+                      .positive()
+                      .upTo(pl::kTrackLength),
                   integer("seed", "Seed of the random phases (same seed, same track).").defaults(1).nonNegative(),
                   number("ds", "m", "Sampling step of the synthesized signals.").defaults(0.05).positive().atMost(1.0),
-                  number("scale", "", "Factor on all amplitudes.").defaults(1.0).nonNegative(),
+                  number("scale", "", "Factor on all amplitudes.").defaults(1.0).nonNegative().atMost(1e3),
                   path("file",
                        "Measured irregularities for source measured: CSV with column s and any of vertical_left, "
                        "vertical_right, lateral_left, lateral_right, vertical, alignment, cross_level, gauge [m].")
@@ -79,13 +90,24 @@ Spec irregularitySpec() {
 }
 
 Spec masslessSpec() {
-  return std::make_shared<ObjectSpec>(
-      ObjectSpec{"massless rail",
-                 "Spring-damper between each wheel and the ground (0-30 Hz studies).",
-                 {number("vertical_stiffness", "N/m", "Vertical stiffness per wheel.").defaults(1.0e8).positive(),
-                  number("vertical_damping", "N s/m", "Vertical damping per wheel.").defaults(1.0e5).nonNegative(),
-                  number("lateral_stiffness", "N/m", "Lateral stiffness per wheel.").defaults(5.0e7).positive(),
-                  number("lateral_damping", "N s/m", "Lateral damping per wheel.").defaults(5.0e4).nonNegative()}});
+  return std::make_shared<ObjectSpec>(ObjectSpec{"massless rail",
+                                                 "Spring-damper between each wheel and the ground (0-30 Hz studies).",
+                                                 {number("vertical_stiffness", "N/m", "Vertical stiffness per wheel.")
+                                                      .defaults(1.0e8)
+                                                      .positive()
+                                                      .upTo(pl::kStiffness),
+                                                  number("vertical_damping", "N s/m", "Vertical damping per wheel.")
+                                                      .defaults(1.0e5)
+                                                      .nonNegative()
+                                                      .upTo(pl::kDamping),
+                                                  number("lateral_stiffness", "N/m", "Lateral stiffness per wheel.")
+                                                      .defaults(5.0e7)
+                                                      .positive()
+                                                      .upTo(pl::kStiffness),
+                                                  number("lateral_damping", "N s/m", "Lateral damping per wheel.")
+                                                      .defaults(5.0e4)
+                                                      .nonNegative()
+                                                      .upTo(pl::kDamping)}});
 }
 
 Spec inertialSpec() {
@@ -93,11 +115,27 @@ Spec inertialSpec() {
       ObjectSpec{"inertial rail",
                  "A rigid rail body under each wheelset (or each wheel) on springs and dampers (to ~100 Hz).",
                  {choice("per", {"wheelset", "wheel"}, "One rail body per wheelset or per wheel.").defaults("wheelset"),
-                  number("mass", "kg", "Mass of one rail body.").defaults(200.0).positive(),
-                  number("vertical_stiffness", "N/m", "Vertical stiffness per wheel.").defaults(1.0e8).positive(),
-                  number("vertical_damping", "N s/m", "Vertical damping per wheel.").defaults(1.0e5).nonNegative(),
-                  number("lateral_stiffness", "N/m", "Lateral stiffness per wheel.").defaults(5.0e7).positive(),
-                  number("lateral_damping", "N s/m", "Lateral damping per wheel.").defaults(5.0e4).nonNegative()}});
+                  number("mass", "kg", "Mass of one rail body.")
+                      .defaults(200.0)
+                      .positive()
+                      .atLeast(pl::kMinMass.value)
+                      .upTo(pl::kMass),
+                  number("vertical_stiffness", "N/m", "Vertical stiffness per wheel.")
+                      .defaults(1.0e8)
+                      .positive()
+                      .upTo(pl::kStiffness),
+                  number("vertical_damping", "N s/m", "Vertical damping per wheel.")
+                      .defaults(1.0e5)
+                      .nonNegative()
+                      .upTo(pl::kDamping),
+                  number("lateral_stiffness", "N/m", "Lateral stiffness per wheel.")
+                      .defaults(5.0e7)
+                      .positive()
+                      .upTo(pl::kStiffness),
+                  number("lateral_damping", "N s/m", "Lateral damping per wheel.")
+                      .defaults(5.0e4)
+                      .nonNegative()
+                      .upTo(pl::kDamping)}});
 }
 
 Spec railSpec() {
@@ -105,48 +143,76 @@ Spec railSpec() {
       "rail",
       "Rail section and material; absent fields take the values of the named section.",
       {choice("section", {"60E1", "UIC60", "54E1"}, "Standard section.").defaults("60E1"),
-       number("E", "Pa", "Young's modulus.").positive(), number("G", "Pa", "Shear modulus.").positive(),
-       number("density", "kg/m^3", "Density.").positive(), number("area", "m^2", "Cross-section area.").positive(),
-       number("I_vertical", "m^4", "Second moment of area for vertical bending.").positive(),
-       number("I_lateral", "m^4", "Second moment of area for lateral bending.").positive(),
-       number("J_torsion", "m^4", "St Venant torsion constant.").positive(),
+       number("E", "Pa", "Young's modulus.").positive().atLeast(1e5).upTo(pl::kModulus),
+       number("G", "Pa", "Shear modulus.").positive().atLeast(1e5).upTo(pl::kModulus),
+       number("density", "kg/m^3", "Density.").positive().atLeast(1.0).upTo(pl::kDensity),
+       number("area", "m^2", "Cross-section area.").positive().upTo(pl::kSectionSize),
+       number("I_vertical", "m^4", "Second moment of area for vertical bending.").positive().upTo(pl::kSectionSize),
+       number("I_lateral", "m^4", "Second moment of area for lateral bending.").positive().upTo(pl::kSectionSize),
+       number("J_torsion", "m^4", "St Venant torsion constant.").positive().upTo(pl::kSectionSize),
        number("shear_factor_vertical", "", "Timoshenko shear coefficient, vertical bending.").range(0.05, 1.0),
        number("shear_factor_lateral", "", "Timoshenko shear coefficient, lateral bending.").range(0.05, 1.0),
-       number("foot_depth", "m", "Distance from the neutral axis down to the rail foot.").nonNegative()}});
+       number("foot_depth", "m", "Distance from the neutral axis down to the rail foot.")
+           .nonNegative()
+           .upTo(pl::kSectionSize)}});
 }
 
 Spec padSpec() {
   return std::make_shared<ObjectSpec>(ObjectSpec{
       "rail pad",
       "Rail pad and fastening per rail seat.",
-      {number("vertical_stiffness", "N/m", "Vertical stiffness.").defaults(3.5e8).positive(),
-       number("vertical_damping", "N s/m", "Vertical damping.").defaults(3.0e4).nonNegative(),
-       number("lateral_stiffness", "N/m", "Lateral stiffness.").defaults(1.0e8).positive(),
-       number("lateral_damping", "N s/m", "Lateral damping.").defaults(3.0e4).nonNegative(),
-       number("roll_stiffness", "N m/rad", "Rotational stiffness against rail roll.").defaults(2.0e5).nonNegative(),
-       vector("table_deflection", 0, "m", "Nonlinear characteristic: compressions (increasing, from 0)."),
-       vector("table_force", 0, "N", "Nonlinear characteristic: forces at those compressions."),
+      {number("vertical_stiffness", "N/m", "Vertical stiffness.").defaults(3.5e8).positive().upTo(pl::kStiffness),
+       number("vertical_damping", "N s/m", "Vertical damping.").defaults(3.0e4).nonNegative().upTo(pl::kDamping),
+       number("lateral_stiffness", "N/m", "Lateral stiffness.").defaults(1.0e8).positive().upTo(pl::kStiffness),
+       number("lateral_damping", "N s/m", "Lateral damping.").defaults(3.0e4).nonNegative().upTo(pl::kDamping),
+       number("roll_stiffness", "N m/rad", "Rotational stiffness against rail roll.")
+           .defaults(2.0e5)
+           .nonNegative()
+           .upTo(pl::kStiffness),
+       vector("table_deflection", 0, "m", "Nonlinear characteristic: compressions (increasing, from 0).")
+           .nonNegative()
+           .upTo(pl::kSectionSize),
+       vector("table_force", 0, "N", "Nonlinear characteristic: forces at those compressions.").magnitude(pl::kForce),
        number("preload", "N", "Static force per rail seat where a nonlinear table is linearized.")
            .defaults(0.0)
-           .nonNegative()}});
+           .nonNegative()
+           .upTo(pl::kForce)}});
 }
 
 Spec sleeperSpec() {
-  return std::make_shared<ObjectSpec>(
-      ObjectSpec{"sleeper",
-                 "Rigid sleeper.",
-                 {number("mass", "kg", "Mass of one sleeper.").defaults(300.0).positive(),
-                  number("roll_inertia", "kg m^2", "Roll inertia about the track axis.").defaults(100.0).positive()}});
+  return std::make_shared<ObjectSpec>(ObjectSpec{"sleeper",
+                                                 "Rigid sleeper.",
+                                                 {number("mass", "kg", "Mass of one sleeper.")
+                                                      .defaults(300.0)
+                                                      .positive()
+                                                      .atLeast(pl::kMinMass.value)
+                                                      .upTo(pl::kMass),
+                                                  number("roll_inertia", "kg m^2", "Roll inertia about the track axis.")
+                                                      .defaults(100.0)
+                                                      .positive()
+                                                      .upTo(pl::kInertia)}});
 }
 
 Spec ballastSpec() {
   return std::make_shared<ObjectSpec>(
       ObjectSpec{"ballast",
                  "Ballast and foundation under the sleepers.",
-                 {number("vertical_stiffness", "N/m", "Vertical stiffness per rail seat.").defaults(5.0e7).positive(),
-                  number("vertical_damping", "N s/m", "Vertical damping per rail seat.").defaults(5.0e4).nonNegative(),
-                  number("lateral_stiffness", "N/m", "Lateral stiffness per sleeper.").defaults(5.0e7).positive(),
-                  number("lateral_damping", "N s/m", "Lateral damping per sleeper.").defaults(5.0e4).nonNegative()}});
+                 {number("vertical_stiffness", "N/m", "Vertical stiffness per rail seat.")
+                      .defaults(5.0e7)
+                      .positive()
+                      .upTo(pl::kStiffness),
+                  number("vertical_damping", "N s/m", "Vertical damping per rail seat.")
+                      .defaults(5.0e4)
+                      .nonNegative()
+                      .upTo(pl::kDamping),
+                  number("lateral_stiffness", "N/m", "Lateral stiffness per sleeper.")
+                      .defaults(5.0e7)
+                      .positive()
+                      .upTo(pl::kStiffness),
+                  number("lateral_damping", "N s/m", "Lateral damping per sleeper.")
+                      .defaults(5.0e4)
+                      .nonNegative()
+                      .upTo(pl::kDamping)}});
 }
 
 Spec elasticSpec() {
@@ -155,11 +221,12 @@ Spec elasticSpec() {
       "Rails as Timoshenko beam elements on pads, rigid sleepers and ballast (to ~1-2 kHz).",
       {object("rail", railSpec(), "Rail section and material."), object("pad", padSpec(), "Rail pads."),
        object("sleeper", sleeperSpec(), "Sleepers."), object("ballast", ballastSpec(), "Ballast."),
-       number("sleeper_spacing", "m", "Distance between sleepers.").defaults(0.6).positive(),
+       number("sleeper_spacing", "m", "Distance between sleepers.").defaults(0.6).positive().upTo(pl::kElementLength),
        number("element_length", "m", "Rail element length; the spacing must be a whole multiple of it.")
            .defaults(0.15)
-           .positive(),
-       integer("sleepers", "Number of sleepers in the finite section.").defaults(80).atLeast(3),
+           .positive()
+           .upTo(pl::kElementLength),
+       integer("sleepers", "Number of sleepers in the finite section.").defaults(80).atLeast(3).atMost(1e5),
        choice("ends", {"clamped", "pinned", "free"}, "Boundary condition of the rails at the section ends.")
            .defaults("clamped"),
        boolean("moving_section", "The finite section moves with the vehicle (docs/track.md).").defaults(true),
@@ -171,7 +238,8 @@ Spec elasticSpec() {
        number("deformation_output_rate", "Hz",
               "Rate of the track deformation samples in the result file (/track_deformation); 0: none.")
            .defaults(100.0)
-           .nonNegative()}});
+           .nonNegative()
+           .upTo(pl::kOutputRate)}});
 }
 
 Spec modelSpec() {
@@ -196,11 +264,13 @@ std::shared_ptr<const schema::ObjectSpec> trackObjectSpec() {
        object("model", modelSpec(), "Dynamic track model."),
        number("rail_head_radius", "m", "Transverse radius of the rail crown (Hertz contact of the conical wheels).")
            .defaults(0.3)
-           .positive(),
+           .positive()
+           .upTo(pl::kBodyDistance),
        number("length", "m",
               "Length of track drawn in the 3D view; in a scenario without a route, the length of the straight.")
            .defaults(100.0)
-           .positive()}});
+           .positive()
+           .upTo(pl::kTrackLength)}});
   return spec;
 }
 

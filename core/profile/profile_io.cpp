@@ -299,8 +299,16 @@ Profile readMiniProfProfile(const std::string& path, ProfileSide side) {
       } else {
         const std::string key = lower(trim(text.substr(0, eq)));
         const std::string value = trim(text.substr(eq + 1));
-        if (key == "xoffset") x_offset = std::strtod(value.c_str(), nullptr);
-        if (key == "yoffset") y_offset = std::strtod(value.c_str(), nullptr);
+        auto offset = [&](double& target) {
+          char* end = nullptr;
+          const double v = std::strtod(value.c_str(), &end);
+          if (end == value.c_str() || *end != '\0' || !std::isfinite(v))
+            issues.add(lineRef(line_no), fmt::format("'{}' must be a finite number in mm, got '{}'", key, value));
+          else
+            target = v;
+        };
+        if (key == "xoffset") offset(x_offset);
+        if (key == "yoffset") offset(y_offset);
         if (key == "xypoints") declared = std::strtol(value.c_str(), nullptr, 10);
         continue;
       }

@@ -174,7 +174,7 @@ double parseRailInclination(const std::string& text) {
     const double one = std::strtod(t.substr(0, colon).c_str(), &end);
     const std::string rest = t.substr(colon + 1);
     const double n = std::strtod(rest.c_str(), &end);
-    if (one == 1.0 && end != rest.c_str() && *end == '\0' && n >= 1.0) return std::atan(1.0 / n);
+    if (one == 1.0 && end != rest.c_str() && *end == '\0' && std::isfinite(n) && n >= 1.0) return std::atan(1.0 / n);
   } else {
     const double a = std::strtod(t.c_str(), &end);
     if (end != t.c_str() && *end == '\0' && std::isfinite(a) && std::abs(a) < 0.2) return a;

@@ -181,7 +181,8 @@ TEST(Cli, ValidateReportsAllErrorsWithPointers) {
   const auto file = writeScenario(dir, text);
   const auto r = runCli("validate " + file.string() + " " + exampleScenario().string());
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("/vehicle/wheelsets/0/mass: must be >= 0 kg, got -1500"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("/vehicle/wheelsets/0/mass: must be >= 0 kg, <= 10000000 kg, got -1500"), std::string::npos)
+      << r.output;
   EXPECT_NE(r.output.find("/vehicle/wheelsets/0/colour: unknown field"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("wheelset-klingel.json: valid"), std::string::npos) << r.output;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <map>
 #include <sstream>
 #include <unordered_map>
@@ -60,7 +61,7 @@ double toDouble(const std::string& s, const LineReader& in, const char* what) {
   try {
     size_t used = 0;
     const double v = std::stod(s, &used);
-    if (trim(s.substr(used)).empty()) return v;
+    if (trim(s.substr(used)).empty() && std::isfinite(v)) return v;  // stod reads "nan" and "inf"
   } catch (const std::exception&) {
   }
   in.fail(fmt::format("expected a number for {}, got \"{}\"", what, s));

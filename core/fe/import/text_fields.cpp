@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <cstdlib>
 
 namespace railflex::fe::io {
@@ -59,10 +60,11 @@ std::string fixedField(std::string_view line, size_t pos, size_t width) {
 }
 
 bool parseReal(std::string_view text, double& value) {
-  // Fast path: plain C notation without blanks (most matrix entries).
+  // Fast path: plain C notation without blanks (most matrix entries). NaN and infinities are no numbers of
+  // a model: both paths refuse them (from_chars and strtod read "nan" and "inf").
   if (!text.empty() && text.front() != '+' && !std::isspace(static_cast<unsigned char>(text.front()))) {
     const auto r = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (r.ec == std::errc() && r.ptr == text.data() + text.size()) return true;
+    if (r.ec == std::errc() && r.ptr == text.data() + text.size()) return std::isfinite(value);
   }
   std::string s = trimmed(text);
   if (s.empty()) return false;
@@ -75,7 +77,7 @@ bool parseReal(std::string_view text, double& value) {
   }
   char* end = nullptr;
   value = std::strtod(s.c_str(), &end);
-  return end == s.c_str() + s.size();
+  return end == s.c_str() + s.size() && std::isfinite(value);
 }
 
 bool parseInteger(std::string_view text, long& value) {

@@ -33,13 +33,16 @@ std::shared_ptr<const ObjectSpec> tableSpec(std::string name, std::string x_unit
 }
 
 std::vector<Field> commonFields(const std::string& type) {
-  return {
-      schema::choice("type", {type}, "Element type.").isRequired(),
-      schema::text("name", "Unique name; also the group of the element's result channels.").isRequired(),
-      schema::text("body_a", "Body of end a, or \"ground\".").defaults(kGroundBody),
-      schema::vector("point_a", 3, "m", "Attachment point in the frame of body a.").defaults(json::array({0, 0, 0})),
-      schema::text("body_b", "Body of end b, or \"ground\".").defaults(kGroundBody),
-      schema::vector("point_b", 3, "m", "Attachment point in the frame of body b.").defaults(json::array({0, 0, 0}))};
+  return {schema::choice("type", {type}, "Element type.").isRequired(),
+          schema::text("name", "Unique name; also the group of the element's result channels.").isRequired(),
+          schema::text("body_a", "Body of end a, or \"ground\".").defaults(kGroundBody),
+          schema::vector("point_a", 3, "m", "Attachment point in the frame of body a.")
+              .defaults(json::array({0, 0, 0}))
+              .magnitudes({plausible::kTrackDistance, plausible::kBodyDistance, plausible::kBodyDistance}),
+          schema::text("body_b", "Body of end b, or \"ground\".").defaults(kGroundBody),
+          schema::vector("point_b", 3, "m", "Attachment point in the frame of body b.")
+              .defaults(json::array({0, 0, 0}))
+              .magnitudes({plausible::kTrackDistance, plausible::kBodyDistance, plausible::kBodyDistance})};
 }
 
 ObjectSpec makeSpec(const std::string& type, std::string description, std::vector<Field> own) {
@@ -58,14 +61,22 @@ const std::map<std::string, ObjectSpec>& specs() {
                  "length - free_length; force positive in tension.",
                  {schema::number("free_length", "m", "Length at which the spring force equals the preload.")
                       .isRequired()
-                      .nonNegative(),
+                      .nonNegative()
+                      .upTo(plausible::kElementLength),
                   schema::choice("spring", {"linear", "table"}, "Spring law.").defaults("linear"),
-                  schema::number("stiffness", "N/m", "Linear spring stiffness.").defaults(0.0),
-                  schema::number("preload", "N", "Linear spring force at zero elongation (tension > 0).").defaults(0.0),
+                  schema::number("stiffness", "N/m", "Linear spring stiffness.")
+                      .defaults(0.0)
+                      .magnitude(plausible::kStiffness),
+                  schema::number("preload", "N", "Linear spring force at zero elongation (tension > 0).")
+                      .defaults(0.0)
+                      .magnitude(plausible::kForce),
                   schema::object("spring_table", tableSpec("spring_table", "m", "N", "force against elongation"),
                                  "Spring force against elongation (spring = \"table\")."),
                   schema::choice("damper", {"linear", "table"}, "Damper law.").defaults("linear"),
-                  schema::number("damping", "N s/m", "Linear damping coefficient.").defaults(0.0).nonNegative(),
+                  schema::number("damping", "N s/m", "Linear damping coefficient.")
+                      .defaults(0.0)
+                      .nonNegative()
+                      .magnitude(plausible::kDamping),
                   schema::object("damper_table", tableSpec("damper_table", "m/s", "N", "force against elongation rate"),
                                  "Damper force against elongation rate (damper = \"table\").")}));
     m.emplace(
@@ -75,15 +86,19 @@ const std::map<std::string, ObjectSpec>& specs() {
             "6-DOF bushing: linear stiffness and damping in the translations and rotations of a bushing "
             "frame fixed in body a (its copy in body b coincides with it when unloaded).",
             {schema::vector("orientation_a", 3, "rad", "Bushing frame in body a: yaw, roll, pitch.")
-                 .defaults(json::array({0, 0, 0})),
+                 .defaults(json::array({0, 0, 0}))
+                 .magnitude(plausible::kAngle),
              schema::vector("orientation_b", 3, "rad", "Bushing frame in body b: yaw, roll, pitch.")
-                 .defaults(json::array({0, 0, 0})),
+                 .defaults(json::array({0, 0, 0}))
+                 .magnitude(plausible::kAngle),
              schema::vector("stiffness", 6, "", "kx, ky, kz [N/m] and krx, kry, krz [N m/rad] in the bushing frame.")
                  .isRequired()
-                 .nonNegative(),
+                 .nonNegative()
+                 .magnitude(plausible::kStiffness),
              schema::vector("damping", 6, "", "cx, cy, cz [N s/m] and crx, cry, crz [N m s/rad] in the bushing frame.")
                  .defaults(json::array({0, 0, 0, 0, 0, 0}))
-                 .nonNegative()}));
+                 .nonNegative()
+                 .magnitude(plausible::kDamping)}));
     m.emplace(
         "friction_damper",
         makeSpec(
@@ -92,30 +107,44 @@ const std::map<std::string, ObjectSpec>& specs() {
             "with a constant normal force or as the wedge of a three-piece freight bogie.",
             {schema::vector("direction", 3, "", "Sliding direction in the frame of body a (normalized).")
                  .defaults(json::array({0, 0, 1})),
-             schema::number("mu_static", "", "Static friction coefficient.").isRequired().nonNegative(),
-             schema::number("mu_kinetic", "", "Kinetic friction coefficient (default: mu_static).").nonNegative(),
+             schema::number("mu_static", "", "Static friction coefficient.").isRequired().nonNegative().atMost(10.0),
+             schema::number("mu_kinetic", "", "Kinetic friction coefficient (default: mu_static).")
+                 .nonNegative()
+                 .atMost(10.0),
              schema::number("stribeck_velocity", "m/s", "Velocity of the drop from static to kinetic.")
                  .defaults(1e-3)
-                 .positive(),
+                 .positive()
+                 .upTo(plausible::kSpeed),
              schema::number("stick_stiffness", "N/m", "Tangential stiffness of the contact in stick.")
                  .isRequired()
-                 .positive(),
-             schema::number("stick_damping", "N s/m", "Damping of the stick spring.").defaults(0.0).nonNegative(),
+                 .positive()
+                 .upTo(plausible::kStiffness),
+             schema::number("stick_damping", "N s/m", "Damping of the stick spring.")
+                 .defaults(0.0)
+                 .nonNegative()
+                 .upTo(plausible::kDamping),
              schema::number("presliding_ratio", "",
                             "Share of the friction limit carried purely elastically, in [0, 1).")
                  .defaults(0.8)
                  .range(0.0, 1.0),
              schema::choice("normal_model", {"constant", "wedge"}, "How the normal force arises.").defaults("constant"),
-             schema::number("normal_force", "N", "Constant normal force.").defaults(0.0).nonNegative(),
+             schema::number("normal_force", "N", "Constant normal force.")
+                 .defaults(0.0)
+                 .nonNegative()
+                 .upTo(plausible::kForce),
              schema::number("wedge_angle", "rad",
                             "Wedge: angle between the sloping face and the sliding direction; tan > "
                             "mu_static.")
                  .range(0.0, 1.5707963267948966),
-             schema::number("spring_stiffness", "N/m", "Wedge: control spring stiffness.").defaults(0.0).nonNegative(),
+             schema::number("spring_stiffness", "N/m", "Wedge: control spring stiffness.")
+                 .defaults(0.0)
+                 .nonNegative()
+                 .upTo(plausible::kStiffness),
              schema::number("spring_preload", "N",
                             "Wedge: control spring force (compression) at zero sliding coordinate.")
                  .defaults(0.0)
-                 .nonNegative()}));
+                 .nonNegative()
+                 .magnitude(plausible::kForce)}));
     m.emplace(
         "bump_stop",
         makeSpec(
@@ -124,24 +153,41 @@ const std::map<std::string, ObjectSpec>& specs() {
             "only in contact, never pulling.",
             {schema::vector("direction", 3, "", "Direction in the frame of body a (normalized).")
                  .defaults(json::array({0, 1, 0})),
-             schema::number("clearance", "m", "Free travel on each side before contact.").defaults(0.0).nonNegative(),
+             schema::number("clearance", "m", "Free travel on each side before contact.")
+                 .defaults(0.0)
+                 .nonNegative()
+                 .upTo(plausible::kElementLength),
              schema::choice("sides", {"both", "positive", "negative"}, "Which sides have a stop.").defaults("both"),
              schema::choice("spring", {"linear", "table"}, "Stop stiffness law.").defaults("linear"),
-             schema::number("stiffness", "N/m", "Linear stop stiffness.").defaults(0.0).nonNegative(),
+             schema::number("stiffness", "N/m", "Linear stop stiffness.")
+                 .defaults(0.0)
+                 .nonNegative()
+                 .magnitude(plausible::kStiffness),
              schema::object("spring_table",
                             tableSpec("stop_table", "m", "N", "force against penetration beyond the clearance"),
                             "Stop force against penetration (spring = \"table\")."),
-             schema::number("damping", "N s/m", "Damping in contact.").defaults(0.0).nonNegative()}));
-    m.emplace(
-        "series_spring_damper",
-        makeSpec("series_spring_damper",
-                 "Damper with its own stiffness in series (Maxwell element) along the line a-b.",
-                 {schema::number("free_length", "m", "Length with the spring and the damper unloaded.")
-                      .isRequired()
-                      .nonNegative(),
-                  schema::number("stiffness", "N/m", "Series spring stiffness.").isRequired().positive(),
-                  schema::number("damping", "N s/m", "Damping coefficient.").isRequired().positive(),
-                  schema::number("initial_damper_elongation", "m", "Damper elongation at the start.").defaults(0.0)}));
+             schema::number("damping", "N s/m", "Damping in contact.")
+                 .defaults(0.0)
+                 .nonNegative()
+                 .magnitude(plausible::kDamping)}));
+    m.emplace("series_spring_damper",
+              makeSpec("series_spring_damper",
+                       "Damper with its own stiffness in series (Maxwell element) along the line a-b.",
+                       {schema::number("free_length", "m", "Length with the spring and the damper unloaded.")
+                            .isRequired()
+                            .nonNegative()
+                            .upTo(plausible::kElementLength),
+                        schema::number("stiffness", "N/m", "Series spring stiffness.")
+                            .isRequired()
+                            .positive()
+                            .magnitude(plausible::kStiffness),
+                        schema::number("damping", "N s/m", "Damping coefficient.")
+                            .isRequired()
+                            .positive()
+                            .magnitude(plausible::kDamping),
+                        schema::number("initial_damper_elongation", "m", "Damper elongation at the start.")
+                            .defaults(0.0)
+                            .magnitude(plausible::kElementLength)}));
     return m;
   }();
   return all;

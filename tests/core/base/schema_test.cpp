@@ -56,3 +56,35 @@ TEST(Schema, FindFieldByPointer) {
   EXPECT_EQ(findField(testSpec(), "/v/2")->key, "v");
   EXPECT_EQ(findField(testSpec(), "/nothing"), nullptr);
 }
+
+// Plausibility bounds (core/base/plausible.h, issue 15 item 3): the reason is said with a value beyond the
+// upper side or either side of a symmetric bound, a lower bound set before magnitude() stays, a vector of
+// mixed units has a bound per element, below() is strict.
+TEST(Schema, PlausibilityBoundsSayWhy) {
+  constexpr plausible::Limit kBig{10.0, "m", "ten is a lot"};
+  static const ObjectSpec spec{
+      "thing",
+      "A test object.",
+      {number("a", "m", "A.").defaults(1.0).positive().upTo(kBig), number("b", "m", "B.").defaults(0.0).magnitude(kBig),
+       number("c", "m", "C.").defaults(1.0).positive().magnitude(kBig),
+       number("nu", "", "Ratio.").defaults(0.3).nonNegative().below(0.5),
+       vector("v", 2, "m, rad", "Mixed.")
+           .defaults(json::array({0, 0}))
+           .magnitudes({kBig, {1.0, "rad", "one is enough"}})}};
+  const auto messages = [&](const json& input) {
+    IssueList issues;
+    normalize(input, spec, "", issues);
+    std::string text;
+    for (const auto& i : issues.issues()) text += i.location + ": " + i.message + "\n";
+    return text;
+  };
+  EXPECT_EQ(messages({{"a", 11.0}}), "/a: must be > 0 m, <= 10 m, got 11: ten is a lot\n");
+  EXPECT_EQ(messages({{"a", -1.0}}), "/a: must be > 0 m, <= 10 m, got -1\n");
+  EXPECT_EQ(messages({{"b", -11.0}}), "/b: must be >= -10 m, <= 10 m, got -11: ten is a lot\n");
+  EXPECT_EQ(messages({{"c", 0.0}}), "/c: must be > 0 m, <= 10 m, got 0\n");
+  EXPECT_EQ(messages({{"nu", 0.5}}), "/nu: must be >= 0, < 0.5, got 0.5\n");
+  EXPECT_EQ(messages({{"nu", 0.4999}}), "");
+  EXPECT_EQ(messages({{"v", {9.0, 2.0}}}), "/v/1: must be within +-1 rad, got 2: one is enough\n");
+  EXPECT_EQ(messages({{"v", {-10.5, 0.5}}}), "/v/0: must be within +-10 m, got -10.5: ten is a lot\n");
+  EXPECT_EQ(describeType(spec.fields[4]), "an array of 2 numbers [m, rad], |[0]| <= 10 m, |[1]| <= 1 rad");
+}

@@ -29,13 +29,16 @@ std::shared_ptr<const engine::Model> example(const char* name, const std::functi
 
 // The typo of issue 15: an axle box spinning at 9.2e18 rad/s. Before the check the run took 1.38 million
 // steps in 100 s without reaching 1 ms of its 0.05 s. (From the given state: the start in equilibrium sets
-// every bearing to its steady rate, which would hide the typo.)
+// every bearing to its steady rate, which would hide the typo.) A scenario file with it is refused up front now
+// (plausible_input_test.cpp); the guard still stops a model built in code, so the typo goes into the
+// validated scenario here.
 TEST(RunGuard, ACollapsingStepSizeStopsTheRunWithItsCause) {
-  const auto model = example("bogie.json", [](nlohmann::json& d) {
-    d["simulation"]["end_time"] = 0.05;
-    d["simulation"]["initial_state"] = "given";
-    d["vehicle"]["joints"][0]["initial_velocity"][5] = 9.2e18;
-  });
+  auto document = railflex::readJsonFile(railflex::testing::sourceDir() / "examples" / "bogie.json");
+  document["simulation"]["end_time"] = 0.05;
+  document["simulation"]["initial_state"] = "given";
+  auto scenario = model::scenarioFromJson(document, "bogie.json");
+  scenario.joints[0].initial_velocity[5] = 9.2e18;
+  const auto model = engine::Model::finalize(scenario);
   engine::RunObserver observer;
   const auto started = std::chrono::steady_clock::now();
   const auto out = engine::runModel(*model, railflex::testing::scratchDir() / "r.h5", observer);

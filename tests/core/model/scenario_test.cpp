@@ -55,7 +55,9 @@ TEST(Scenario, AllErrorsOfAFileAtOnce) {
   doc["track"]["colour"] = "red";
   doc["simulation"]["speed"] = "fast";
   const std::string msg = allMessages(doc);
-  EXPECT_NE(msg.find("case.json: /vehicle/wheelsets/0/mass: must be >= 0 kg, got -5"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("case.json: /vehicle/wheelsets/0/mass: must be >= 0 kg, <= 10000000 kg, got -5"),
+            std::string::npos)
+      << msg;
   EXPECT_NE(msg.find("/vehicle/wheelsets/0/inertia/1: expected a number"), std::string::npos) << msg;
   EXPECT_NE(msg.find("/track/colour: unknown field \"colour\""), std::string::npos) << msg;
   EXPECT_NE(msg.find("/simulation/speed: expected a number [m/s]"), std::string::npos) << msg;
@@ -126,9 +128,11 @@ TEST(Scenario, SpeedControlRejectsAnUnknownModeAndANegativeTimeConstantOrGain) {
   const std::string msg = allMessages(doc);
   EXPECT_NE(msg.find("case.json: /simulation/speed_control/mode: "), std::string::npos) << msg;
   EXPECT_NE(msg.find("\"cruise\""), std::string::npos) << msg;
-  EXPECT_NE(msg.find("/simulation/speed_control/time_constant: must be > 0 s, got -1"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("/simulation/speed_control/time_constant: must be > 0 s, <= 100000 s, got -1"), std::string::npos)
+      << msg;
   EXPECT_NE(msg.find("/simulation/speed_control/kp: must be >= 0"), std::string::npos) << msg;
   doc["simulation"]["speed_control"] = {{"mode", "traction"}, {"time_constant", 0.0}};
-  EXPECT_NE(allMessages(doc).find("/simulation/speed_control/time_constant: must be > 0 s, got 0"), std::string::npos)
+  EXPECT_NE(allMessages(doc).find("/simulation/speed_control/time_constant: must be > 0 s, <= 100000 s, got 0"),
+            std::string::npos)
       << allMessages(doc);
 }

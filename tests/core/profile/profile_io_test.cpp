@@ -133,3 +133,39 @@ TEST(ProfileSpline, LookupTableMatchesParametricSpline) {
 
 }  // namespace
 }  // namespace railflex::profile
+
+namespace railflex::profile {
+namespace {
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  return text.replace(text.find(from), from.size(), to);
+}
+
+// issue 15 item 3: every profile format refuses NaN and infinities with the line they are on (strtod reads
+// "nan" and "inf" as numbers).
+TEST(ProfileImport, InfinitiesAndNanInEveryFormatNameTheirLine) {
+  for (const std::string bad : {"inf", "-Infinity", "nan", "1e999", "abc"}) {
+    std::string t = table(10);
+    t += "55 " + bad + "\n";
+    const std::string tab = messageOf(writeTemp("inf_table", ".txt", t));
+    EXPECT_NE(tab.find("line 12"), std::string::npos) << bad << ": " << tab;
+
+    std::string simpack = "header.begin\n type = 0\nheader.end\nspline.begin\n units.len.f = 1000\n point.begin\n";
+    for (int i = 0; i < 10; ++i) simpack += std::to_string(-20 + 5 * i) + (i == 4 ? " " + bad : " 0.1") + "\n";
+    simpack += "point.end\nspline.end\n";
+    const std::string spk = messageOf(writeTemp("inf_simpack", ".prr", simpack));
+    EXPECT_NE(spk.find("line 11"), std::string::npos) << bad << ": " << spk;
+    const std::string unit = messageOf(
+        writeTemp("inf_simpack_units", ".prr", replaced(simpack, "units.len.f = 1000", "units.len.f = " + bad)));
+    EXPECT_NE(unit.find("line 5"), std::string::npos) << bad << ": " << unit;
+
+    std::string miniprof = "XOffset = " + bad + "\nXYPoints = 10\n\n";
+    for (int i = 0; i < 10; ++i) miniprof += std::to_string(-20 + 5 * i) + " 0.1\n";
+    const std::string ban = messageOf(writeTemp("inf_miniprof", ".ban", miniprof));
+    EXPECT_NE(ban.find("line 1: 'xoffset' must be a finite number in mm, got '" + bad + "'"), std::string::npos)
+        << bad << ": " << ban;
+  }
+}
+
+}  // namespace
+}  // namespace railflex::profile
