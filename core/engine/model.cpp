@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "core/base/json_file.h"
+#include "core/engine/resource_check.h"
 #include "core/engine/vehicle_builder.h"
 
 namespace railflex::engine {
@@ -28,6 +29,8 @@ std::shared_ptr<const Model> Model::finalize(const model::Scenario& scenario) {
   m->document_ = model::toJson(scenario);
 
   IssueList issues(scenario.file.string());
+  checkRunMemory(scenario, availableMemory(), issues);  // before the track section is built
+  issues.throwIfAny();
   m->system_ = buildSystem(scenario, issues);
   issues.throwIfAny();
   m->channels_ = ChannelTable::build(*m->system_);

@@ -3,8 +3,10 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/base/disk_room.h"
 #include "core/base/error.h"
 #include "core/engine/recorder.h"
+#include "core/engine/resource_check.h"
 #include "core/engine/simulation.h"
 #include "core/engine/state.h"
 #include "core/wheelrail/elastic_track_run.h"
@@ -26,6 +28,7 @@ const char* toString(RunStatus status) {
 RunOutcome runModel(const Model& model, const std::filesystem::path& result_file, RunObserver& observer) {
   RunOutcome outcome;
   outcome.result_file = result_file;
+  checkResultFileRoom(model, result_file, roomInFolder(result_file.parent_path()));
   Recorder recorder(result_file, model, model.scenario().output.flush_interval);
 
   const auto started = std::chrono::steady_clock::now();

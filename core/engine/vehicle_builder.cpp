@@ -10,6 +10,7 @@
 
 #include "core/engine/modal_body.h"
 #include "core/engine/profile_contact_builder.h"
+#include "core/engine/resource_check.h"
 #include "core/engine/wheelset_reduction.h"
 #include "core/fe/rfmodal.h"
 #include "core/mbs/elastic_interface.h"
@@ -544,6 +545,8 @@ std::vector<Issue> checkScenarioDocument(const nlohmann::json& file_document, co
   IssueList rest(file);
   const auto scenario = model::scenarioFromJson(document, file);
   if (reductions == WheelsetReductions::Defer && !pendingReductions(scenario).empty()) return rest.issues();
+  checkRunMemory(scenario, availableMemory(), rest);  // before the system (and its track) is built
+  if (!rest.empty()) return rest.issues();
   buildSystem(scenario, rest);
   return rest.issues();
 }
