@@ -24,14 +24,21 @@ std::string gigabytes(double bytes) {
                                        : fmt::format("{:.0f} MiB", bytes / (1024.0 * 1024));
 }
 
+// The normalized track/model/elastic object (empty for a scenario built in code without one: its defaults).
+nlohmann::json elasticTrackObject(const model::Scenario& scenario) {
+  const auto& track = scenario.track.object;
+  if (!track.contains("model") || !track["model"].contains("elastic") || !track["model"]["elastic"].is_object())
+    return nlohmann::json::object();
+  return track["model"]["elastic"];
+}
+
 // The elastic track section's DOFs before it is built (core/track/elastic_track.cpp numbers them): five per
 // rail node and rail, three per sleeper.
 double elasticTrackDofs(const model::Scenario& scenario) {
   if (scenario.track.model != "elastic") return 0;
-  const auto& e = scenario.track.object.at("model").at("elastic");
-  const double sleepers = e.at("sleepers").get<double>();
-  const double per_bay =
-      std::max(1.0, std::round(e.at("sleeper_spacing").get<double>() / e.at("element_length").get<double>()));
+  const auto e = elasticTrackObject(scenario);
+  const double sleepers = e.value("sleepers", 80.0);
+  const double per_bay = std::max(1.0, std::round(e.value("sleeper_spacing", 0.6) / e.value("element_length", 0.15)));
   const double nodes = (sleepers - 1) * per_bay + 1;
   return 2 * 5 * nodes + 3 * sleepers;
 }
@@ -71,7 +78,7 @@ std::uintmax_t estimatedResultFileBytes(const Model& model) {
   double bytes = samples * static_cast<double>(model.channels().size() + 1) * sizeof(double) + 1024.0 * 1024;
   const double dofs = elasticTrackDofs(model.scenario());
   if (dofs > 0) {
-    const double rate = model.scenario().track.object.at("model").at("elastic").at("deformation_output_rate");
+    const double rate = elasticTrackObject(model.scenario()).value("deformation_output_rate", 100.0);
     bytes += (std::floor(span * rate) + 2) * (dofs + 2) * sizeof(double);
   }
   return static_cast<std::uintmax_t>(std::min(bytes, 1e30));

@@ -10,6 +10,14 @@ using nlohmann::json;
 namespace {
 using Spec = std::shared_ptr<const ObjectSpec>;
 
+// A stiffness [N/m] or damping [N s/m] of the track's supports, with its plausibility bound.
+Field supportStiffness(std::string key, std::string description, double value) {
+  return number(std::move(key), "N/m", std::move(description)).defaults(value).positive().upTo(pl::kStiffness);
+}
+Field supportDamping(std::string key, std::string description, double value) {
+  return number(std::move(key), "N s/m", std::move(description)).defaults(value).nonNegative().upTo(pl::kDamping);
+}
+
 Spec startSpec() {
   return std::make_shared<ObjectSpec>(ObjectSpec{
       "route start",
@@ -90,24 +98,13 @@ Spec irregularitySpec() {
 }
 
 Spec masslessSpec() {
-  return std::make_shared<ObjectSpec>(ObjectSpec{"massless rail",
-                                                 "Spring-damper between each wheel and the ground (0-30 Hz studies).",
-                                                 {number("vertical_stiffness", "N/m", "Vertical stiffness per wheel.")
-                                                      .defaults(1.0e8)
-                                                      .positive()
-                                                      .upTo(pl::kStiffness),
-                                                  number("vertical_damping", "N s/m", "Vertical damping per wheel.")
-                                                      .defaults(1.0e5)
-                                                      .nonNegative()
-                                                      .upTo(pl::kDamping),
-                                                  number("lateral_stiffness", "N/m", "Lateral stiffness per wheel.")
-                                                      .defaults(5.0e7)
-                                                      .positive()
-                                                      .upTo(pl::kStiffness),
-                                                  number("lateral_damping", "N s/m", "Lateral damping per wheel.")
-                                                      .defaults(5.0e4)
-                                                      .nonNegative()
-                                                      .upTo(pl::kDamping)}});
+  return std::make_shared<ObjectSpec>(
+      ObjectSpec{"massless rail",
+                 "Spring-damper between each wheel and the ground (0-30 Hz studies).",
+                 {supportStiffness("vertical_stiffness", "Vertical stiffness per wheel.", 1.0e8),
+                  supportDamping("vertical_damping", "Vertical damping per wheel.", 1.0e5),
+                  supportStiffness("lateral_stiffness", "Lateral stiffness per wheel.", 5.0e7),
+                  supportDamping("lateral_damping", "Lateral damping per wheel.", 5.0e4)}});
 }
 
 Spec inertialSpec() {
@@ -120,22 +117,10 @@ Spec inertialSpec() {
                       .positive()
                       .atLeast(pl::kMinMass.value)
                       .upTo(pl::kMass),
-                  number("vertical_stiffness", "N/m", "Vertical stiffness per wheel.")
-                      .defaults(1.0e8)
-                      .positive()
-                      .upTo(pl::kStiffness),
-                  number("vertical_damping", "N s/m", "Vertical damping per wheel.")
-                      .defaults(1.0e5)
-                      .nonNegative()
-                      .upTo(pl::kDamping),
-                  number("lateral_stiffness", "N/m", "Lateral stiffness per wheel.")
-                      .defaults(5.0e7)
-                      .positive()
-                      .upTo(pl::kStiffness),
-                  number("lateral_damping", "N s/m", "Lateral damping per wheel.")
-                      .defaults(5.0e4)
-                      .nonNegative()
-                      .upTo(pl::kDamping)}});
+                  supportStiffness("vertical_stiffness", "Vertical stiffness per wheel.", 1.0e8),
+                  supportDamping("vertical_damping", "Vertical damping per wheel.", 1.0e5),
+                  supportStiffness("lateral_stiffness", "Lateral stiffness per wheel.", 5.0e7),
+                  supportDamping("lateral_damping", "Lateral damping per wheel.", 5.0e4)}});
 }
 
 Spec railSpec() {
@@ -161,10 +146,10 @@ Spec padSpec() {
   return std::make_shared<ObjectSpec>(ObjectSpec{
       "rail pad",
       "Rail pad and fastening per rail seat.",
-      {number("vertical_stiffness", "N/m", "Vertical stiffness.").defaults(3.5e8).positive().upTo(pl::kStiffness),
-       number("vertical_damping", "N s/m", "Vertical damping.").defaults(3.0e4).nonNegative().upTo(pl::kDamping),
-       number("lateral_stiffness", "N/m", "Lateral stiffness.").defaults(1.0e8).positive().upTo(pl::kStiffness),
-       number("lateral_damping", "N s/m", "Lateral damping.").defaults(3.0e4).nonNegative().upTo(pl::kDamping),
+      {supportStiffness("vertical_stiffness", "Vertical stiffness.", 3.5e8),
+       supportDamping("vertical_damping", "Vertical damping.", 3.0e4),
+       supportStiffness("lateral_stiffness", "Lateral stiffness.", 1.0e8),
+       supportDamping("lateral_damping", "Lateral damping.", 3.0e4),
        number("roll_stiffness", "N m/rad", "Rotational stiffness against rail roll.")
            .defaults(2.0e5)
            .nonNegative()
@@ -197,22 +182,10 @@ Spec ballastSpec() {
   return std::make_shared<ObjectSpec>(
       ObjectSpec{"ballast",
                  "Ballast and foundation under the sleepers.",
-                 {number("vertical_stiffness", "N/m", "Vertical stiffness per rail seat.")
-                      .defaults(5.0e7)
-                      .positive()
-                      .upTo(pl::kStiffness),
-                  number("vertical_damping", "N s/m", "Vertical damping per rail seat.")
-                      .defaults(5.0e4)
-                      .nonNegative()
-                      .upTo(pl::kDamping),
-                  number("lateral_stiffness", "N/m", "Lateral stiffness per sleeper.")
-                      .defaults(5.0e7)
-                      .positive()
-                      .upTo(pl::kStiffness),
-                  number("lateral_damping", "N s/m", "Lateral damping per sleeper.")
-                      .defaults(5.0e4)
-                      .nonNegative()
-                      .upTo(pl::kDamping)}});
+                 {supportStiffness("vertical_stiffness", "Vertical stiffness per rail seat.", 5.0e7),
+                  supportDamping("vertical_damping", "Vertical damping per rail seat.", 5.0e4),
+                  supportStiffness("lateral_stiffness", "Lateral stiffness per sleeper.", 5.0e7),
+                  supportDamping("lateral_damping", "Lateral damping per sleeper.", 5.0e4)}});
 }
 
 Spec elasticSpec() {

@@ -174,3 +174,18 @@ TEST(RunFaults, ASecondRunOnTheSameFileIsRefusedAndTheFirstGoesOn) {
   EXPECT_EQ(exitCode(startRun(longScenario(dir, 0.2), dir / "out", dir / "third.log")), 0) << slurp(dir / "third.log");
   EXPECT_EQ(railflex::results::ResultFile(result).runInfo().status, "completed");
 }
+
+// Resource limits (issue 15 item 5): a result file larger than the disk is refused before it is created.
+TEST(RunFaults, AnAbsurdOutputRateIsRefusedBeforeTheRun) {
+  const auto dir = scratchDir();
+  auto document = railflex::readJsonFile(longScenario(dir));
+  document["simulation"]["output_rate"] = 1e6;
+  document["simulation"]["end_time"] = 1e5;
+  std::ofstream(dir / "rate.json") << document.dump(1);
+  EXPECT_EQ(exitCode(startRun(dir / "rate.json", dir / "out", dir / "run.log")), 2);
+  const auto log = slurp(dir / "run.log");
+  EXPECT_NE(log.find("/simulation/output_rate: the result file " + (dir / "out" / "results.h5").string()),
+            std::string::npos)
+      << log;
+  EXPECT_FALSE(fs::exists(dir / "out" / "results.h5"));
+}

@@ -45,9 +45,10 @@ TEST(PlausibleInput, TheIssuesTyposAreRefusedWithFieldAndBound) {
 
   auto spring = example("elastic-wheelset.json");
   spring["vehicle"]["force_elements"][0]["point_a"][1] = 1e12;
-  EXPECT_EQ(issueOf(spring).rfind("/vehicle/force_elements/0/point_a/1: must be within +-100 m, got 1000000000000: a point of "
-                                  "a vehicle lies within 100 m of its body",
-                                  0),
+  EXPECT_EQ(issueOf(spring).rfind(
+                "/vehicle/force_elements/0/point_a/1: must be within +-100 m, got 1000000000000: a point of "
+                "a vehicle lies within 100 m of its body",
+                0),
             0u)
       << issueOf(spring);
 }
