@@ -88,13 +88,12 @@ void checkResultFileRoom(const Model& model, const std::filesystem::path& result
   const auto need = estimatedResultFileBytes(model);
   if (need <= room) return;
   const double samples = std::floor((model.endTime() - model.startTime()) / model.outputInterval() + 1e-9) + 1;
-  throw InputError(model.scenario().file.string(), "/simulation/output_rate",
-                   fmt::format("the result file {} would take about {} ({:.3g} samples of {} values at {} Hz for "
-                               "{} s), more than the {} its folder has: lower simulation.output_rate or end_time, or "
-                               "write to another disk",
-                               result_file.string(), gigabytes(static_cast<double>(need)), samples,
-                               model.channels().size() + 1, 1.0 / model.outputInterval(),
-                               model.endTime() - model.startTime(), gigabytes(static_cast<double>(room))));
+  throw SystemError(fmt::format(
+      "{}: the result file would take about {} ({:.3g} samples of {} values at {} Hz for {} s), more than the {} "
+      "its folder has (free space or the file size limit): lower simulation.output_rate or end_time, or write to "
+      "another disk",
+      result_file.string(), gigabytes(static_cast<double>(need)), samples, model.channels().size() + 1,
+      1.0 / model.outputInterval(), model.endTime() - model.startTime(), gigabytes(static_cast<double>(room))));
 }
 
 }  // namespace railflex::engine

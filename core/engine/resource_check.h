@@ -30,7 +30,8 @@ void checkRunMemory(const model::Scenario& scenario, std::uintmax_t available, I
 // every deformation sample of the elastic track, uncompressed.
 std::uintmax_t estimatedResultFileBytes(const Model& model);
 
-// Throws InputError (at /simulation/output_rate) when the result file would not fit into `room` bytes.
+// Throws SystemError naming the file (exit code 1, as a full disk during the run) when the result file would
+// not fit into `room` bytes; the message names simulation.output_rate and end_time.
 void checkResultFileRoom(const Model& model, const std::filesystem::path& result_file, std::uintmax_t room);
 
 }  // namespace railflex::engine

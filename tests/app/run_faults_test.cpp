@@ -8,12 +8,17 @@
 #include <chrono>
 #include <csignal>
 #include <fstream>
+#include <span>
 #include <thread>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "core/base/error.h"
 #include "core/base/json_file.h"
+#include "core/engine/model.h"
+#include "core/engine/run.h"
+#include "core/model/scenario.h"
 #include "core/results/result_file.h"
 #include "test_support.h"
 
@@ -133,23 +138,69 @@ TEST(RunFaults, AKilledRunLeavesAFileEveryReaderOpensWithItsSamples) {
   expectPlainReadersOpen(result, "running", time.size());
 }
 
-TEST(RunFaults, AFullDiskStopsTheRunNamingTheFileAndKeepsAReadableFile) {
+// `ulimit -f` below what the complete file takes: refused before the file is created, with the estimate.
+TEST(RunFaults, AFileSizeLimitBelowTheResultFileStopsTheRunBeforeItStarts) {
   const auto dir = scratchDir();
   const auto result = dir / "out" / "results.h5";
-  constexpr rlim_t kLimit = 4 << 20;  // 4 MiB: the complete file would be about 10 MiB
+  constexpr rlim_t kLimit = 4 << 20;  // 4 MiB: the complete file takes about 5 MiB
   const pid_t pid = startRun(longScenario(dir), dir / "out", dir / "run.log", kLimit);
   EXPECT_EQ(exitCode(pid), 1);
   const auto log = slurp(dir / "run.log");
-  EXPECT_NE(log.find(result.string() + ": the disk is full"), std::string::npos) << log;
-  EXPECT_LE(fs::file_size(result), kLimit);
+  EXPECT_NE(log.find(result.string() + ": the result file would take about 5 MiB"), std::string::npos) << log;
+  EXPECT_NE(log.find("more than the 4 MiB its folder has"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(result));
+}
+
+namespace {
+// Lowers the process's file size limit once the run has written `samples` samples: a disk that fills up
+// while the run goes (the check before the run saw room enough).
+class FillingDisk final : public railflex::engine::RunObserver {
+ public:
+  FillingDisk(fs::path file, size_t samples) : file_(std::move(file)), samples_(samples) {}
+  void onSample(double, std::span<const double>) override {
+    if (++seen_ != samples_) return;
+    const auto size = static_cast<rlim_t>(fs::file_size(file_));
+    rlimit limit{};
+    ::getrlimit(RLIMIT_FSIZE, &limit);
+    limit.rlim_cur = size + (64 << 10);  // 64 KiB more: less than the next flush needs
+    ::setrlimit(RLIMIT_FSIZE, &limit);
+  }
+
+ private:
+  fs::path file_;
+  size_t samples_, seen_ = 0;
+};
+}  // namespace
+
+TEST(RunFaults, ADiskThatFillsDuringTheRunStopsItNamingTheFileAndKeepsAReadableFile) {
+  const auto dir = scratchDir();
+  const auto result = dir / "results.h5";
+  auto document = railflex::readJsonFile(longScenario(dir));
+  document["simulation"]["end_time"] = 10.0;
+  document["output"]["flush_interval"] = 1e-3;  // a flush at every sample
+  const auto model =
+      railflex::engine::Model::finalize(railflex::model::scenarioFromJson(document, (dir / "long.json").string()));
+  rlimit saved{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &saved), 0);
+  const auto previous = std::signal(SIGXFSZ, SIG_IGN);
+  FillingDisk observer(result, 100);
+  std::string message;
+  try {
+    railflex::engine::runModel(*model, result, observer);
+  } catch (const railflex::SystemError& e) {
+    message = e.what();
+  }
+  ::setrlimit(RLIMIT_FSIZE, &saved);
+  std::signal(SIGXFSZ, previous);
+  EXPECT_EQ(message.rfind(result.string() + ": the disk is full", 0), 0u) << message;
 
   const railflex::results::ResultFile file(result);
   const auto info = file.runInfo();
   EXPECT_EQ(info.status, "failed");
   EXPECT_NE(info.message.find("the disk is full"), std::string::npos) << info.message;
   const auto time = file.read("/time");
-  EXPECT_GE(time.size(), 100u);
-  EXPECT_LT(time.size(), 2001u);
+  EXPECT_GE(time.size(), 99u);
+  EXPECT_LT(time.size(), 501u);
   EXPECT_EQ(file.read(file.channels().back().path).size(), time.size());
   expectPlainReadersOpen(result, "failed", time.size());
 }
@@ -182,10 +233,9 @@ TEST(RunFaults, AnAbsurdOutputRateIsRefusedBeforeTheRun) {
   document["simulation"]["output_rate"] = 1e6;
   document["simulation"]["end_time"] = 1e5;
   std::ofstream(dir / "rate.json") << document.dump(1);
-  EXPECT_EQ(exitCode(startRun(dir / "rate.json", dir / "out", dir / "run.log")), 2);
+  EXPECT_EQ(exitCode(startRun(dir / "rate.json", dir / "out", dir / "run.log")), 1);
   const auto log = slurp(dir / "run.log");
-  EXPECT_NE(log.find("/simulation/output_rate: the result file " + (dir / "out" / "results.h5").string()),
-            std::string::npos)
+  EXPECT_NE(log.find((dir / "out" / "results.h5").string() + ": the result file would take about"), std::string::npos)
       << log;
   EXPECT_FALSE(fs::exists(dir / "out" / "results.h5"));
 }

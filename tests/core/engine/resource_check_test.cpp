@@ -62,10 +62,11 @@ TEST(ResourceCheck, AnAbsurdOutputRateIsRefusedBeforeTheFileIsCreated) {
   try {
     engine::runModel(*model, file, observer);
     ADD_FAILURE() << "the run started";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.issues().at(0).location, "/simulation/output_rate");
-    EXPECT_NE(e.issues().at(0).message.find("1e+11 samples"), std::string::npos) << e.what();
-    EXPECT_NE(e.issues().at(0).message.find("more than the"), std::string::npos) << e.what();
+  } catch (const SystemError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.rfind(file.string() + ": the result file would take about", 0), 0u) << message;
+    EXPECT_NE(message.find("1e+11 samples"), std::string::npos) << message;
+    EXPECT_NE(message.find("lower simulation.output_rate"), std::string::npos) << message;
   }
   EXPECT_FALSE(std::filesystem::exists(file));
 }
