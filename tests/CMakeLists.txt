@@ -62,6 +62,8 @@ if(RAILFLEX_GUI)
       railflex_add_test_folder(${folder} LIBS railflex_widgets Qt6::Test)
     endif()
   endforeach()
+  # The playback test removes /run/scenario from a result file with HDF5 (a file of an older tool).
+  target_link_libraries(test_ui_widgets_gui PRIVATE railflex_hdf5)
 endif()
 
 # The layer order (docs/development.md): every include of core/, ui/ and app/ follows it, and the check

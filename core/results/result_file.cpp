@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -78,6 +79,26 @@ std::vector<double> ResultFile::read(const std::string& path) const {
   std::vector<double> values(static_cast<size_t>(std::max<hssize_t>(n, 0)));
   if (n > 0) H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
   H5Sclose(space), H5Dclose(d);
+  return values;
+}
+
+std::vector<double> ResultFile::readSample(const std::vector<std::string>& paths, size_t sample) const {
+  std::vector<double> values(paths.size(), std::numeric_limits<double>::quiet_NaN());
+  const hsize_t offset[1] = {static_cast<hsize_t>(sample)}, count[1] = {1};
+  hid_t mem = H5Screate_simple(1, count, nullptr);
+  for (size_t k = 0; k < paths.size(); ++k) {
+    hid_t d = H5Dopen2(id(fid_), paths[k].c_str(), H5P_DEFAULT);
+    if (d < 0) continue;
+    H5Drefresh(d);
+    hid_t space = H5Dget_space(d);
+    if (H5Sget_simple_extent_ndims(space) == 1 && static_cast<hsize_t>(H5Sget_simple_extent_npoints(space)) > sample) {
+      H5Sselect_hyperslab(space, H5S_SELECT_SET, offset, nullptr, count, nullptr);
+      double v = 0;
+      if (H5Dread(d, H5T_NATIVE_DOUBLE, mem, space, H5P_DEFAULT, &v) >= 0) values[k] = v;
+    }
+    H5Sclose(space), H5Dclose(d);
+  }
+  H5Sclose(mem);
   return values;
 }
 

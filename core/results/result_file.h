@@ -50,6 +50,9 @@ class ResultFile {
   // The channel with `path`; throws InputError (file, path) naming the way to list them when there is none.
   const ChannelInfo& channel(const std::string& path) const;
   std::vector<double> read(const std::string& path) const;  // "/time" or a channel path
+  // Output sample `sample` of each dataset in `paths` (one value each, read from the file, not the whole
+  // column): what playback needs per frame. NaN for a path the file lacks or a sample it does not hold yet.
+  std::vector<double> readSample(const std::vector<std::string>& paths, size_t sample) const;
   RunInfo runInfo() const;
   double solverStatistic(const std::string& name) const;  // "/solver/<name>"
 

@@ -12,7 +12,6 @@
 #include <vtkTriangleFilter.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
-#include <nlohmann/json.hpp>
 
 #include "core/base/error.h"
 #include "core/base/json_file.h"
@@ -20,6 +19,7 @@
 #include "core/engine/wheelset_reduction.h"
 #include "core/results/result_file.h"
 #include "ui/scene/export_pieces.h"
+#include "ui/scene/run_model.h"
 #include "ui/scene/visual_mesh.h"
 #include "ui/scene/wheelset_geometry.h"
 
@@ -27,35 +27,6 @@ namespace railflex::scene {
 namespace {
 
 namespace fs = std::filesystem;
-
-// The run's own scenario (/run/scenario), its relative paths resolved against `scenario_file`.
-std::shared_ptr<const engine::Model> runModel(const fs::path& result, const results::RunInfo& info,
-                                              const fs::path& scenario_file) {
-  if (info.scenario.empty()) throw InputError(result.string(), "/run/scenario", "the result file holds no scenario");
-  nlohmann::json document;
-  try {
-    document = nlohmann::json::parse(info.scenario);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(result.string(), "/run/scenario", std::string("not a JSON scenario: ") + e.what());
-  }
-  try {
-    return engine::Model::finalize(model::scenarioFromJson(document, scenario_file.string()));
-  } catch (const InputError& e) {
-    std::vector<Issue> issues = e.issues();
-    issues.push_back({result.string(), "/run/scenario",
-                      fmt::format("the run's scenario, its files taken relative to {}: give the scenario file the "
-                                  "run read with --scenario when the files have moved",
-                                  scenario_file.parent_path().string())});
-    throw InputError(std::move(issues));
-  }
-}
-
-fs::path scenarioFileOf(const fs::path& result, const results::RunInfo& info, const VtkExportOptions& options) {
-  if (!options.scenario.empty()) return fs::absolute(options.scenario);
-  if (!info.scenario_file.empty() && fs::is_directory(fs::path(info.scenario_file).parent_path()))
-    return info.scenario_file;
-  return fs::absolute(result).parent_path() / "scenario.json";  // only its folder is used
-}
 
 vtkSmartPointer<vtkPolyData> triangles(vtkAlgorithmOutput* port) {
   vtkNew<vtkTriangleFilter> tri;
@@ -196,7 +167,7 @@ VtkExportSummary exportVtkSeries(const fs::path& result, const fs::path& folder,
                          : fmt::format("no output sample in the window [{}, {}] s (the run has {} from {} to {} s)",
                                        options.from, options.to, times.size(), times.front(), times.back()));
   const results::RunInfo info = file.runInfo();
-  const fs::path scenario_file = scenarioFileOf(result, info, options);
+  const fs::path scenario_file = runScenarioFile(result, info, options.scenario);
   const auto model = runModel(result, info, scenario_file);
 
   VtkExportSummary summary;

@@ -67,6 +67,7 @@ namespace railflex::widgets {
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent),
       document_(new ScenarioDocument(this)),
+      playback_job_(new BackgroundJob(this)),
       result_job_(new BackgroundJob(this)),
       runs_job_(new BackgroundJob(this, BackgroundJob::Overlap::Serial)),
       reduction_job_(new BackgroundJob(this)) {
@@ -537,6 +538,7 @@ void MainWindow::onDocumentReset() {
   refreshRuns();
   samples_.clear();
   playback_result_.reset();
+  playback_model_.reset();
   last_outcome_.reset();
   playback_->setEnabled(false);
   playback_label_->setText(tr("t = -"));
@@ -581,6 +583,7 @@ void MainWindow::rebuildScene() {
   scene_.highlight(tree_->selectedPointer());
   for (const auto& warning : scene_.warnings()) statusBar()->showMessage(QString::fromStdString(warning), 10000);
   samples_.clear();
+  playback_model_.reset();  // the view shows the scenario edited, no longer a result's run
   configureRunPlot(channels, names, scenario->simulation.end_time);
   playback_->setEnabled(false);
   scene_view_->render();
@@ -690,6 +693,8 @@ void MainWindow::startRun() {
   const std::filesystem::path result = folder / scenario->output.file;
   if (!why.isEmpty()) statusBar()->showMessage(why, 15000);
 
+  playback_result_.reset();
+  playback_model_.reset();
   scene_.build(*run_model_);
   std::vector<std::string> names;
   for (const auto& w : scenario->wheelsets) names.push_back(w.name);
@@ -781,9 +786,10 @@ void MainWindow::onPlayback(int index) {
     scene_.setPose(s.t, s.values);
     plot_.setTimeMarker(s.t);
     t = s.t;
-  } else if (playback_result_) {  // an opened result file: the plots' time marker follows the slider
+  } else if (playback_result_) {  // an opened result file: the 3D view and the plots' time marker follow
     if (index < 0 || static_cast<size_t>(index) >= playback_result_->time.size()) return;
     t = playback_result_->time[static_cast<size_t>(index)];
+    showResultSample(static_cast<size_t>(index));
   } else {
     return;
   }

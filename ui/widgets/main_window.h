@@ -60,6 +60,9 @@ class MainWindow : public QMainWindow {
   // Opens a result file for plotting and playback (read on a worker; the Results panel shows it when read).
   // Errors go to a dialog. A file of a run still being written or killed (status running) opens too.
   void openResult(const QString& file);
+  // Closes an open result (File > Close Result, the Results panel): its curves leave the plots, the 3D view
+  // stops playing it, and the file handle is released once no plot worker still reads it.
+  void closeResult(int result_id);
   // A new plot panel (a dock at the bottom), which becomes the current plot.
   PlotPanel* newPlot();
   // Plots a channel of an open result in the current plot (a new one when there is none).
@@ -96,7 +99,11 @@ class MainWindow : public QMainWindow {
   bool isLoadingResults() const;  // result files or the Runs list being read
   int runsListed() const;         // rows of the Runs list
   QSlider* playbackSlider() const { return playback_; }
+  // The opened result the 3D view plays back (its run's model rebuilt from /run/scenario), or nullptr while
+  // that model is being built, when it cannot be built, or when the view shows a run of its own.
+  std::shared_ptr<const OpenResult> playedResult() const;
   QAction* openResultAction() const { return open_result_action_; }
+  QAction* closeResultAction() const { return close_result_action_; }
   QAction* psdAction() const { return psd_action_; }
   WelcomePage* welcomePage() const { return welcome_; }
   QDoubleSpinBox* magnificationField() const { return scale_; }
@@ -151,6 +158,10 @@ class MainWindow : public QMainWindow {
   // `announce`: say in the status bar that the file is read and what it holds (not for a run just finished).
   void loadResultFile(const QString& file, bool announce);
   void onResultLoaded(std::shared_ptr<const OpenResult> result, bool announce);
+  // The slider plays `result`: its time marker at once, the 3D view once its run's model is built (worker).
+  void playResult(std::shared_ptr<const OpenResult> result);
+  // The 3D view at output sample `index` of the played result, read from the file.
+  void showResultSample(size_t index);
   void setCurrentPlot(PlotPanel* plot);
   void exportPlotPicture();
   void exportPlotData();
@@ -186,6 +197,7 @@ class MainWindow : public QMainWindow {
   QAction* new_action_ = nullptr;
   QAction* open_action_ = nullptr;
   QAction* open_result_action_ = nullptr;
+  QAction* close_result_action_ = nullptr;
   QAction* psd_action_ = nullptr;
 
   ResultBrowser* browser_ = nullptr;
@@ -193,7 +205,10 @@ class MainWindow : public QMainWindow {
   std::vector<QPointer<QDockWidget>> plot_docks_;
   QPointer<PlotPanel> current_plot_;
   std::vector<std::shared_ptr<const OpenResult>> results_;
-  std::shared_ptr<const OpenResult> playback_result_;  // the opened result the slider plays when no run is shown
+  std::shared_ptr<const OpenResult> playback_result_;    // the opened result the slider plays when no run is shown
+  std::shared_ptr<const engine::Model> playback_model_;  // its run's model, once built: the 3D view shows it
+  std::vector<std::string> playback_paths_;              // playback_model_'s channel paths, read per sample
+  BackgroundJob* playback_job_ = nullptr;                // builds playback_model_
   int next_result_id_ = 1;
   int plot_number_ = 0;
   BackgroundJob* result_job_ = nullptr;  // reads result files

@@ -1,6 +1,8 @@
 // The main window's results (docs/gui.md "Results"): opening result files in the background, the runs of the
 // open scenario, the plot docks and their picture and data export. Kept apart from main_window.cpp, which
 // builds the editor itself.
+#include <limits>
+
 #include <QAction>
 #include <QDateTime>
 #include <QDir>
@@ -35,6 +37,15 @@ void MainWindow::createResultActions(QMenu* file_menu) {
   });
   open_result_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
   open_result_action_->setToolTip(tr("Open a result file for plotting and playback (Ctrl+Shift+O)"));
+  close_result_action_ = file_menu->addAction(tr("C&lose Result"), this, [this] {
+    if (const int id = browser_->currentResultId(); id >= 0) closeResult(id);
+  });
+  close_result_action_->setToolTip(tr("Close the result selected in the Results panel"));
+  close_result_action_->setEnabled(false);
+  connect(browser_, &ResultBrowser::closeRequested, this, &MainWindow::closeResult);
+  connect(playback_job_, &BackgroundJob::failed, this, [this](const QString& message) {
+    statusBar()->showMessage(tr("No 3D playback of the result: %1").arg(message), 15000);
+  });
 }
 
 std::filesystem::path MainWindow::runFolder(QString* why) const {
@@ -72,12 +83,9 @@ void MainWindow::loadResultFile(const QString& file, bool announce) {
 void MainWindow::onResultLoaded(std::shared_ptr<const OpenResult> result, bool announce) {
   // The same file opened again replaces the older copy (a running file shows what was flushed since).
   for (const auto& old : std::vector(results_))
-    if (old->file == result->file) {
-      browser_->removeResult(old->id);
-      for (auto* p : plots()) p->removeResult(old->id);
-      std::erase(results_, old);
-    }
+    if (old->file == result->file) closeResult(old->id);
   results_.push_back(result);
+  close_result_action_->setEnabled(true);
   browser_->addResult(result);
   results_dock_->show();
   QString text = tr("Opened %1: %2, %3 channels, %4 samples")
@@ -86,15 +94,28 @@ void MainWindow::onResultLoaded(std::shared_ptr<const OpenResult> result, bool a
                      .arg(result->time.size());
   if (result->isRunning()) text += tr(" (the run is still being written or was killed: what was flushed is shown)");
   if (announce) status_text_->setText(text);
-  // With no run of its own shown, the playback slider plays the opened result (the plots' time marker).
-  if (samples_.empty() && !result->time.empty()) {
-    playback_result_ = result;
-    const QSignalBlocker block(playback_);
-    playback_->setRange(0, static_cast<int>(result->time.size()) - 1);
-    playback_->setValue(playback_->maximum());
-    playback_->setEnabled(true);
-    playback_label_->setText(tr("t = %1 s").arg(result->time.back(), 0, 'f', 3));
+  // With no run of its own shown, the playback slider plays the opened result (3D view and time marker).
+  if (samples_.empty() && !result->time.empty()) playResult(result);
+}
+
+void MainWindow::closeResult(int result_id) {
+  const auto result = openResultById(result_id);
+  if (!result) return;
+  browser_->removeResult(result_id);
+  for (auto* p : plots()) p->removeResult(result_id);
+  std::erase(results_, result);
+  close_result_action_->setEnabled(!results_.empty());
+  if (playback_result_ == result) {
+    playback_result_.reset();
+    playback_job_->cancel();
+    const bool played = playback_model_ != nullptr;
+    playback_model_.reset();
+    playback_->setEnabled(false);
+    playback_label_->setText(tr("t = -"));
+    for (auto* p : plots()) p->setTimeMarker(std::numeric_limits<double>::quiet_NaN());
+    if (played) rebuildScene();  // the 3D view shows the scenario again
   }
+  status_text_->setText(tr("Closed %1").arg(result->label));
 }
 
 std::shared_ptr<const OpenResult> MainWindow::openResultById(int id) const {

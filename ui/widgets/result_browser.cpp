@@ -9,6 +9,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMenu>
 #include <QMimeData>
 #include <QPlainTextEdit>
 #include <QPushButton>
@@ -67,8 +68,24 @@ ResultBrowser::ResultBrowser(QWidget* parent) : QTabWidget(parent) {
   tree_->setColumnWidth(0, 200);
   tree_->setColumnWidth(1, 60);
   tree_->setToolTip(tr("Double-click a channel, or drag it onto a plot, to plot it"));
+  close_ = new QPushButton(tr("Close Result"), channels);
+  close_->setToolTip(tr("Close the selected result file: its curves leave the plots, the file is released"));
+  close_->setEnabled(false);
   channels_layout->addWidget(filter_);
   channels_layout->addWidget(tree_, 1);
+  channels_layout->addWidget(close_, 0, Qt::AlignRight);
+  connect(close_, &QPushButton::clicked, this, [this] {
+    if (const int id = currentResultId(); id >= 0) emit closeRequested(id);
+  });
+  tree_->setContextMenuPolicy(Qt::CustomContextMenu);
+  connect(tree_, &QWidget::customContextMenuRequested, this, [this](const QPoint& at) {
+    const auto* item = tree_->itemAt(at);
+    if (!item) return;
+    const int id = item->data(0, kResultRole).toInt();
+    QMenu menu(this);
+    menu.addAction(tr("Close Result"), this, [this, id] { emit closeRequested(id); });
+    menu.exec(tree_->viewport()->mapToGlobal(at));
+  });
   addTab(channels, tr("Channels"));
   connect(filter_, &QLineEdit::textChanged, this, &ResultBrowser::applyFilter);
   connect(tree_, &QTreeWidget::itemDoubleClicked, this, [this](QTreeWidgetItem* item) {
@@ -158,6 +175,7 @@ void ResultBrowser::addResult(std::shared_ptr<const OpenResult> result) {
   top->setExpanded(true);
   for (int i = 0; i < top->childCount(); ++i) top->child(i)->setExpanded(result->channels.size() < 200);
   results_.push_back(result);
+  close_->setEnabled(true);
   showInfo(result.get());
   applyFilter(filter_->text());
 }
@@ -166,6 +184,19 @@ void ResultBrowser::removeResult(int result_id) {
   for (int i = tree_->topLevelItemCount() - 1; i >= 0; --i)
     if (tree_->topLevelItem(i)->data(0, kResultRole).toInt() == result_id) delete tree_->takeTopLevelItem(i);
   std::erase_if(results_, [&](const auto& r) { return r->id == result_id; });
+  close_->setEnabled(!results_.empty());
+  if (!results_.empty()) {
+    showInfo(results_.back().get());
+  } else {
+    info_->setText(tr("No result open: File > Open Result... (Ctrl+Shift+O)"));
+    scenario_->clear();
+  }
+}
+
+int ResultBrowser::currentResultId() const {
+  if (const auto* item = tree_->currentItem(); item && item->data(0, kResultRole).isValid())
+    return item->data(0, kResultRole).toInt();
+  return results_.empty() ? -1 : results_.back()->id;
 }
 
 void ResultBrowser::setRuns(const std::vector<results::RunEntry>& runs, const QString& scenario_name) {

@@ -13,6 +13,7 @@
 #include "ui/widgets/result_plot_panel.h"
 
 class QLabel;
+class QPushButton;
 class QLineEdit;
 class QPlainTextEdit;
 class QTreeWidget;
@@ -29,6 +30,8 @@ class ResultBrowser : public QTabWidget {
 
   void addResult(std::shared_ptr<const OpenResult> result);
   void removeResult(int result_id);
+  // The result of the current channel-tree item, else the newest open one; -1 when none is open.
+  int currentResultId() const;
   void setRuns(const std::vector<results::RunEntry>& runs, const QString& scenario_name);
   // The units of the channel list's unit column (Edit > Preferences).
   void setUnits(results::UnitSystem units);
@@ -36,6 +39,7 @@ class ResultBrowser : public QTabWidget {
   QLineEdit* filter() const { return filter_; }
   QTreeWidget* channelTree() const;
   QTreeWidget* runList() const { return runs_; }
+  QPushButton* closeButton() const { return close_; }
   QPlainTextEdit* scenarioText() const { return scenario_; }
   QString runInfoText() const;
   // The item of a channel (nullptr when absent): for tests and scripting.
@@ -46,6 +50,7 @@ class ResultBrowser : public QTabWidget {
   void channelActivated(int result_id, const QString& path);  // double-click
   void runOpenRequested(const QString& file);
   void refreshRunsRequested();
+  void closeRequested(int result_id);  // Close Result: its context menu or the button under the tree
 
  private:
   void applyFilter(const QString& text);
@@ -53,6 +58,7 @@ class ResultBrowser : public QTabWidget {
 
   ChannelTree* tree_;
   QLineEdit* filter_;
+  QPushButton* close_;
   QTreeWidget* runs_;
   QLabel* runs_title_;
   QLabel* info_;

@@ -40,6 +40,7 @@
 #include "ui/scene/snapshot.h"
 #include "ui/widgets/main_window.h"
 #include "ui/widgets/result_browser.h"
+#include "ui/widgets/result_gui_support.h"
 #include "ui/widgets/result_plot_panel.h"
 
 namespace railflex {
@@ -48,46 +49,13 @@ namespace {
 namespace fs = std::filesystem;
 using testing::screenshotFolder;
 
-// A short headless run of the Klingel example (end time, initial lateral shift) into dir/name/results.h5.
-fs::path shortRun(const fs::path& dir, const std::string& name, double end_time, double y0) {
-  auto scenario = model::loadScenario(testing::exampleScenario());
-  scenario.simulation.end_time = end_time;
-  scenario.wheelsets[0].initial.y = y0;
-  const auto model = engine::Model::finalize(scenario);
-  engine::RunObserver observer;
-  const auto file = dir / name / "results.h5";
-  fs::create_directories(file.parent_path());
-  const auto outcome = engine::runModel(*model, file, observer);
-  EXPECT_EQ(outcome.status, engine::RunStatus::Completed) << outcome.message;
-  return file;
-}
-
-bool waitIdle(widgets::MainWindow& window) {
-  return QTest::qWaitFor(
-      [&] {
-        for (auto* p : window.plots())
-          if (p->isBusy()) return false;
-        return !window.isLoadingResults();
-      },
-      20000);
-}
-
-std::shared_ptr<const widgets::OpenResult> openAndWait(widgets::MainWindow& window, const fs::path& file) {
-  const size_t before = window.openResults().size();
-  window.openResult(QString::fromStdString(file.string()));
-  EXPECT_TRUE(QTest::qWaitFor([&] { return window.openResults().size() > before; }, 20000)) << file;
-  EXPECT_TRUE(waitIdle(window));
-  return window.openResults().empty() ? nullptr : window.openResults().back();
-}
-
-void showWindow(widgets::MainWindow& window) {
-  window.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
-  QTest::qWait(100);
-}
+using testing::openAndWait;
+using testing::shortRun;
+using testing::showWindow;
+using testing::waitIdle;
 
 void save(const QImage& image, const char* name) {
-  image.save(QString::fromStdString((screenshotFolder() / name).string()));
+  testing::saveScreenshot(image, name);
 }
 
 TEST(ResultsGui, OpenFromTheCommandLineAndPlotAChannelChosenInTheBrowser) {
