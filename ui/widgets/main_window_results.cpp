@@ -43,6 +43,10 @@ void MainWindow::createResultActions(QMenu* file_menu) {
   close_result_action_->setToolTip(tr("Close the result selected in the Results panel"));
   close_result_action_->setEnabled(false);
   connect(browser_, &ResultBrowser::closeRequested, this, &MainWindow::closeResult);
+  connect(browser_, &ResultBrowser::xAxisRequested, this, [this](const QString& path) {
+    PlotPanel* plot = current_plot_ ? current_plot_.data() : newPlot();
+    plot->setXAxis(path.toStdString());
+  });
   connect(playback_job_, &BackgroundJob::failed, this, [this](const QString& message) {
     statusBar()->showMessage(tr("No 3D playback of the result: %1").arg(message), 15000);
   });

@@ -83,6 +83,11 @@ ResultBrowser::ResultBrowser(QWidget* parent) : QTabWidget(parent) {
     if (!item) return;
     const int id = item->data(0, kResultRole).toInt();
     QMenu menu(this);
+    if (const QString path = item->data(0, kPathRole).toString(); !path.isEmpty()) {
+      menu.addAction(tr("Plot"), this, [this, id, path] { emit channelActivated(id, path); });
+      menu.addAction(tr("Use as X Axis of the Current Plot"), this, [this, path] { emit xAxisRequested(path); });
+      menu.addSeparator();
+    }
     menu.addAction(tr("Close Result"), this, [this, id] { emit closeRequested(id); });
     menu.exec(tree_->viewport()->mapToGlobal(at));
   });

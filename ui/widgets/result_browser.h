@@ -50,7 +50,9 @@ class ResultBrowser : public QTabWidget {
   void channelActivated(int result_id, const QString& path);  // double-click
   void runOpenRequested(const QString& file);
   void refreshRunsRequested();
-  void closeRequested(int result_id);  // Close Result: its context menu or the button under the tree
+  void closeRequested(int result_id);
+  void xAxisRequested(const QString& path);  // context menu: plot the current plot against this channel  // Close
+                                             // Result: its context menu or the button under the tree
 
  private:
   void applyFilter(const QString& text);

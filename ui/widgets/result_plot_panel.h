@@ -13,52 +13,16 @@
 #include <QString>
 #include <QWidget>
 
-#include "core/results/result_display.h"
-#include "core/results/result_file.h"
-#include "ui/scene/channel_chart.h"
+#include "ui/widgets/plot_spec.h"
 
 class QAction;
+class QComboBox;
 class QLabel;
 
 namespace railflex::widgets {
 
 class BackgroundJob;
 class VtkOpenGLWidget;
-
-// An open result file. Immutable once loaded; shared by the browser, the plots and their workers (the
-// HDF5 library here is built thread-safe, reads from workers are serialized inside it).
-struct OpenResult {
-  int id = 0;
-  std::filesystem::path file;
-  QString label;  // the run folder's name (or the file's), names the run in legends
-  results::RunInfo info;
-  std::vector<results::ChannelInfo> channels;
-  std::vector<double> time;  // for the playback slider
-  double steps = 0;          // solver steps (0 when the file has none yet)
-  std::shared_ptr<const results::ResultFile> reader;
-
-  bool isRunning() const { return info.status == "running"; }
-};
-// Reads a result file's channel list, run information and time (call on a worker: it touches the disk).
-// Throws InputError when it is not a result file.
-std::shared_ptr<OpenResult> loadResult(const std::filesystem::path& file, int id);
-
-// MIME type of channels dragged from the browser: lines "<result id>\t<channel path>".
-inline constexpr const char* kChannelMime = "application/x-railflex-channels";
-
-struct PlotCurve {
-  std::shared_ptr<const OpenResult> result;
-  std::string path;
-};
-// The chart of `curves`: values in display units (results::displayUnit in `units`), each channel in its colour and
-// each run in its line style; legend "<path> [unit]", prefixed by the run's label when the curves come
-// from more than one run. psd: Welch PSD (results::welch, as `railflex psd`) on log-log axes, each label
-// with its rms. max_points > 0 decimates every curve to about that many points (min/max per bucket).
-// Reads the files: call on a worker. Throws InputError (e.g. a PSD of non-uniform samples).
-scene::ChartSpec plotSpec(const std::vector<PlotCurve>& curves, bool psd, size_t max_points,
-                          results::UnitSystem units = results::UnitSystem::Engineering);
-// The spec's curves as CSV: one abscissa column when all curves share it, else an (x, y) pair per curve.
-std::string chartCsv(const scene::ChartSpec& spec);
 
 class PlotPanel : public QWidget {
   Q_OBJECT
@@ -71,11 +35,19 @@ class PlotPanel : public QWidget {
   void setResolver(std::function<std::shared_ptr<const OpenResult>(int)> resolver) { resolver_ = std::move(resolver); }
   void clear();
   void setPsd(bool psd);
-  bool isPsd() const { return psd_; }
+  bool isPsd() const { return options_.psd; }
   // The units the curves are shown and exported in (Edit > Preferences); redraws.
   void setUnits(results::UnitSystem units);
-  results::UnitSystem units() const { return units_; }
-  // Playback position [s]; NaN hides the marker (also hidden in the PSD view).
+  results::UnitSystem units() const { return options_.units; }
+  // The abscissa of the time view (PlotOptions::x_axis: "", "s" or a channel path; the panel's x choice);
+  // redraws.
+  void setXAxis(const std::string& x_axis);
+  const std::string& xAxis() const { return options_.x_axis; }
+  // Everything at once (a restored plot layout); redraws.
+  void setOptions(const PlotOptions& options);
+  const PlotOptions& options() const { return options_; }
+  QComboBox* xAxisChoice() const { return x_choice_; }
+  // Playback position [s]; NaN hides the marker (also hidden in the PSD view and against another abscissa).
   void setTimeMarker(double t);
   void resetZoom();
   // The picture as shown (PNG, the view's size). Returns an error text, empty on success.
@@ -106,17 +78,19 @@ class PlotPanel : public QWidget {
 
  private:
   void redraw();
+  void updateXChoices();  // time, s and the channels of the plotted results
+  void showMarker();
 
   std::function<std::shared_ptr<const OpenResult>(int)> resolver_;
   std::vector<PlotCurve> curves_;
-  bool psd_ = false;
-  results::UnitSystem units_ = results::UnitSystem::Engineering;
+  PlotOptions options_;
   double marker_ = 0;
   bool has_marker_ = false;
   scene::ChannelChart chart_;
   scene::ChartSpec shown_;
   VtkOpenGLWidget* view_;
   QLabel* message_;
+  QComboBox* x_choice_;
   BackgroundJob* job_;
   BackgroundJob* export_job_;
 };
