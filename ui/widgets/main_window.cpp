@@ -47,6 +47,7 @@
 #include "ui/widgets/example_catalog.h"
 #include "ui/widgets/modal_import_wizard.h"
 #include "ui/widgets/path_field.h"
+#include "ui/widgets/plot_layout.h"
 #include "ui/widgets/preferences_dialog.h"
 #include "ui/widgets/profile_window.h"
 #include "ui/widgets/property_editor.h"
@@ -475,6 +476,7 @@ bool MainWindow::save() {
     return false;
   }
   status_text_->setText(tr("Saved %1").arg(toQString(document_->file())));
+  savePlotLayout();
   updateTitle();
   return true;
 }
@@ -494,6 +496,7 @@ bool MainWindow::saveAs() {
   }
   rememberFile(QFileInfo(f).absoluteFilePath());
   status_text_->setText(tr("Saved %1").arg(f));
+  savePlotLayout();
   updateTitle();
   return true;
 }
@@ -536,6 +539,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 
 void MainWindow::onDocumentReset() {
   refreshRuns();
+  plot_layout_pending_ = !document_->file().empty() && std::filesystem::exists(plotLayoutFile(document_->file()));
   samples_.clear();
   playback_result_.reset();
   playback_model_.reset();

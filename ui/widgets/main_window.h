@@ -67,6 +67,10 @@ class MainWindow : public QMainWindow {
   PlotPanel* newPlot();
   // Plots a channel of an open result in the current plot (a new one when there is none).
   void plotChannel(int result_id, const QString& path);
+  // Writes the plot panels that show channels to the scenario's plot layout (plot_layout.h; also done by
+  // File > Save). False, said in the status bar, when the scenario has no file, no plot shows a channel, or
+  // the file cannot be written.
+  bool savePlotLayout();
   // Re-reads the Runs list of the scenario (on a worker).
   void refreshRuns();
   // The folder a run of the current scenario writes to: `<scenario folder>/results/<name>-<date-time>`
@@ -76,6 +80,7 @@ class MainWindow : public QMainWindow {
 
   // For tests and scripting.
   QAction* runAction() const { return run_action_; }
+  QAction* saveAction() const { return save_action_; }
   QAction* pauseAction() const { return pause_action_; }
   QAction* stopAction() const { return stop_action_; }
   VtkOpenGLWidget* sceneView() const { return scene_view_; }
@@ -163,6 +168,8 @@ class MainWindow : public QMainWindow {
   // The 3D view at output sample `index` of the played result, read from the file.
   void showResultSample(size_t index);
   void setCurrentPlot(PlotPanel* plot);
+  // The first result opened after the scenario whose plot layout is pending gets its plots.
+  void applyPlotLayout(const std::shared_ptr<const OpenResult>& result);
   void exportPlotPicture();
   void exportPlotData();
 
@@ -210,6 +217,7 @@ class MainWindow : public QMainWindow {
   std::vector<std::string> playback_paths_;              // playback_model_'s channel paths, read per sample
   BackgroundJob* playback_job_ = nullptr;                // builds playback_model_
   int next_result_id_ = 1;
+  bool plot_layout_pending_ = false;  // the scenario opened has a plot layout not shown yet
   int plot_number_ = 0;
   BackgroundJob* result_job_ = nullptr;  // reads result files
   BackgroundJob* runs_job_ = nullptr;    // reads the Runs list

@@ -98,6 +98,7 @@ void MainWindow::onResultLoaded(std::shared_ptr<const OpenResult> result, bool a
                      .arg(result->time.size());
   if (result->isRunning()) text += tr(" (the run is still being written or was killed: what was flushed is shown)");
   if (announce) status_text_->setText(text);
+  applyPlotLayout(result);
   // With no run of its own shown, the playback slider plays the opened result (3D view and time marker).
   if (samples_.empty() && !result->time.empty()) playResult(result);
 }
@@ -150,6 +151,7 @@ std::vector<PlotPanel*> MainWindow::plots() const {
 
 PlotPanel* MainWindow::newPlot() {
   auto* panel = new PlotPanel(this);
+  panel->setUnits(preferences_.units);
   panel->setResolver([this](int id) { return openResultById(id); });
   auto* dock = new QDockWidget(tr("Plot %1").arg(++plot_number_), this);
   dock->setObjectName(QString("plot-dock-%1").arg(plot_number_));
