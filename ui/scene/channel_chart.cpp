@@ -24,6 +24,11 @@ namespace {
 constexpr std::array<Rgb, 5> kPalette{kRouteBlue, kRouteRed, kRouteGreen, kRouteOrange, kRoutePurple};
 }  // namespace
 
+std::array<unsigned char, 3> curveColour(const ChartCurve& curve, size_t k) {
+  const size_t colour = curve.colour >= 0 ? static_cast<size_t>(curve.colour) : k;
+  return kPalette[colour % kPalette.size()];
+}
+
 ChannelChart::ChannelChart() {
   view_->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
   view_->GetScene()->AddItem(chart_);
@@ -62,8 +67,7 @@ void ChannelChart::show(const ChartSpec& spec) {
     if (x.size() < 2) continue;  // VTK complains about a line of fewer than two points
     auto table = makeXYTable("x", curve.label.c_str());
     setXY(table, x, y);
-    const size_t colour = curve.colour >= 0 ? static_cast<size_t>(curve.colour) : k;
-    vtkPlot* line = addLine(chart_, table, kPalette[colour % kPalette.size()], 2.0f);
+    vtkPlot* line = addLine(chart_, table, curveColour(curve, k), 2.0f);
     constexpr int kPen[] = {vtkPen::SOLID_LINE, vtkPen::DASH_LINE, vtkPen::DOT_LINE, vtkPen::DASH_DOT_LINE};
     line->GetPen()->SetLineType(kPen[static_cast<int>(curve.style)]);
     ++shown;

@@ -2,6 +2,7 @@
 // A publication chart of result channels (VTK charts, white background, axis titles with units, a legend):
 // several curves against a common abscissa, linear axes for time series or log-log axes for spectra. Used
 // by `railflex plot` (offscreen PNG) and by any view that wants the same picture.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,10 @@ struct ChartSpec {
   bool log_x = false, log_y = false;
   std::vector<ChartCurve> curves;
 };
+
+// The colour a curve is drawn in (its palette index, or its own index k when it has none): the chart's and the
+// SVG export's (chart_svg.h).
+std::array<unsigned char, 3> curveColour(const ChartCurve& curve, size_t k);
 
 class ChannelChart {
  public:

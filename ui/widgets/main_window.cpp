@@ -318,7 +318,7 @@ void MainWindow::createActions() {
     if (current_plot_) current_plot_->clear();
   });
   plot->addSeparator();
-  plot->addAction(tr("Export &Picture (PNG)..."), this, &MainWindow::exportPlotPicture)
+  plot->addAction(tr("Export &Picture (PNG, SVG)..."), this, &MainWindow::exportPlotPicture)
       ->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E));
   plot->addAction(tr("Export &Data (CSV)..."), this, &MainWindow::exportPlotData)
       ->setShortcut(QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_E));

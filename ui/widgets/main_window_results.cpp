@@ -212,9 +212,10 @@ void MainWindow::refreshRuns() {
 void MainWindow::exportPlotPicture() {
   if (!current_plot_) return;
   const QString f = QFileDialog::getSaveFileName(this, tr("Export plot picture"), QDir::currentPath() + "/plot.png",
-                                                 tr("PNG images (*.png)"));
+                                                 tr("PNG images (*.png);;SVG drawings (*.svg)"));
   if (f.isEmpty()) return;
-  const QString error = current_plot_->exportPng(f);
+  const QString error =
+      f.endsWith(".svg", Qt::CaseInsensitive) ? current_plot_->exportSvg(f) : current_plot_->exportPng(f);
   if (!error.isEmpty())
     QMessageBox::warning(this, tr("Cannot export"), error);
   else

@@ -29,6 +29,7 @@
 #include "core/base/json_file.h"
 #include "core/results/power_spectrum.h"
 #include "core/results/result_display.h"
+#include "ui/scene/chart_svg.h"
 #include "ui/widgets/background_job.h"
 #include "ui/widgets/vtk_opengl_widget.h"
 
@@ -191,6 +192,22 @@ QString PlotPanel::exportPng(const QString& file) {
   const QImage image = view_->grabFramebuffer();
   if (image.isNull()) return tr("the plot has no picture yet");
   if (!image.save(file, "PNG")) return tr("cannot write %1").arg(file);
+  return {};
+}
+
+QString PlotPanel::exportSvg(const QString& file) {
+  if (shown_.curves.empty()) return tr("the plot shows no curve");
+  scene::SvgRange range;
+  auto* x = chart_.chart()->GetAxis(vtkAxis::BOTTOM);
+  auto* y = chart_.chart()->GetAxis(vtkAxis::LEFT);
+  if (chart_.curveCount() > 0) {
+    range = {x->GetUnscaledMinimum(), x->GetUnscaledMaximum(), y->GetUnscaledMinimum(), y->GetUnscaledMaximum()};
+  }
+  try {
+    writeTextFileAtomic(file.toStdString(), scene::chartSvg(shown_, view_->width(), view_->height(), range));
+  } catch (const std::exception& e) {
+    return QString::fromUtf8(e.what());
+  }
   return {};
 }
 

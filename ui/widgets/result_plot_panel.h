@@ -52,6 +52,9 @@ class PlotPanel : public QWidget {
   void resetZoom();
   // The picture as shown (PNG, the view's size). Returns an error text, empty on success.
   QString exportPng(const QString& file);
+  // The chart as an SVG drawing of the view's size and axis ranges (scene::chartSvg: the curves shown, axes,
+  // labels, legend). Returns an error text, empty on success.
+  QString exportSvg(const QString& file);
   // The plotted data at full resolution, read and written on the worker; csvExported reports the end.
   void exportCsv(const QString& file);
   // Drops curves of a result that is closed.
