@@ -34,6 +34,7 @@ std::string readTextAttribute(hid_t obj, const char* name) {
 std::string readText(hid_t fid, const char* path) {
   hid_t d = H5Dopen2(fid, path, H5P_DEFAULT);
   if (d < 0) return {};
+  H5Drefresh(d);  // a run still writing (SWMR) rewrites its status at the end
   hid_t type = H5Dget_type(d);
   std::string value(H5Tget_size(type), '\0');
   hid_t mem = H5Tcopy(H5T_C_S1);

@@ -71,6 +71,7 @@ MainWindow::MainWindow(QWidget* parent)
       playback_job_(new BackgroundJob(this)),
       result_job_(new BackgroundJob(this)),
       runs_job_(new BackgroundJob(this, BackgroundJob::Overlap::Serial)),
+      live_job_(new BackgroundJob(this, BackgroundJob::Overlap::Serial)),
       reduction_job_(new BackgroundJob(this)) {
   preferences_ = Preferences::load();
   // No window icon of its own: the application's (app/gui/main.cpp) is the one shown.

@@ -26,6 +26,7 @@ class QProgressBar;
 class QSlider;
 class QSplitter;
 class QStackedWidget;
+class QTimer;
 
 namespace railflex::widgets {
 
@@ -168,6 +169,10 @@ class MainWindow : public QMainWindow {
   // The 3D view at output sample `index` of the played result, read from the file.
   void showResultSample(size_t index);
   void setCurrentPlot(PlotPanel* plot);
+  // Every second: the open results of runs still writing (status running) read again on a worker; the
+  // browser, the plots and the playback slider take what was flushed since.
+  void refreshLiveResults();
+  void onLiveResults(const std::vector<std::shared_ptr<const OpenResult>>& fresh);
   // The first result opened after the scenario whose plot layout is pending gets its plots.
   void applyPlotLayout(const std::shared_ptr<const OpenResult>& result);
   void exportPlotPicture();
@@ -221,6 +226,8 @@ class MainWindow : public QMainWindow {
   int plot_number_ = 0;
   BackgroundJob* result_job_ = nullptr;  // reads result files
   BackgroundJob* runs_job_ = nullptr;    // reads the Runs list
+  BackgroundJob* live_job_ = nullptr;    // reads running results again (refreshLiveResults)
+  QTimer* live_timer_ = nullptr;
 
   scene::TrackScene scene_;
   scene::ResultPlot plot_;

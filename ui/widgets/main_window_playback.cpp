@@ -35,7 +35,8 @@ void MainWindow::playResult(std::shared_ptr<const OpenResult> result) {
     const auto scenario_file = scene::runScenarioFile(result->file, result->info);
     std::shared_ptr<const engine::Model> model = scene::runModel(result->file, result->info, scenario_file);
     return [this, result, model] {
-      if (playback_result_ != result || !samples_.empty()) return;  // another result, or a run, since
+      // Another result, or a run, since (a newer read of the same result, live_results, is the same).
+      if (!playback_result_ || playback_result_->id != result->id || !samples_.empty()) return;
       playback_model_ = model;
       playback_paths_.clear();
       for (const auto& c : model->channels()) playback_paths_.push_back(c.path);

@@ -14,6 +14,7 @@
 #include <QMessageBox>
 #include <QSlider>
 #include <QStatusBar>
+#include <QTimer>
 #include <QTreeWidget>
 
 #include "core/engine/model.h"
@@ -47,6 +48,10 @@ void MainWindow::createResultActions(QMenu* file_menu) {
     PlotPanel* plot = current_plot_ ? current_plot_.data() : newPlot();
     plot->setXAxis(path.toStdString());
   });
+  live_timer_ = new QTimer(this);
+  live_timer_->setInterval(1000);
+  connect(live_timer_, &QTimer::timeout, this, &MainWindow::refreshLiveResults);
+  live_timer_->start();
   connect(playback_job_, &BackgroundJob::failed, this, [this](const QString& message) {
     statusBar()->showMessage(tr("No 3D playback of the result: %1").arg(message), 15000);
   });

@@ -27,6 +27,17 @@ std::shared_ptr<OpenResult> loadResult(const std::filesystem::path& file, int id
   return r;
 }
 
+std::shared_ptr<OpenResult> reloadResult(const OpenResult& result) {
+  auto r = std::make_shared<OpenResult>(result);
+  r->info = result.reader->runInfo();
+  r->time = result.reader->read("/time");
+  try {
+    r->steps = result.reader->solverStatistic("steps");
+  } catch (const std::exception&) {
+  }
+  return r;
+}
+
 std::string routePositionChannel(const std::vector<results::ChannelInfo>& channels) {
   for (const auto& c : channels)
     if (c.path.size() > 3 && c.path.ends_with("/x") && c.path.find('/', 1) == c.path.size() - 2 && c.unit == "m")

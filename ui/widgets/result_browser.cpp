@@ -198,6 +198,15 @@ void ResultBrowser::removeResult(int result_id) {
   }
 }
 
+void ResultBrowser::updateResult(std::shared_ptr<const OpenResult> result) {
+  for (auto& r : results_)
+    if (r->id == result->id) r = result;
+  for (int i = 0; i < tree_->topLevelItemCount(); ++i)
+    if (auto* top = tree_->topLevelItem(i); top->data(0, kResultRole).toInt() == result->id)
+      top->setText(2, statusText(result->info.status));
+  if (currentResultId() == result->id) showInfo(result.get());
+}
+
 int ResultBrowser::currentResultId() const {
   if (const auto* item = tree_->currentItem(); item && item->data(0, kResultRole).isValid())
     return item->data(0, kResultRole).toInt();

@@ -30,6 +30,8 @@ class ResultBrowser : public QTabWidget {
 
   void addResult(std::shared_ptr<const OpenResult> result);
   void removeResult(int result_id);
+  // A newer read of an open result (same id, same channels): its status and run information.
+  void updateResult(std::shared_ptr<const OpenResult> result);
   // The result of the current channel-tree item, else the newest open one; -1 when none is open.
   int currentResultId() const;
   void setRuns(const std::vector<results::RunEntry>& runs, const QString& scenario_name);

@@ -139,6 +139,13 @@ void PlotPanel::removeResult(int result_id) {
   redraw();
 }
 
+void PlotPanel::replaceResult(const std::shared_ptr<const OpenResult>& result) {
+  bool used = false;
+  for (auto& c : curves_)
+    if (c.result->id == result->id) c.result = result, used = true;
+  if (used) redraw();
+}
+
 void PlotPanel::setPsd(bool psd) {
   if (psd == options_.psd) return;
   options_.psd = psd;

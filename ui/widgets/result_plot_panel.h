@@ -59,6 +59,8 @@ class PlotPanel : public QWidget {
   void exportCsv(const QString& file);
   // Drops curves of a result that is closed.
   void removeResult(int result_id);
+  // A newer read of an open result (same id: a run still writing it): its curves take it and redraw.
+  void replaceResult(const std::shared_ptr<const OpenResult>& result);
 
   const std::vector<PlotCurve>& curves() const { return curves_; }
   const scene::ChartSpec& shownSpec() const { return shown_; }  // what the chart draws (decimated)

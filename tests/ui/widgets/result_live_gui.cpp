@@ -1,0 +1,107 @@
+// GUI tests of live results (docs/gui.md "Results", ui/widgets/main_window_live.cpp): a result file that a
+// running `railflex run` is writing (status running) is opened; its plot and the playback slider grow every
+// second or so with what the run flushed, the GUI thread never waits for the reads, and the file's status
+// turns completed in the browser when the run ends.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include <QSlider>
+#include <QTest>
+#include <QTimer>
+
+#include "ui/gui_test_support.h"
+#include "ui/scene/snapshot.h"
+#include "ui/widgets/main_window.h"
+#include "ui/widgets/result_browser.h"
+#include "ui/widgets/result_gui_support.h"
+#include "ui/widgets/result_plot_panel.h"
+
+namespace railflex {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(ResultLiveGui, ARunningFilesPlotGrowsAndTurnsCompleted) {
+  ASSERT_TRUE(scene::haveDisplay()) << "GUI tests need an X display: run under xvfb-run";
+  testing::guiApplication();
+  const auto dir = testing::scratchDir();
+  auto scenario = nlohmann::json::parse(std::ifstream(testing::exampleScenario()));
+  scenario["simulation"]["end_time"] = 400;  // a few seconds of wall time here
+  scenario["output"]["flush_interval"] = 0.2;
+  const auto scenario_file = dir / "live.json";
+  std::ofstream(scenario_file) << scenario.dump(2);
+  const auto out = dir / "live";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string exe = (testing::binaryDir() / "bin" / "railflex").string();
+    freopen("/dev/null", "w", stdout);
+    execl(exe.c_str(), exe.c_str(), "run", scenario_file.c_str(), "--out", out.c_str(), "--quiet", nullptr);
+    _exit(127);
+  }
+  const auto file = out / "results.h5";
+  for (int i = 0; i < 200 && !fs::exists(file); ++i) usleep(50000);
+  usleep(300000);  // a first flush
+
+  widgets::MainWindow window;
+  window.newScenario();
+  testing::showWindow(window);
+  QTimer ticker;  // the GUI thread's largest gap while the run is followed
+  auto last_tick = std::chrono::steady_clock::now();
+  double largest_gap_ms = 0;
+  QObject::connect(&ticker, &QTimer::timeout, [&] {
+    const auto now = std::chrono::steady_clock::now();
+    largest_gap_ms = std::max(largest_gap_ms, std::chrono::duration<double, std::milli>(now - last_tick).count());
+    last_tick = now;
+  });
+  const auto first = testing::openAndWait(window, file);
+  ASSERT_TRUE(first);
+  if (first->info.status != "running") {
+    kill(pid, SIGKILL);
+    waitpid(pid, nullptr, 0);
+    GTEST_SKIP() << "the run ended before the GUI opened its file (a machine faster than planned)";
+  }
+  window.plotChannel(first->id, "/wheelset1/y");
+  ASSERT_TRUE(testing::waitIdle(window));
+  auto* plot = window.currentPlot();
+  ASSERT_EQ(plot->shownSpec().curves.size(), 1u);
+  const double first_end = plot->shownSpec().curves[0].x.back();
+  const size_t first_samples = first->time.size();
+  ticker.start(10);
+  last_tick = std::chrono::steady_clock::now();
+
+  // Grows while the run writes: the open result, the curve's end and the slider's range.
+  ASSERT_TRUE(QTest::qWaitFor([&] { return window.openResults().back()->time.size() > first_samples; }, 10000));
+  ASSERT_TRUE(
+      QTest::qWaitFor([&] { return !plot->isBusy() && plot->shownSpec().curves[0].x.back() > first_end; }, 10000));
+  EXPECT_GT(window.playbackSlider()->maximum() + 1, static_cast<int>(first_samples));
+  EXPECT_EQ(window.openResults().back()->id, first->id);  // the same open result, read again
+
+  // The run ends: the browser says completed, and the last plot reaches the end time.
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !window.openResults().back()->isRunning(); }, 60000));
+  EXPECT_EQ(window.openResults().back()->info.status, "completed") << window.openResults().back()->info.message;
+  int status = 0;
+  waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !plot->isBusy(); }, 10000));
+  QTest::qWait(300);
+  ticker.stop();
+  EXPECT_NEAR(plot->shownSpec().curves[0].x.back(), 400.0, 1e-6);
+  EXPECT_NE(window.resultBrowser()->runInfoText().indexOf("completed"), -1);
+  std::cout << "samples when opened: " << first_samples << ", at the end: " << window.openResults().back()->time.size()
+            << ", largest GUI gap while following: " << largest_gap_ms << " ms\n";
+  EXPECT_LT(largest_gap_ms, 500.0);
+  testing::saveScreenshot(testing::windowPicture(window, {plot->view()}), "result_live.png");
+}
+
+}  // namespace
+}  // namespace railflex
