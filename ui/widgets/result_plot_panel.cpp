@@ -8,6 +8,7 @@
 
 #include <QAction>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QFileDialog>
@@ -40,6 +41,11 @@ PlotPanel::PlotPanel(QWidget* parent)
       view_(new VtkOpenGLWidget(this)),
       message_(new QLabel(this)),
       x_choice_(new QComboBox(this)),
+      psd_bar_(new QWidget(this)),
+      psd_resolution_(new QDoubleSpinBox(psd_bar_)),
+      psd_window_(new QComboBox(psd_bar_)),
+      psd_f_min_(new QDoubleSpinBox(psd_bar_)),
+      psd_f_max_(new QDoubleSpinBox(psd_bar_)),
       job_(new BackgroundJob(this, BackgroundJob::Overlap::Serial)),
       export_job_(new BackgroundJob(this, BackgroundJob::Overlap::Serial)) {
   setAcceptDrops(true);
@@ -60,10 +66,39 @@ PlotPanel::PlotPanel(QWidget* parent)
     setXAxis(x_choice_->itemData(index).toString().toStdString());
     emit activated();
   });
+  // PSD settings, as `railflex psd` takes them (--resolution, --window, --fmin, --fmax).
+  for (auto* f : {psd_resolution_, psd_f_min_, psd_f_max_}) {
+    f->setRange(0, 1e6);
+    f->setDecimals(3);
+    f->setSuffix(" Hz");
+    f->setKeyboardTracking(false);  // redraw once the value is typed, not at every digit
+    connect(f, &QDoubleSpinBox::valueChanged, this, [this] { takePsdFields(); });
+  }
+  psd_resolution_->setSpecialValueText(tr("auto"));
+  psd_resolution_->setToolTip(
+      tr("Wanted frequency resolution: sets the Welch segment length (auto: 1/4 of the "
+         "signal, at least 7 segments averaged)"));
+  psd_f_max_->setSpecialValueText(tr("fs/2"));
+  psd_window_->addItem(tr("Hann"), static_cast<int>(results::SpectralWindow::Hann));
+  psd_window_->addItem(tr("rectangular"), static_cast<int>(results::SpectralWindow::Rectangular));
+  connect(psd_window_, &QComboBox::activated, this, [this] { takePsdFields(); });
+  auto* psd_layout = new QHBoxLayout(psd_bar_);
+  psd_layout->setContentsMargins(0, 0, 0, 0);
+  psd_layout->addWidget(new QLabel(tr("PSD resolution"), psd_bar_));
+  psd_layout->addWidget(psd_resolution_);
+  psd_layout->addWidget(new QLabel(tr("window"), psd_bar_));
+  psd_layout->addWidget(psd_window_);
+  psd_layout->addWidget(new QLabel(tr("f from"), psd_bar_));
+  psd_layout->addWidget(psd_f_min_);
+  psd_layout->addWidget(new QLabel(tr("to"), psd_bar_));
+  psd_layout->addWidget(psd_f_max_);
+  psd_bar_->hide();
   auto* bar = new QHBoxLayout;
   bar->setContentsMargins(4, 2, 4, 2);
   bar->addWidget(new QLabel(tr("x:"), this));
   bar->addWidget(x_choice_);
+  bar->addSpacing(12);
+  bar->addWidget(psd_bar_);
   bar->addStretch(1);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
@@ -111,6 +146,26 @@ void PlotPanel::updateXChoices() {
   for (const auto& p : paths) x_choice_->addItem(QString::fromStdString(p), QString::fromStdString(p));
   x_choice_->setCurrentIndex(std::max(0, x_choice_->findData(QString::fromStdString(options_.x_axis))));
   x_choice_->setEnabled(!options_.psd);
+}
+
+void PlotPanel::updatePsdFields() {
+  for (auto [field, value] : {std::pair{psd_resolution_, options_.welch.resolution},
+                              std::pair{psd_f_min_, options_.f_min}, std::pair{psd_f_max_, options_.f_max}}) {
+    const QSignalBlocker block(field);
+    field->setValue(value);
+  }
+  const QSignalBlocker block(psd_window_);
+  psd_window_->setCurrentIndex(std::max(0, psd_window_->findData(static_cast<int>(options_.welch.window))));
+  psd_bar_->setVisible(options_.psd);
+}
+
+void PlotPanel::takePsdFields() {
+  options_.welch.resolution = psd_resolution_->value();
+  options_.welch.window = static_cast<results::SpectralWindow>(psd_window_->currentData().toInt());
+  options_.f_min = psd_f_min_->value();
+  options_.f_max = psd_f_max_->value();
+  emit activated();
+  redraw();
 }
 
 void PlotPanel::setXAxis(const std::string& x_axis) {
@@ -174,6 +229,7 @@ void PlotPanel::resetZoom() {
 void PlotPanel::redraw() {
   message_->hide();
   updateXChoices();
+  updatePsdFields();
   if (curves_.empty()) {
     shown_ = {};
     chart_.show({"Drop or double-click a channel in the Results panel", "time t [s]", "value", false, false, {}});

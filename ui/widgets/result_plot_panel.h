@@ -17,6 +17,7 @@
 
 class QAction;
 class QComboBox;
+class QDoubleSpinBox;
 class QLabel;
 
 namespace railflex::widgets {
@@ -47,6 +48,12 @@ class PlotPanel : public QWidget {
   void setOptions(const PlotOptions& options);
   const PlotOptions& options() const { return options_; }
   QComboBox* xAxisChoice() const { return x_choice_; }
+  // The PSD settings above the chart (shown in the PSD view): wanted resolution [Hz] (0: automatic), window,
+  // frequency range [Hz] (f max 0: up to fs/2).
+  QDoubleSpinBox* psdResolutionField() const { return psd_resolution_; }
+  QComboBox* psdWindowChoice() const { return psd_window_; }
+  QDoubleSpinBox* psdMinField() const { return psd_f_min_; }
+  QDoubleSpinBox* psdMaxField() const { return psd_f_max_; }
   // Playback position [s]; NaN hides the marker (also hidden in the PSD view and against another abscissa).
   void setTimeMarker(double t);
   void resetZoom();
@@ -83,7 +90,9 @@ class PlotPanel : public QWidget {
 
  private:
   void redraw();
-  void updateXChoices();  // time, s and the channels of the plotted results
+  void updateXChoices();   // time, s and the channels of the plotted results
+  void updatePsdFields();  // the PSD settings shown as options_ has them
+  void takePsdFields();    // options_ from the PSD settings, then a redraw
   void showMarker();
 
   std::function<std::shared_ptr<const OpenResult>(int)> resolver_;
@@ -96,6 +105,11 @@ class PlotPanel : public QWidget {
   VtkOpenGLWidget* view_;
   QLabel* message_;
   QComboBox* x_choice_;
+  QWidget* psd_bar_;
+  QDoubleSpinBox* psd_resolution_;
+  QComboBox* psd_window_;
+  QDoubleSpinBox* psd_f_min_;
+  QDoubleSpinBox* psd_f_max_;
   BackgroundJob* job_;
   BackgroundJob* export_job_;
 };
