@@ -1,12 +1,18 @@
 #pragma once
 // Shared pieces of the results GUI tests (results_gui.cpp, result_*_gui.cpp): result files written by
-// short headless runs of the Klingel example (engine::runModel, as `railflex run`), and waiting for the main
-// window's workers (result files, the Runs list, plot redraws) to come back.
+// short headless runs of the Klingel example (engine::runModel, as `railflex run`) or by a real `railflex
+// run` child process, and waiting for the main window's workers (result files, the Runs list, plot redraws)
+// to come back.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include <QImage>
 #include <QTest>
@@ -34,6 +40,26 @@ inline std::filesystem::path shortRun(const std::filesystem::path& dir, const st
   const auto outcome = engine::runModel(*model, file, observer);
   EXPECT_EQ(outcome.status, engine::RunStatus::Completed) << outcome.message;
   return file;
+}
+
+// A `railflex run` of the Klingel example lasting `end_time` simulated seconds, flushed every 0.2 s, started
+// as a child process into dir/name/results.h5; returns its pid (-1 when fork failed) once the file exists.
+inline pid_t startRailflexRun(const std::filesystem::path& dir, const std::string& name, double end_time) {
+  auto scenario = nlohmann::json::parse(std::ifstream(exampleScenario()));
+  scenario["simulation"]["end_time"] = end_time;
+  scenario["output"]["flush_interval"] = 0.2;
+  const auto scenario_file = dir / (name + ".json");
+  std::ofstream(scenario_file) << scenario.dump(2);
+  const auto out = dir / name;
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const std::string exe = (binaryDir() / "bin" / "railflex").string();
+    if (!freopen("/dev/null", "w", stdout)) _exit(126);
+    execl(exe.c_str(), exe.c_str(), "run", scenario_file.c_str(), "--out", out.c_str(), "--quiet", nullptr);
+    _exit(127);
+  }
+  for (int i = 0; pid > 0 && i < 200 && !std::filesystem::exists(out / "results.h5"); ++i) usleep(50000);
+  return pid;
 }
 
 inline bool waitIdle(widgets::MainWindow& window) {

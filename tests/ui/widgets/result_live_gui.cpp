@@ -9,10 +9,7 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <fstream>
 #include <iostream>
-
-#include <nlohmann/json.hpp>
 
 #include <QSlider>
 #include <QTest>
@@ -28,28 +25,13 @@
 namespace railflex {
 namespace {
 
-namespace fs = std::filesystem;
-
 TEST(ResultLiveGui, ARunningFilesPlotGrowsAndTurnsCompleted) {
   ASSERT_TRUE(scene::haveDisplay()) << "GUI tests need an X display: run under xvfb-run";
   testing::guiApplication();
   const auto dir = testing::scratchDir();
-  auto scenario = nlohmann::json::parse(std::ifstream(testing::exampleScenario()));
-  scenario["simulation"]["end_time"] = 400;  // a few seconds of wall time here
-  scenario["output"]["flush_interval"] = 0.2;
-  const auto scenario_file = dir / "live.json";
-  std::ofstream(scenario_file) << scenario.dump(2);
-  const auto out = dir / "live";
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const std::string exe = (testing::binaryDir() / "bin" / "railflex").string();
-    freopen("/dev/null", "w", stdout);
-    execl(exe.c_str(), exe.c_str(), "run", scenario_file.c_str(), "--out", out.c_str(), "--quiet", nullptr);
-    _exit(127);
-  }
-  const auto file = out / "results.h5";
-  for (int i = 0; i < 200 && !fs::exists(file); ++i) usleep(50000);
+  const pid_t pid = testing::startRailflexRun(dir, "live", 400);  // a few seconds of wall time here
+  ASSERT_GT(pid, 0);
+  const auto file = dir / "live" / "results.h5";
   usleep(300000);  // a first flush
 
   widgets::MainWindow window;

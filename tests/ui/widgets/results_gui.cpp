@@ -268,21 +268,9 @@ TEST(ResultsGui, AKilledRunsFileOpensAndSaysSo) {
   testing::guiApplication();
   const auto dir = testing::scratchDir();
   // A long run killed with SIGKILL once it has flushed: its file says "running" for ever.
-  auto scenario = nlohmann::json::parse(std::ifstream(testing::exampleScenario()));
-  scenario["simulation"]["end_time"] = 2000;
-  scenario["output"]["flush_interval"] = 0.2;
-  const auto scenario_file = dir / "long.json";
-  std::ofstream(scenario_file) << scenario.dump(2);
+  const pid_t pid = testing::startRailflexRun(dir, "killed", 2000);
+  ASSERT_GT(pid, 0);
   const auto out = dir / "killed";
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const std::string exe = (testing::binaryDir() / "bin" / "railflex").string();
-    freopen("/dev/null", "w", stdout);
-    execl(exe.c_str(), exe.c_str(), "run", scenario_file.c_str(), "--out", out.c_str(), "--quiet", nullptr);
-    _exit(127);
-  }
-  for (int i = 0; i < 200 && !fs::exists(out / "results.h5"); ++i) usleep(50000);
   usleep(2000000);  // several flushes
   kill(pid, SIGKILL);
   int status = 0;
