@@ -8,6 +8,7 @@
 #include <QLabel>
 #include <QSlider>
 #include <QStatusBar>
+#include <QTimer>
 
 #include "ui/scene/run_model.h"
 #include "ui/widgets/background_job.h"
@@ -35,14 +36,19 @@ void MainWindow::playResult(std::shared_ptr<const OpenResult> result) {
     const auto scenario_file = scene::runScenarioFile(result->file, result->info);
     std::shared_ptr<const engine::Model> model = scene::runModel(result->file, result->info, scenario_file);
     return [this, result, model] {
-      // Another result, or a run, since (a newer read of the same result, live_results, is the same).
-      if (!playback_result_ || playback_result_->id != result->id || !samples_.empty()) return;
-      playback_model_ = model;
-      playback_paths_.clear();
-      for (const auto& c : model->channels()) playback_paths_.push_back(c.path);
-      scene_.build(*model);
-      onPlayback(playback_->value());
-      statusBar()->showMessage(tr("The 3D view plays %1").arg(result->label), 8000);
+      // The scene is built on the GUI thread (its VTK objects belong to the view): a little later, so that
+      // it does not run back to back with the first plot's delivery of the same file and the GUI breathes
+      // in between (ResultsGui.AKilledRunsFileOpensAndSaysSo measures the largest gap).
+      QTimer::singleShot(30, this, [this, result, model] {
+        // Another result, or a run, since (a newer read of the same result, live_results, is the same).
+        if (!playback_result_ || playback_result_->id != result->id || !samples_.empty()) return;
+        playback_model_ = model;
+        playback_paths_.clear();
+        for (const auto& c : model->channels()) playback_paths_.push_back(c.path);
+        scene_.build(*model);
+        onPlayback(playback_->value());
+        statusBar()->showMessage(tr("The 3D view plays %1").arg(result->label), 8000);
+      });
     };
   });
 }
