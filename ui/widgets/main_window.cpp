@@ -47,6 +47,7 @@
 #include "ui/widgets/example_catalog.h"
 #include "ui/widgets/modal_import_wizard.h"
 #include "ui/widgets/path_field.h"
+#include "ui/widgets/plot_layout.h"
 #include "ui/widgets/preferences_dialog.h"
 #include "ui/widgets/profile_window.h"
 #include "ui/widgets/property_editor.h"
@@ -67,8 +68,10 @@ namespace railflex::widgets {
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent),
       document_(new ScenarioDocument(this)),
+      playback_job_(new BackgroundJob(this)),
       result_job_(new BackgroundJob(this)),
       runs_job_(new BackgroundJob(this, BackgroundJob::Overlap::Serial)),
+      live_job_(new BackgroundJob(this, BackgroundJob::Overlap::Serial)),
       reduction_job_(new BackgroundJob(this)) {
   preferences_ = Preferences::load();
   // No window icon of its own: the application's (app/gui/main.cpp) is the one shown.
@@ -316,7 +319,7 @@ void MainWindow::createActions() {
     if (current_plot_) current_plot_->clear();
   });
   plot->addSeparator();
-  plot->addAction(tr("Export &Picture (PNG)..."), this, &MainWindow::exportPlotPicture)
+  plot->addAction(tr("Export &Picture (PNG, SVG)..."), this, &MainWindow::exportPlotPicture)
       ->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E));
   plot->addAction(tr("Export &Data (CSV)..."), this, &MainWindow::exportPlotData)
       ->setShortcut(QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_E));
@@ -474,6 +477,7 @@ bool MainWindow::save() {
     return false;
   }
   status_text_->setText(tr("Saved %1").arg(toQString(document_->file())));
+  savePlotLayout();
   updateTitle();
   return true;
 }
@@ -493,6 +497,7 @@ bool MainWindow::saveAs() {
   }
   rememberFile(QFileInfo(f).absoluteFilePath());
   status_text_->setText(tr("Saved %1").arg(f));
+  savePlotLayout();
   updateTitle();
   return true;
 }
@@ -535,8 +540,10 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 
 void MainWindow::onDocumentReset() {
   refreshRuns();
+  plot_layout_pending_ = !document_->file().empty() && std::filesystem::exists(plotLayoutFile(document_->file()));
   samples_.clear();
   playback_result_.reset();
+  playback_model_.reset();
   last_outcome_.reset();
   playback_->setEnabled(false);
   playback_label_->setText(tr("t = -"));
@@ -581,6 +588,7 @@ void MainWindow::rebuildScene() {
   scene_.highlight(tree_->selectedPointer());
   for (const auto& warning : scene_.warnings()) statusBar()->showMessage(QString::fromStdString(warning), 10000);
   samples_.clear();
+  playback_model_.reset();  // the view shows the scenario edited, no longer a result's run
   configureRunPlot(channels, names, scenario->simulation.end_time);
   playback_->setEnabled(false);
   scene_view_->render();
@@ -690,6 +698,8 @@ void MainWindow::startRun() {
   const std::filesystem::path result = folder / scenario->output.file;
   if (!why.isEmpty()) statusBar()->showMessage(why, 15000);
 
+  playback_result_.reset();
+  playback_model_.reset();
   scene_.build(*run_model_);
   std::vector<std::string> names;
   for (const auto& w : scenario->wheelsets) names.push_back(w.name);
@@ -781,9 +791,10 @@ void MainWindow::onPlayback(int index) {
     scene_.setPose(s.t, s.values);
     plot_.setTimeMarker(s.t);
     t = s.t;
-  } else if (playback_result_) {  // an opened result file: the plots' time marker follows the slider
+  } else if (playback_result_) {  // an opened result file: the 3D view and the plots' time marker follow
     if (index < 0 || static_cast<size_t>(index) >= playback_result_->time.size()) return;
     t = playback_result_->time[static_cast<size_t>(index)];
+    showResultSample(static_cast<size_t>(index));
   } else {
     return;
   }

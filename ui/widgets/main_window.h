@@ -26,6 +26,7 @@ class QProgressBar;
 class QSlider;
 class QSplitter;
 class QStackedWidget;
+class QTimer;
 
 namespace railflex::widgets {
 
@@ -60,10 +61,17 @@ class MainWindow : public QMainWindow {
   // Opens a result file for plotting and playback (read on a worker; the Results panel shows it when read).
   // Errors go to a dialog. A file of a run still being written or killed (status running) opens too.
   void openResult(const QString& file);
+  // Closes an open result (File > Close Result, the Results panel): its curves leave the plots, the 3D view
+  // stops playing it, and the file handle is released once no plot worker still reads it.
+  void closeResult(int result_id);
   // A new plot panel (a dock at the bottom), which becomes the current plot.
   PlotPanel* newPlot();
   // Plots a channel of an open result in the current plot (a new one when there is none).
   void plotChannel(int result_id, const QString& path);
+  // Writes the plot panels that show channels to the scenario's plot layout (plot_layout.h; also done by
+  // File > Save). False, said in the status bar, when the scenario has no file, no plot shows a channel, or
+  // the file cannot be written.
+  bool savePlotLayout();
   // Re-reads the Runs list of the scenario (on a worker).
   void refreshRuns();
   // The folder a run of the current scenario writes to: `<scenario folder>/results/<name>-<date-time>`
@@ -73,6 +81,7 @@ class MainWindow : public QMainWindow {
 
   // For tests and scripting.
   QAction* runAction() const { return run_action_; }
+  QAction* saveAction() const { return save_action_; }
   QAction* pauseAction() const { return pause_action_; }
   QAction* stopAction() const { return stop_action_; }
   VtkOpenGLWidget* sceneView() const { return scene_view_; }
@@ -96,7 +105,11 @@ class MainWindow : public QMainWindow {
   bool isLoadingResults() const;  // result files or the Runs list being read
   int runsListed() const;         // rows of the Runs list
   QSlider* playbackSlider() const { return playback_; }
+  // The opened result the 3D view plays back (its run's model rebuilt from /run/scenario), or nullptr while
+  // that model is being built, when it cannot be built, or when the view shows a run of its own.
+  std::shared_ptr<const OpenResult> playedResult() const;
   QAction* openResultAction() const { return open_result_action_; }
+  QAction* closeResultAction() const { return close_result_action_; }
   QAction* psdAction() const { return psd_action_; }
   WelcomePage* welcomePage() const { return welcome_; }
   QDoubleSpinBox* magnificationField() const { return scale_; }
@@ -151,7 +164,17 @@ class MainWindow : public QMainWindow {
   // `announce`: say in the status bar that the file is read and what it holds (not for a run just finished).
   void loadResultFile(const QString& file, bool announce);
   void onResultLoaded(std::shared_ptr<const OpenResult> result, bool announce);
+  // The slider plays `result`: its time marker at once, the 3D view once its run's model is built (worker).
+  void playResult(std::shared_ptr<const OpenResult> result);
+  // The 3D view at output sample `index` of the played result, read from the file.
+  void showResultSample(size_t index);
   void setCurrentPlot(PlotPanel* plot);
+  // Every second: the open results of runs still writing (status running) read again on a worker; the
+  // browser, the plots and the playback slider take what was flushed since.
+  void refreshLiveResults();
+  void onLiveResults(const std::vector<std::shared_ptr<const OpenResult>>& fresh);
+  // The first result opened after the scenario whose plot layout is pending gets its plots.
+  void applyPlotLayout(const std::shared_ptr<const OpenResult>& result);
   void exportPlotPicture();
   void exportPlotData();
 
@@ -186,6 +209,7 @@ class MainWindow : public QMainWindow {
   QAction* new_action_ = nullptr;
   QAction* open_action_ = nullptr;
   QAction* open_result_action_ = nullptr;
+  QAction* close_result_action_ = nullptr;
   QAction* psd_action_ = nullptr;
 
   ResultBrowser* browser_ = nullptr;
@@ -193,11 +217,17 @@ class MainWindow : public QMainWindow {
   std::vector<QPointer<QDockWidget>> plot_docks_;
   QPointer<PlotPanel> current_plot_;
   std::vector<std::shared_ptr<const OpenResult>> results_;
-  std::shared_ptr<const OpenResult> playback_result_;  // the opened result the slider plays when no run is shown
+  std::shared_ptr<const OpenResult> playback_result_;    // the opened result the slider plays when no run is shown
+  std::shared_ptr<const engine::Model> playback_model_;  // its run's model, once built: the 3D view shows it
+  std::vector<std::string> playback_paths_;              // playback_model_'s channel paths, read per sample
+  BackgroundJob* playback_job_ = nullptr;                // builds playback_model_
   int next_result_id_ = 1;
+  bool plot_layout_pending_ = false;  // the scenario opened has a plot layout not shown yet
   int plot_number_ = 0;
   BackgroundJob* result_job_ = nullptr;  // reads result files
   BackgroundJob* runs_job_ = nullptr;    // reads the Runs list
+  BackgroundJob* live_job_ = nullptr;    // reads running results again (refreshLiveResults)
+  QTimer* live_timer_ = nullptr;
 
   scene::TrackScene scene_;
   scene::ResultPlot plot_;

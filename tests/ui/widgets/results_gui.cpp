@@ -40,6 +40,7 @@
 #include "ui/scene/snapshot.h"
 #include "ui/widgets/main_window.h"
 #include "ui/widgets/result_browser.h"
+#include "ui/widgets/result_gui_support.h"
 #include "ui/widgets/result_plot_panel.h"
 
 namespace railflex {
@@ -48,46 +49,13 @@ namespace {
 namespace fs = std::filesystem;
 using testing::screenshotFolder;
 
-// A short headless run of the Klingel example (end time, initial lateral shift) into dir/name/results.h5.
-fs::path shortRun(const fs::path& dir, const std::string& name, double end_time, double y0) {
-  auto scenario = model::loadScenario(testing::exampleScenario());
-  scenario.simulation.end_time = end_time;
-  scenario.wheelsets[0].initial.y = y0;
-  const auto model = engine::Model::finalize(scenario);
-  engine::RunObserver observer;
-  const auto file = dir / name / "results.h5";
-  fs::create_directories(file.parent_path());
-  const auto outcome = engine::runModel(*model, file, observer);
-  EXPECT_EQ(outcome.status, engine::RunStatus::Completed) << outcome.message;
-  return file;
-}
-
-bool waitIdle(widgets::MainWindow& window) {
-  return QTest::qWaitFor(
-      [&] {
-        for (auto* p : window.plots())
-          if (p->isBusy()) return false;
-        return !window.isLoadingResults();
-      },
-      20000);
-}
-
-std::shared_ptr<const widgets::OpenResult> openAndWait(widgets::MainWindow& window, const fs::path& file) {
-  const size_t before = window.openResults().size();
-  window.openResult(QString::fromStdString(file.string()));
-  EXPECT_TRUE(QTest::qWaitFor([&] { return window.openResults().size() > before; }, 20000)) << file;
-  EXPECT_TRUE(waitIdle(window));
-  return window.openResults().empty() ? nullptr : window.openResults().back();
-}
-
-void showWindow(widgets::MainWindow& window) {
-  window.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
-  QTest::qWait(100);
-}
+using testing::openAndWait;
+using testing::shortRun;
+using testing::showWindow;
+using testing::waitIdle;
 
 void save(const QImage& image, const char* name) {
-  image.save(QString::fromStdString((screenshotFolder() / name).string()));
+  testing::saveScreenshot(image, name);
 }
 
 TEST(ResultsGui, OpenFromTheCommandLineAndPlotAChannelChosenInTheBrowser) {
@@ -300,21 +268,9 @@ TEST(ResultsGui, AKilledRunsFileOpensAndSaysSo) {
   testing::guiApplication();
   const auto dir = testing::scratchDir();
   // A long run killed with SIGKILL once it has flushed: its file says "running" for ever.
-  auto scenario = nlohmann::json::parse(std::ifstream(testing::exampleScenario()));
-  scenario["simulation"]["end_time"] = 2000;
-  scenario["output"]["flush_interval"] = 0.2;
-  const auto scenario_file = dir / "long.json";
-  std::ofstream(scenario_file) << scenario.dump(2);
+  const pid_t pid = testing::startRailflexRun(dir, "killed", 2000);
+  ASSERT_GT(pid, 0);
   const auto out = dir / "killed";
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const std::string exe = (testing::binaryDir() / "bin" / "railflex").string();
-    freopen("/dev/null", "w", stdout);
-    execl(exe.c_str(), exe.c_str(), "run", scenario_file.c_str(), "--out", out.c_str(), "--quiet", nullptr);
-    _exit(127);
-  }
-  for (int i = 0; i < 200 && !fs::exists(out / "results.h5"); ++i) usleep(50000);
   usleep(2000000);  // several flushes
   kill(pid, SIGKILL);
   int status = 0;
