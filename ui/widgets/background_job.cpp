@@ -5,6 +5,11 @@
 #include <exception>
 #include <mutex>
 
+#ifdef __linux__
+#include <sys/resource.h>
+#include <unistd.h>
+#endif
+
 #include <QCoreApplication>
 #include <QThread>
 
@@ -55,6 +60,15 @@ struct DetachedThreads {
 DetachedThreads& detachedThreads() {
   static DetachedThreads d;
   return d;
+}
+
+// The worker below the GUI thread in the scheduler's eyes (nice +4 for this thread only; Linux schedules
+// threads separately): on a machine busy with other work, a long job then waits, not the user's clicks
+// (QThread's priorities do nothing under Linux's default policy).
+void lowerThreadPriority() {
+#ifdef __linux__
+  setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), getpriority(PRIO_PROCESS, 0) + 4);
+#endif
 }
 
 // Joins and deletes a detached thread once (a second call, from a late queued signal, finds it gone).
@@ -111,6 +125,7 @@ void BackgroundJob::launch(std::function<Delivery(JobControl&)> work, int genera
   auto error = std::make_shared<QString>();
   auto was_cancelled = std::make_shared<bool>(false);
   QThread* thread = QThread::create([work = std::move(work), control, delivery, error, was_cancelled] {
+    lowerThreadPriority();
     try {
       *delivery = work(*control);
     } catch (const JobCancelled&) {
