@@ -8,12 +8,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <iostream>
 
 #include <QSlider>
 #include <QTest>
-#include <QTimer>
 
 #include "ui/gui_test_support.h"
 #include "ui/scene/snapshot.h"
@@ -37,14 +35,7 @@ TEST(ResultLiveGui, ARunningFilesPlotGrowsAndTurnsCompleted) {
   widgets::MainWindow window;
   window.newScenario();
   testing::showWindow(window);
-  QTimer ticker;  // the GUI thread's largest gap while the run is followed
-  auto last_tick = std::chrono::steady_clock::now();
-  double largest_gap_ms = 0;
-  QObject::connect(&ticker, &QTimer::timeout, [&] {
-    const auto now = std::chrono::steady_clock::now();
-    largest_gap_ms = std::max(largest_gap_ms, std::chrono::duration<double, std::milli>(now - last_tick).count());
-    last_tick = now;
-  });
+  testing::GuiThreadGapWatch gaps;  // while the run is followed
   const auto first = testing::openAndWait(window, file);
   ASSERT_TRUE(first);
   if (first->info.status != "running") {
@@ -58,8 +49,7 @@ TEST(ResultLiveGui, ARunningFilesPlotGrowsAndTurnsCompleted) {
   ASSERT_EQ(plot->shownSpec().curves.size(), 1u);
   const double first_end = plot->shownSpec().curves[0].x.back();
   const size_t first_samples = first->time.size();
-  ticker.start(10);
-  last_tick = std::chrono::steady_clock::now();
+  gaps.start();
 
   // Grows while the run writes: the open result, the curve's end and the slider's range.
   ASSERT_TRUE(QTest::qWaitFor([&] { return window.openResults().back()->time.size() > first_samples; }, 10000));
@@ -76,12 +66,12 @@ TEST(ResultLiveGui, ARunningFilesPlotGrowsAndTurnsCompleted) {
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
   ASSERT_TRUE(QTest::qWaitFor([&] { return !plot->isBusy(); }, 10000));
   QTest::qWait(300);
-  ticker.stop();
+  gaps.stop();
   EXPECT_NEAR(plot->shownSpec().curves[0].x.back(), 400.0, 1e-6);
   EXPECT_NE(window.resultBrowser()->runInfoText().indexOf("completed"), -1);
   std::cout << "samples when opened: " << first_samples << ", at the end: " << window.openResults().back()->time.size()
-            << ", largest GUI gap while following: " << largest_gap_ms << " ms\n";
-  EXPECT_LT(largest_gap_ms, 500.0);
+            << ", largest GUI gap while following: " << gaps.largestMs() << " ms\n";
+  EXPECT_LT(gaps.largestMs(), 500.0);
   testing::saveScreenshot(testing::windowPicture(window, {plot->view()}), "result_live.png");
 }
 

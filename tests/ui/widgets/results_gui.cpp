@@ -27,7 +27,6 @@
 #include <QSignalSpy>
 #include <QSlider>
 #include <QTest>
-#include <QTimer>
 #include <QTreeWidget>
 
 #include "core/engine/model.h"
@@ -281,22 +280,15 @@ TEST(ResultsGui, AKilledRunsFileOpensAndSaysSo) {
   window.newScenario();
   showWindow(window);
   // The GUI thread keeps going while the file is read and plotted: a 10 ms timer's largest gap.
-  QTimer ticker;
-  auto last_tick = std::chrono::steady_clock::now();
-  double largest_gap_ms = 0;
-  QObject::connect(&ticker, &QTimer::timeout, [&] {
-    const auto now = std::chrono::steady_clock::now();
-    largest_gap_ms = std::max(largest_gap_ms, std::chrono::duration<double, std::milli>(now - last_tick).count());
-    last_tick = now;
-  });
-  ticker.start(10);
+  testing::GuiThreadGapWatch gaps;
+  gaps.start();
   QTest::qWait(50);
-  largest_gap_ms = 0;
+  gaps.reset();
   const auto start = std::chrono::steady_clock::now();
   const auto r = openAndWait(window, out / "results.h5");
   ASSERT_TRUE(r);
   const auto opened = std::chrono::steady_clock::now();
-  const double open_gap_ms = largest_gap_ms;
+  const double open_gap_ms = gaps.largestMs();
   EXPECT_EQ(r->info.status, "running");
   EXPECT_GE(r->time.size(), 2u);  // what was flushed
   EXPECT_NE(window.statusText().indexOf("killed"), -1) << window.statusText().toStdString();
@@ -304,12 +296,12 @@ TEST(ResultsGui, AKilledRunsFileOpensAndSaysSo) {
   window.plotChannel(r->id, "/wheelset1/y");
   ASSERT_TRUE(waitIdle(window));
   const auto plotted = std::chrono::steady_clock::now();
-  ticker.stop();
+  gaps.stop();
   std::cout << "open " << r->time.size() << "-sample file (" << r->channels.size()
             << " channels): " << std::chrono::duration<double, std::milli>(opened - start).count()
             << " ms, first plot: " << std::chrono::duration<double, std::milli>(plotted - opened).count()
-            << " ms, largest GUI gap: " << open_gap_ms << " ms opening, " << largest_gap_ms << " ms overall\n";
-  EXPECT_LT(largest_gap_ms, 200)
+            << " ms, largest GUI gap: " << open_gap_ms << " ms opening, " << gaps.largestMs() << " ms overall\n";
+  EXPECT_LT(gaps.largestMs(), 200)
       << "the GUI thread stalled";  // 100 ms aimed at (about 60 measured); margin for a loaded machine
   ASSERT_EQ(window.currentPlot()->shownSpec().curves.size(), 1u);
   const auto& curve = window.currentPlot()->shownSpec().curves[0];
