@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <fmt/format.h>
 #include <Eigen/Geometry>
 
 #include <vtkActor.h>
-#include <vtkAppendPolyData.h>
 #include <vtkAssembly.h>
 #include <vtkAssemblyNode.h>
 #include <vtkAssemblyPath.h>
@@ -27,6 +27,7 @@
 #include "core/base/error.h"
 #include "core/engine/state.h"
 #include "ui/scene/scene_look.h"
+#include "ui/scene/track_geometry.h"
 #include "ui/scene/visual_mesh.h"
 #include "ui/scene/wheelset_geometry.h"
 
@@ -34,11 +35,6 @@ namespace railflex::scene {
 
 namespace {
 
-constexpr double kSleeperHeight = 0.22;
-constexpr double kPadThickness = 0.01;
-constexpr double kSleeperTop = -kRailHeight - kPadThickness;
-constexpr double kBallastTop = kSleeperTop - 0.16;
-constexpr double kBallastBottom = -0.75;
 constexpr double kRoutePieceLength = 2.0;  // rails and ballast bend in pieces this long on a route [m]
 
 struct Look {
@@ -66,51 +62,6 @@ vtkSmartPointer<vtkPolyData> box(double x0, double x1, double y0, double y1, dou
   cube->SetBounds(x0, x1, y0, y1, z0, z1);
   cube->Update();
   return cube->GetOutput();
-}
-
-// Trapezoidal ballast bed along x.
-vtkSmartPointer<vtkPolyData> ballastBed(double x0, double x1, double top_half_width, double bottom_half_width) {
-  vtkNew<vtkAppendPolyData> parts;
-  vtkNew<vtkPlaneSource> top;
-  top->SetOrigin(x0, -top_half_width, kBallastTop);
-  top->SetPoint1(x1, -top_half_width, kBallastTop);
-  top->SetPoint2(x0, top_half_width, kBallastTop);
-  top->Update();
-  parts->AddInputData(top->GetOutput());
-  for (const double side : {-1.0, 1.0}) {
-    vtkNew<vtkPlaneSource> slope;
-    slope->SetOrigin(x0, side * bottom_half_width, kBallastBottom);
-    slope->SetPoint1(x0, side * top_half_width, kBallastTop);
-    slope->SetPoint2(x1, side * bottom_half_width, kBallastBottom);
-    slope->Update();
-    parts->AddInputData(slope->GetOutput());
-  }
-  parts->Update();
-  return parts->GetOutput();
-}
-
-// The sleepers and rail pads of the whole track as one poly data (one actor, one draw call).
-vtkSmartPointer<vtkPolyData> sleepers(double x0, double x1, double spacing) {
-  vtkNew<vtkAppendPolyData> parts;
-  const double half_width = 0.13;
-  for (double x = x0 + 0.5 * spacing; x < x1; x += spacing) {
-    parts->AddInputData(box(x - half_width, x + half_width, -1.3, 1.3, kSleeperTop - kSleeperHeight, kSleeperTop));
-  }
-  parts->Update();
-  return parts->GetOutput();
-}
-
-vtkSmartPointer<vtkPolyData> railPads(double x0, double x1, double spacing, double half_gauge) {
-  vtkNew<vtkAppendPolyData> parts;
-  for (double x = x0 + 0.5 * spacing; x < x1; x += spacing) {
-    for (const double side : {-1.0, 1.0}) {
-      const double y = side * half_gauge;
-      parts->AddInputData(
-          box(x - 0.09, x + 0.09, y - 0.11, y + 0.11, kSleeperTop - 0.002, kSleeperTop + kPadThickness));
-    }
-  }
-  parts->Update();
-  return parts->GetOutput();
 }
 
 void matrixFromPose(const WheelsetPose& p, vtkMatrix4x4* m) {
@@ -181,26 +132,20 @@ void TrackScene::buildTrack(const model::Scenario& scenario) {
   const Look ballast{0.50, 0.47, 0.44, 0.0, 1};
   const Look ground{0.56, 0.60, 0.50, 0.0, 1};
   const Look pad{0.12, 0.12, 0.13, 0.1, 5};
-  // On a route the long parts are made of short pieces so that they bend with the curves when warped.
+  // On a route the rails and the ballast bend at stations this far apart.
   const double piece = route_.straight() ? x1 - x0 : kRoutePieceLength;
-  auto pieces = [&](auto make) {
-    vtkNew<vtkAppendPolyData> parts;
-    for (double a = x0; a < x1 - 1e-9; a += piece) parts->AddInputData(make(a, std::min(a + piece, x1)));
-    parts->Update();
-    vtkSmartPointer<vtkPolyData> out = parts->GetOutput();
-    route_.warp(out);
-    return out;
-  };
-  for (const double side : {-1.0, 1.0})
-    track_actors_.push_back(
-        makeActor(pieces([&](double a, double b) { return railSurface(a, b, side * half_gauge); }), steel));
+  std::vector<double> stations;
+  for (double x = x0; x < x1 - 1e-9; x += piece) stations.push_back(x);
+  stations.push_back(x1);
   auto warped = [&](vtkSmartPointer<vtkPolyData> data) {
     route_.warp(data);
     return data;
   };
+  for (const double side : {-1.0, 1.0})
+    track_actors_.push_back(makeActor(warped(railSurface(stations, side * half_gauge)), steel));
   track_actors_.push_back(makeActor(warped(sleepers(x0, x1, scenario.track.sleeper_spacing)), concrete));
   track_actors_.push_back(makeActor(warped(railPads(x0, x1, scenario.track.sleeper_spacing, half_gauge)), pad));
-  track_actors_.push_back(makeActor(pieces([](double a, double b) { return ballastBed(a, b, 1.65, 2.45); }), ballast));
+  track_actors_.push_back(makeActor(warped(ballastBed(stations, 1.65, 2.45)), ballast));
   // The ground: a plane under the whole route with a margin.
   Eigen::AlignedBox2d plan;
   for (double x = x0; x <= x1 + piece; x += piece)

@@ -26,19 +26,11 @@
 
 #include "core/base/error.h"
 #include "ui/scene/scene_look.h"
+#include "ui/scene/track_geometry.h"
 
 namespace railflex::scene {
 
 namespace {
-
-constexpr double kRailHeight = 0.172;
-constexpr double kPadThickness = 0.01;
-constexpr double kSleeperTop = -kRailHeight - kPadThickness;
-constexpr double kSleeperHeight = 0.22;
-constexpr double kSleeperHalfLength = 1.3;
-constexpr double kSleeperHalfWidth = 0.13;
-constexpr double kBallastTop = kSleeperTop - 0.16;
-constexpr double kBallastBottom = -0.75;
 
 // Simplified UIC 60 / 60E1 rail section (y, z) [mm], crown at z = 0, counter-clockwise.
 constexpr double kRailProfile[][2] = {{-75, -172}, {75, -172},  {75, -161},   {12, -147},  {8.5, -130},

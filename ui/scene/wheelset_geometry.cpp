@@ -125,46 +125,4 @@ vtkSmartPointer<vtkPolyData> axleSurface(double length) {
   return withNormals(parts->GetOutput(), 60.0);
 }
 
-vtkSmartPointer<vtkPolyData> railSurface(double x0, double x1, double y) {
-  // Simplified UIC 60 section (y, z) [m], crown at z = 0.
-  const std::array<std::array<double, 2>, 16> section{{
-      {-0.075, -0.172},
-      {0.075, -0.172},
-      {0.075, -0.160},
-      {0.012, -0.145},
-      {0.008, -0.125},
-      {0.008, -0.055},
-      {0.034, -0.045},
-      {0.036, -0.012},
-      {0.030, 0.000},
-      {-0.030, 0.000},
-      {-0.036, -0.012},
-      {-0.034, -0.045},
-      {-0.008, -0.055},
-      {-0.008, -0.125},
-      {-0.012, -0.145},
-      {-0.075, -0.160},
-  }};
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkCellArray> polys;
-  polys->InsertNextCell(static_cast<vtkIdType>(section.size()));
-  for (vtkIdType i = 0; i < static_cast<vtkIdType>(section.size()); ++i) {
-    points->InsertNextPoint(x0, y + section[static_cast<size_t>(i)][0], section[static_cast<size_t>(i)][1]);
-    polys->InsertCellPoint(i);
-  }
-  vtkNew<vtkPolyData> face;
-  face->SetPoints(points);
-  face->SetPolys(polys);
-
-  vtkNew<vtkLinearExtrusionFilter> extrude;
-  extrude->SetInputData(face);
-  extrude->SetExtrusionTypeToVectorExtrusion();
-  extrude->SetVector(x1 - x0, 0.0, 0.0);
-  extrude->CappingOn();
-  vtkNew<vtkTriangleFilter> triangles;
-  triangles->SetInputConnection(extrude->GetOutputPort());
-  triangles->Update();
-  return withNormals(triangles->GetOutput(), 35.0);
-}
-
 }  // namespace railflex::scene

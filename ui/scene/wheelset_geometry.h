@@ -1,7 +1,7 @@
 #pragma once
-// Surface geometry of a wheelset and of the track, as VTK poly data in their own frames.
+// Surface geometry of a wheelset, as VTK poly data in its own frame (the track's: track_geometry.h).
 // Shapes are schematic but to scale: a wheel with a conical tread of the scenario's conicity and a
-// flange, a UIC 60-like rail section, sleepers and a ballast bed.
+// flange, and an axle with journals.
 #include <vtkSmartPointer.h>
 
 class vtkPolyData;
@@ -15,11 +15,5 @@ vtkSmartPointer<vtkPolyData> wheelSurface(double r0, double conicity, double y_c
 
 // Axle with journals, along y, centred at the origin.
 vtkSmartPointer<vtkPolyData> axleSurface(double length);
-
-// A rail along x from x0 to x1, head crown at z = 0, centred at lateral position y.
-vtkSmartPointer<vtkPolyData> railSurface(double x0, double x1, double y);
-
-// Height of the rail section (crown to foot) [m].
-inline constexpr double kRailHeight = 0.172;
 
 }  // namespace railflex::scene
