@@ -1,10 +1,12 @@
 #pragma once
 // Shared pieces of the GUI tests: the one QApplication (xcb platform under Xvfb; Qt's offscreen platform
-// crashes with QOpenGLWidget in Qt 6.4), window pictures with the GL views painted in, simple image
-// measures, and the folder screenshots are saved to. Settings (QSettings) go to a folder of the test
-// process's own, removed at its end: a test never reads or changes the settings of the user running it.
+// crashes with QOpenGLWidget in Qt 6.4), which counts the time spent painting, window pictures with the GL views
+// painted in, simple image measures, and the folder screenshots are saved to. Settings (QSettings) go to a folder of
+// the test process's own, removed at its end: a test never reads or changes the settings of the user running it.
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <initializer_list>
@@ -16,6 +18,7 @@
 #include <QSet>
 #include <QSettings>
 #include <QStandardPaths>
+#include <QTimer>
 #include <QWidget>
 
 #include "ui/widgets/vtk_opengl_widget.h"
@@ -39,6 +42,33 @@ inline const std::filesystem::path& settingsFolder() {
   return *folder;
 }
 
+// The test process's application. It adds up the time the GUI thread spends painting (windows' update
+// requests and paint events, inside which the GL views draw), so that stall checks can tell the
+// application's own work on the GUI thread from the GL driver's: on the software rasteriser under Xvfb the
+// first draw of a new view JIT-compiles its shaders, 50-300 ms on a loaded two-core machine, where a GPU
+// takes a few.
+class TestApplication : public QApplication {
+ public:
+  using QApplication::QApplication;
+  bool notify(QObject* receiver, QEvent* event) override {
+    const auto type = event->type();
+    if (painting_depth_ > 0 || (type != QEvent::UpdateRequest && type != QEvent::Paint))
+      return QApplication::notify(receiver, event);
+    const auto start = std::chrono::steady_clock::now();
+    ++painting_depth_;
+    const bool handled = QApplication::notify(receiver, event);
+    --painting_depth_;
+    painting_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return handled;
+  }
+  // GUI-thread time spent painting since the process started [ms].
+  static double paintingMs() { return painting_ms_; }
+
+ private:
+  static inline int painting_depth_ = 0;
+  static inline double painting_ms_ = 0;
+};
+
 inline QApplication& guiApplication() {
   static int argc = 1;
   static char name[] = "railflex_gui_test";
@@ -56,10 +86,46 @@ inline QApplication& guiApplication() {
     widgets::VtkOpenGLWidget::setDefaultSurfaceFormat();
     QApplication::setOrganizationName("RailFlexTest");
     QApplication::setApplicationName("railflex_gui_test");
-    app = new QApplication(argc, argv);
+    app = new TestApplication(argc, argv);
   }
   return *app;
 }
+
+// The largest gap between two ticks of a 10 ms GUI-thread timer: how long the GUI thread was kept from its
+// events. largestMs() leaves out the time spent painting within the gap (the GL driver's drawing, see
+// TestApplication), which is the application's own work; largestRawMs() is the whole gap.
+class GuiThreadGapWatch {
+ public:
+  GuiThreadGapWatch() {
+    QObject::connect(&ticker_, &QTimer::timeout, [this] {
+      const auto now = std::chrono::steady_clock::now();
+      const double painting = TestApplication::paintingMs();
+      const double gap = std::chrono::duration<double, std::milli>(now - last_).count();
+      largest_raw_ms_ = std::max(largest_raw_ms_, gap);
+      largest_ms_ = std::max(largest_ms_, gap - (painting - last_painting_));
+      last_ = now;
+      last_painting_ = painting;
+    });
+  }
+  void start() {
+    reset();
+    ticker_.start(10);
+  }
+  void reset() {
+    last_ = std::chrono::steady_clock::now();
+    last_painting_ = TestApplication::paintingMs();
+    largest_ms_ = largest_raw_ms_ = 0;
+  }
+  void stop() { ticker_.stop(); }
+  double largestMs() const { return largest_ms_; }
+  double largestRawMs() const { return largest_raw_ms_; }
+
+ private:
+  QTimer ticker_;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+  double last_painting_ = 0;
+  double largest_ms_ = 0, largest_raw_ms_ = 0;
+};
 
 // Picture of `window` with the GL views painted in from their framebuffers (grab() alone leaves them black).
 inline QImage windowPicture(QWidget& window, std::initializer_list<widgets::VtkOpenGLWidget*> views) {

@@ -15,11 +15,9 @@
 #include <QAbstractButton>
 #include <QApplication>
 #include <QComboBox>
-#include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QTabWidget>
 #include <QTest>
-#include <QTimer>
 
 #include "core/engine/campbell_study.h"
 #include "core/fe/rfmodal.h"
@@ -51,21 +49,14 @@ QColor colourOf(int n) {
   return QColor(c[0], c[1], c[2]);
 }
 
-// Waits for the panel's next delivery; returns the largest gap between two ticks of a 10 ms GUI timer
-// meanwhile [ms] (the GUI thread's responsiveness), or -1 on timeout.
+// Waits for the panel's next delivery; returns the GUI thread's largest stall meanwhile [ms]
+// (testing::GuiThreadGapWatch: painting left out), or -1 on timeout.
 double waitForDiagram(CampbellPanel& panel, int timeout_ms) {
   QSignalSpy computed(&panel, &CampbellPanel::computed);
-  QElapsedTimer clock;
-  clock.start();
-  qint64 last = 0, gap = 0;
-  QTimer tick;
-  QObject::connect(&tick, &QTimer::timeout, [&] {
-    gap = std::max(gap, clock.elapsed() - last);
-    last = clock.elapsed();
-  });
-  tick.start(10);
+  testing::GuiThreadGapWatch gaps;
+  gaps.start();
   if (!computed.wait(timeout_ms)) return -1;
-  return static_cast<double>(gap);
+  return gaps.largestMs();
 }
 
 TEST(CampbellGui, PanelDrawsTheWheelsetsCurvesInBothFrames) {

@@ -18,7 +18,6 @@
 
 #include <QImage>
 #include <QTest>
-#include <QTimer>
 
 #include "core/engine/model.h"
 #include "core/engine/run.h"
@@ -96,30 +95,4 @@ inline void saveScreenshot(const QImage& image, const char* name) {
 
 // The GUI thread's largest gap between the ticks of a 10 ms timer since start() or reset() [ms]: how long the
 // event loop stood still.
-class GuiThreadGapWatch {
- public:
-  GuiThreadGapWatch() {
-    QObject::connect(&ticker_, &QTimer::timeout, [this] {
-      const auto now = std::chrono::steady_clock::now();
-      largest_ms_ = std::max(largest_ms_, std::chrono::duration<double, std::milli>(now - last_).count());
-      last_ = now;
-    });
-  }
-  void start() {
-    reset();
-    ticker_.start(10);
-  }
-  void reset() {
-    last_ = std::chrono::steady_clock::now();
-    largest_ms_ = 0;
-  }
-  void stop() { ticker_.stop(); }
-  double largestMs() const { return largest_ms_; }
-
- private:
-  QTimer ticker_;
-  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
-  double largest_ms_ = 0;
-};
-
 }  // namespace railflex::testing

@@ -70,8 +70,9 @@ TEST(ResultLiveGui, ARunningFilesPlotGrowsAndTurnsCompleted) {
   EXPECT_NEAR(plot->shownSpec().curves[0].x.back(), 400.0, 1e-6);
   EXPECT_NE(window.resultBrowser()->runInfoText().indexOf("completed"), -1);
   std::cout << "samples when opened: " << first_samples << ", at the end: " << window.openResults().back()->time.size()
-            << ", largest GUI gap while following: " << gaps.largestMs() << " ms\n";
-  EXPECT_LT(gaps.largestMs(), 500.0);
+            << ", largest GUI gap while following: " << gaps.largestMs() << " ms (" << gaps.largestRawMs()
+            << " ms with painting)\n";
+  EXPECT_LT(gaps.largestMs(), 200.0);  // 100 ms aimed at (20-35 measured, 180-230 with painting, loaded)
   testing::saveScreenshot(testing::windowPicture(window, {plot->view()}), "result_live.png");
 }
 

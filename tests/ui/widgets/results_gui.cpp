@@ -279,7 +279,8 @@ TEST(ResultsGui, AKilledRunsFileOpensAndSaysSo) {
   widgets::MainWindow window;
   window.newScenario();
   showWindow(window);
-  // The GUI thread keeps going while the file is read and plotted: a 10 ms timer's largest gap.
+  // The GUI thread keeps going while the file is read and plotted: a 10 ms timer's largest gap, less the
+  // painting in it (the views' drawing, which the software rasteriser here makes slow).
   testing::GuiThreadGapWatch gaps;
   gaps.start();
   QTest::qWait(50);
@@ -300,9 +301,10 @@ TEST(ResultsGui, AKilledRunsFileOpensAndSaysSo) {
   std::cout << "open " << r->time.size() << "-sample file (" << r->channels.size()
             << " channels): " << std::chrono::duration<double, std::milli>(opened - start).count()
             << " ms, first plot: " << std::chrono::duration<double, std::milli>(plotted - opened).count()
-            << " ms, largest GUI gap: " << open_gap_ms << " ms opening, " << gaps.largestMs() << " ms overall\n";
-  EXPECT_LT(gaps.largestMs(), 200)
-      << "the GUI thread stalled";  // 100 ms aimed at (about 60 measured); margin for a loaded machine
+            << " ms, largest GUI gap: " << open_gap_ms << " ms opening, " << gaps.largestMs() << " ms overall ("
+            << gaps.largestRawMs() << " ms with painting)\n";
+  // 100 ms aimed at (about 40 measured, 100 with painting); the margin is for a loaded machine.
+  EXPECT_LT(gaps.largestMs(), 200) << "the GUI thread stalled";
   ASSERT_EQ(window.currentPlot()->shownSpec().curves.size(), 1u);
   const auto& curve = window.currentPlot()->shownSpec().curves[0];
   EXPECT_LE(curve.y.size(), widgets::PlotPanel::kDisplayPoints);  // decimated for display
