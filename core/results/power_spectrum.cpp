@@ -30,4 +30,13 @@ PowerSpectrum welch(std::span<const double> x, double dt, const WelchSettings& s
   return out;
 }
 
+double bandRms(const PowerSpectrum& spectrum, double f_min, double f_max) {
+  double integral = 0;
+  for (size_t k = 0; k < spectrum.psd.size(); ++k) {
+    const double f = spectrum.frequency[k];
+    if (f >= f_min && (f_max <= 0 || f <= f_max)) integral += spectrum.psd[k] * spectrum.df;
+  }
+  return std::sqrt(integral);
+}
+
 }  // namespace railflex::results

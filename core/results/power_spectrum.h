@@ -30,4 +30,8 @@ struct PowerSpectrum {
 // `x` sampled every `dt` seconds. Throws std::invalid_argument for fewer than 16 samples or a bad dt.
 PowerSpectrum welch(std::span<const double> x, double dt, const WelchSettings& settings = {});
 
+// The rms of the part of the signal in the band f_min <= f <= f_max (f_max <= 0: no upper limit): the square
+// root of the PSD integrated over the bins whose centres lie in the band [unit]. The whole band gives `rms`.
+double bandRms(const PowerSpectrum& spectrum, double f_min, double f_max);
+
 }  // namespace railflex::results

@@ -104,8 +104,13 @@ scene::ChartSpec plotSpec(const std::vector<PlotCurve>& curves, const PlotOption
                          "a PSD needs at least 16 samples, the file has " + std::to_string(window.size()));
       const double dt = results::uniformStep(t, window, c.result->file.string());
       const auto s = results::welch(values, dt, options.welch);
-      char rms[64];
-      std::snprintf(rms, sizeof rms, ", rms %.4g", s.rms);
+      // The rms of what the plot shows: of the chosen band when there is one (the whole spectrum's otherwise).
+      char rms[96];
+      if (options.f_min > 0 || options.f_max > 0)
+        std::snprintf(rms, sizeof rms, ", rms %.4g in %g-%g Hz", results::bandRms(s, options.f_min, options.f_max),
+                      options.f_min, options.f_max > 0 ? options.f_max : s.frequency.back());
+      else
+        std::snprintf(rms, sizeof rms, ", rms %.4g", s.rms);
       curve.label += rms;
       for (size_t i = 0; i < s.frequency.size(); ++i) {
         const double f = s.frequency[i];

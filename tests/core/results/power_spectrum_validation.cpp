@@ -56,6 +56,12 @@ TEST(PowerSpectrumValidation, SumOfSinesPeaksAndPowers) {
     }
     // Parseval: the PSD's rms equals the rms of the signal about its mean within 1 %.
     EXPECT_NEAR(s.rms, timeRms(x), 0.01 * timeRms(x));
+    EXPECT_DOUBLE_EQ(bandRms(s, 0, 0), s.rms);
+    if (window == SpectralWindow::Hann) {
+      // A band around one sine holds that sine's rms, A / sqrt(2) (1 %: the leakage beyond 10 bins).
+      EXPECT_NEAR(bandRms(s, f1 - 10 * s.df, f1 + 10 * s.df), A1 / std::sqrt(2.0), 0.01 * A1 / std::sqrt(2.0));
+      EXPECT_NEAR(bandRms(s, 200, 0), A2 / std::sqrt(2.0), 0.01 * A2 / std::sqrt(2.0));  // above 200 Hz: f2 only
+    }
     EXPECT_LT(s.psd[0], 1e-3 * s.psd[peak]);  // the mean is removed
   }
 }

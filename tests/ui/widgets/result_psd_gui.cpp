@@ -1,7 +1,10 @@
 // GUI tests of the PSD settings of a plot (docs/gui.md "Results"): in the PSD view the panel shows the
 // resolution, window and frequency range; set there, the plotted spectrum is results::welch of the file's
-// channel with those settings (as `railflex psd --resolution --window --fmin --fmax`), in display units.
+// channel with those settings (as `railflex psd --resolution --window`, cut to the band), in display units.
 // Screenshot in build/screenshots/result_psd_settings.png.
+#include <cmath>
+#include <cstdio>
+
 #include <gtest/gtest.h>
 
 #include <QAction>
@@ -69,6 +72,13 @@ TEST(ResultPsdGui, TheSettingsShapeTheSpectrumAsRailflexPsdDoes) {
   }
   EXPECT_GE(curve.x.front(), 1.0);
   EXPECT_LE(curve.x.back(), 20.0);
+  // The legend gives the rms of the band shown, not of the whole spectrum.
+  double band = 0;
+  for (double p : psd) band += p * s.df;
+  char rms[64];
+  std::snprintf(rms, sizeof rms, "rms %.4g in 1-20 Hz", std::sqrt(band));
+  EXPECT_NE(curve.label.find(rms), std::string::npos) << curve.label << " (expected " << rms << ")";
+  EXPECT_GT(std::abs(std::sqrt(band) / s.rms - 1), 1e-3);  // the band leaves something out: a different number
   QTest::qWait(200);
   const QImage shot = testing::windowPicture(window, {plot->view()});
   testing::saveScreenshot(testing::regionOf(shot, window, plot), "result_psd_settings.png");
