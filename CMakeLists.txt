@@ -12,7 +12,8 @@ endif()
 
 option(RAILFLEX_GUI "Build the VTK scene, the Qt6 widgets and railflex-gui" ON)
 option(RAILFLEX_STRICT "Treat warnings as errors" OFF)
-set(RAILFLEX_SANITIZER "" CACHE STRING "Sanitizer: address, undefined, thread or empty")
+set(RAILFLEX_SANITIZER "" CACHE STRING "Sanitizer: address, undefined, address,undefined, thread or empty")
+option(RAILFLEX_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 option(RAILFLEX_TESTS "Build the test suite" ON)
 option(RAILFLEX_BENCH "Build the benchmarks in bench/" ON)
 

@@ -22,6 +22,9 @@ packages=(
   xvfb xauth libgl1-mesa-dri mesa-utils x11-apps x11-utils imagemagick
   # code quality
   clang-format clang-tidy
+  # fuzzing and sanitizer builds (scripts/fuzz.sh, scripts/sanitize.sh): clang, its sanitizer and libFuzzer
+  # runtimes, and its OpenMP (SUNDIALS' CMake package asks for OpenMP of the compiler in use)
+  clang-14 libclang-rt-14-dev libomp-14-dev
   # the Debian package and its check (dpkg-shlibdeps; metainfo validation)
   dpkg-dev appstream
 )
