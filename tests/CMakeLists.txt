@@ -66,6 +66,9 @@ if(RAILFLEX_GUI)
   target_link_libraries(test_ui_widgets_gui PRIVATE railflex_hdf5)
 endif()
 
+# Fuzz targets of the input readers and the replay of their corpora (tests/fuzz/CMakeLists.txt).
+add_subdirectory(fuzz)
+
 # The layer order (docs/development.md): every include of core/, ui/ and app/ follows it, and the check
 # itself catches a violation.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

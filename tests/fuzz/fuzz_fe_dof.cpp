@@ -1,0 +1,13 @@
+// FE import: CalculiX equation files (.dof, with a stiffness .sti of the cube) against the unit cube of fixtures/
+// (make_seeds.py), through importModel, the analysis matrices and the import check.
+#include "fe_import_common.h"
+#include "support.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  using namespace railflex;
+  fe::io::ImportRequest request;
+  request.mesh = fuzz::fixture("cube.inp");
+  request.stiffness = fuzz::fixture("cube.sti");
+  request.dof_map = fuzz::writeInput(data, size, "matrix.dof");
+  return fuzz::guarded([&] { fuzz::importAndCheck(request); });
+}

@@ -1,0 +1,10 @@
+// FE mesh import: CalculiX / Abaqus .inp decks through importModel, the analysis matrices and the import check.
+#include "fe_import_common.h"
+#include "support.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  using namespace railflex;
+  fe::io::ImportRequest request;
+  request.mesh = fuzz::writeInput(data, size, "mesh.inp");
+  return fuzz::guarded([&] { fuzz::importAndCheck(request); });
+}

@@ -1,0 +1,11 @@
+// FE mesh import: universal files (.unv: 2411/2412 mesh, 55/2414 modes) through importModel, the analysis matrices and
+// the import check.
+#include "fe_import_common.h"
+#include "support.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  using namespace railflex;
+  fe::io::ImportRequest request;
+  request.mesh = fuzz::writeInput(data, size, "mesh.unv");
+  return fuzz::guarded([&] { fuzz::importAndCheck(request); });
+}
