@@ -13,6 +13,10 @@
 namespace railflex::fe::io {
 namespace {
 
+// At most this many numbers in a node set (a *NSET, GENERATE range, sets of sets) beyond the nodes defined
+// before it.
+constexpr unsigned long kMaxGeneratedSet = 10000000;
+
 std::string upper(std::string s) {
   for (auto& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   return s;
@@ -83,10 +87,18 @@ struct InpState {
   std::vector<ElementType> raw_types;
   std::vector<int> raw_lines;
   std::map<std::string, std::vector<long>> raw_sets;
+  std::vector<std::filesystem::path> reading;  // the deck and the *INCLUDE files open now, outermost first
 };
 
 void readDeck(const std::filesystem::path& file, InpState& st, int depth) {
   if (depth > 8) throw InputError(file.string(), "", "*INCLUDE nested more than 8 levels deep");
+  std::error_code ec;
+  const auto canonical = std::filesystem::weakly_canonical(file, ec);
+  if (std::find(st.reading.begin(), st.reading.end(), canonical) != st.reading.end())
+    throw InputError(
+        st.reading.back().string(), "",
+        fmt::format("*INCLUDE of {}, which is being read already (the includes form a cycle)", file.string()));
+  st.reading.push_back(canonical);
   LineReader in(file);
   std::string line;
   enum class Block { None, Node, Element, Nset, Skip } block = Block::None;
@@ -157,12 +169,26 @@ void readDeck(const std::filesystem::path& file, InpState& st, int depth) {
           const long a = toLong(f[0], in, "first"), b = toLong(f[1], in, "last");
           const long step = f.size() > 2 ? toLong(f[2], in, "step") : 1;
           if (step <= 0 || b < a) in.fail("expected first <= last and step > 0");
-          for (long i = a; i <= b; i += step) set.push_back(i);
+          // A range is refused before it is expanded when it holds more numbers than any deck has nodes
+          // ("1, 1000000000000" would take all memory): more than the nodes defined so far and 1e7.
+          const unsigned long count =
+              (static_cast<unsigned long>(b) - static_cast<unsigned long>(a)) / static_cast<unsigned long>(step) + 1;
+          if (count > std::max<unsigned long>(st.node_index.size(), kMaxGeneratedSet))
+            in.fail(fmt::format("*NSET, GENERATE {}, {}, {}: {} node numbers, more than the {} nodes defined so far", a,
+                                b, step, count, st.node_index.size()));
+          for (unsigned long k = 0; k < count; ++k)
+            set.push_back(a + static_cast<long>(k * static_cast<unsigned long>(step)));
         } else {
           for (const auto& s : f) {
             if (!s.empty() && (std::isalpha(static_cast<unsigned char>(s[0])) != 0)) {
               const auto it = st.raw_sets.find(upper(s));
               if (it == st.raw_sets.end()) in.fail(fmt::format("node set \"{}\" is not defined before", s));
+              if (&it->second == &set) in.fail(fmt::format("node set \"{}\" refers to itself", s));
+              // Sets of sets double with every line ("A" twice into B, B twice into C, ...): a set larger
+              // than the deck can have nodes is refused before it is built.
+              if (set.size() + it->second.size() > std::max<size_t>(st.node_index.size(), kMaxGeneratedSet))
+                in.fail(fmt::format("node set \"{}\" would hold {} node numbers, more than the {} nodes defined so far",
+                                    set_name, set.size() + it->second.size(), st.node_index.size()));
               set.insert(set.end(), it->second.begin(), it->second.end());
             } else {
               set.push_back(toLong(s, in, "a node number"));
@@ -178,6 +204,7 @@ void readDeck(const std::filesystem::path& file, InpState& st, int depth) {
     }
   }
   if (!pending.empty()) in.fail("element definition ends with a comma at the end of the file");
+  st.reading.pop_back();
 }
 
 }  // namespace
