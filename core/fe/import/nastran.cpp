@@ -77,7 +77,12 @@ struct BulkState {
     int line;
   };
   std::vector<RawElement> elements;
-  std::map<std::string, std::vector<long>> sets;
+  // Grid points first..last (THRU ranges; one point: first == last) of every SPC1 / SET1, card by card.
+  struct Range {
+    long first, last;
+    int line;
+  };
+  std::map<std::string, std::vector<Range>> sets;
 };
 
 long intField(const Card& c, size_t i, const CardPlace& in, const char* what) {
@@ -135,11 +140,14 @@ void processCard(const Card& c, BulkState& st, const CardPlace& in) {
       if (upperCase(c.fields[i]) == "THRU") {
         if (set.empty() || i + 1 >= c.fields.size()) in.fail(c.name + ": THRU needs a grid point on both sides");
         const long to = intField(c, i + 1, in, "the end of THRU");
-        for (long g = set.back() + 1; g <= to; ++g) set.push_back(g);
+        if (to < set.back().last)
+          in.fail(fmt::format("{}: {} THRU {}: the end is below the start", c.name, set.back().last, to));
+        set.back().last = to;  // expanded once the grid points are known (a range no longer than the deck's)
         ++i;
         continue;
       }
-      set.push_back(intField(c, i, in, "a grid point"));
+      const long g = intField(c, i, in, "a grid point");
+      set.push_back({g, g, in.line});
     }
     return;
   }
@@ -223,12 +231,18 @@ NastranDeck readNastranBulk(const std::filesystem::path& file) {
     }
     mesh.elements.push_back(el);
   }
-  for (const auto& [set_name, ids] : st.sets) {
+  for (const auto& [set_name, ranges] : st.sets) {
     auto& out = mesh.node_sets[set_name];
-    for (long g : ids) {
-      const auto it = st.index.find(g);
-      if (it == st.index.end()) throw InputError(name, set_name, fmt::format("GRID {} is not defined", g));
-      out.push_back(it->second);
+    for (const auto& r : ranges) {
+      if (static_cast<unsigned long>(r.last) - static_cast<unsigned long>(r.first) >= st.index.size())
+        throw InputError(name, fmt::format("line {}", r.line),
+                         fmt::format("{}: {} THRU {} spans more grid points than the deck's {}", set_name, r.first,
+                                     r.last, st.index.size()));
+      for (long g = r.first; g <= r.last; ++g) {
+        const auto it = st.index.find(g);
+        if (it == st.index.end()) throw InputError(name, set_name, fmt::format("GRID {} is not defined", g));
+        out.push_back(it->second);
+      }
     }
     std::sort(out.begin(), out.end());
     out.erase(std::unique(out.begin(), out.end()), out.end());
