@@ -47,6 +47,12 @@ bool isQuadraticSolid(int ansys_type) {
   return ansys_type == 186 || ansys_type == 187 || ansys_type == 95 || ansys_type == 92 || ansys_type == 285;
 }
 
+// Node numbers first..last of a CMBLOCK (one node: first == last), read at `line`.
+struct NodeRange {
+  long first, last;
+  int line;
+};
+
 struct RawElement {
   long number;
   std::array<long, 8> nodes;
@@ -61,7 +67,7 @@ AnsysArchive readAnsysCdb(const std::filesystem::path& file) {
   std::unordered_map<long, int> index;
   std::map<long, int> type_of;  // ET number -> ANSYS element number
   std::vector<RawElement> elements;
-  std::map<std::string, std::vector<long>> components;
+  std::map<std::string, std::vector<NodeRange>> components;
   LineReader in(file);
   std::string line;
   while (in.next(line)) {
@@ -153,13 +159,18 @@ AnsysArchive readAnsysCdb(const std::filesystem::path& file) {
         }
       }
       if (kind != "NODE") continue;
+      // Ranges are kept as first..last and expanded once every node is known: a range can be no longer
+      // than the file has nodes, and "1 -1000000000000" must not be expanded before that is checked.
       auto& set = components[upperCase(head[1])];
       for (size_t i = 0; i < entries.size(); ++i) {
         if (entries[i] < 0) {  // "a -b": a through b
           if (set.empty()) in.fail("a range (negative entry) without a start");
-          for (long n = set.back() + 1; n <= -entries[i]; ++n) set.push_back(n);
+          if (-entries[i] < set.back().last)
+            in.fail(fmt::format("range {} {}: the end is below the start", set.back().last, entries[i]));
+          set.back().last = -entries[i];
+          set.back().line = in.lineNumber();
         } else {
-          set.push_back(entries[i]);
+          set.push_back({entries[i], entries[i], in.lineNumber()});
         }
       }
     }
@@ -186,12 +197,18 @@ AnsysArchive readAnsysCdb(const std::filesystem::path& file) {
     }
     mesh.elements.push_back(el);
   }
-  for (const auto& [set_name, ids] : components) {
+  for (const auto& [set_name, ranges] : components) {
     auto& out = mesh.node_sets[set_name];
-    for (long id : ids) {
-      const auto it = index.find(id);
-      if (it == index.end()) throw InputError(name, "CMBLOCK " + set_name, fmt::format("node {} is not defined", id));
-      out.push_back(it->second);
+    for (const auto& r : ranges) {
+      if (static_cast<unsigned long>(r.last) - static_cast<unsigned long>(r.first) >= index.size())
+        throw InputError(name, fmt::format("line {}", r.line),
+                         fmt::format("CMBLOCK {}: the range {} to {} has more nodes than the file's {}", set_name,
+                                     r.first, r.last, index.size()));
+      for (long id = r.first; id <= r.last; ++id) {
+        const auto it = index.find(id);
+        if (it == index.end()) throw InputError(name, "CMBLOCK " + set_name, fmt::format("node {} is not defined", id));
+        out.push_back(it->second);
+      }
     }
     std::sort(out.begin(), out.end());
     out.erase(std::unique(out.begin(), out.end()), out.end());
