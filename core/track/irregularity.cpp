@@ -12,12 +12,17 @@
 #include <fmt/format.h>
 
 #include "core/base/error.h"
-#include "core/track/csv_table.h"
 #include "core/base/fftw_planner.h"
+#include "core/track/csv_table.h"
 
 namespace railflex::track {
 
 namespace {
+
+// At most this many resampled points per channel of measured irregularities (4 channels: 320 MB):
+// 1000 km at 0.1 m.
+constexpr double kMaxResampledPoints = 1e7;
+
 size_t nextPowerOfTwo(size_t n) {
   size_t p = 1;
   while (p < n) p <<= 1;
@@ -111,11 +116,25 @@ Irregularities Irregularities::fromCsv(const std::string& file, double scale) {
     }
   }
   double min_step = s.back() - s.front();
-  for (size_t i = 1; i < rows; ++i) min_step = std::min(min_step, s[i] - s[i - 1]);
+  size_t min_row = 1;
+  for (size_t i = 1; i < rows; ++i)
+    if (s[i] - s[i - 1] < min_step) {
+      min_step = s[i] - s[i - 1];
+      min_row = i;
+    }
   Irregularities r;
   r.s0_ = s.front();
   r.ds_ = std::max(min_step, 1e-3);
-  const size_t n = static_cast<size_t>(std::floor((s.back() - s.front()) / r.ds_ + 1e-9)) + 1;
+  // The grid spans the file at its smallest spacing: one close pair of rows in a long file would ask for
+  // more samples than memory holds (1000 km at 1 mm: 1e9 per channel), so that is refused up front.
+  const double points = std::floor((s.back() - s.front()) / r.ds_ + 1e-9) + 1;
+  if (!(points <= kMaxResampledPoints))
+    throw InputError(
+        file, fmt::format("line {}", t.lines[min_row]),
+        fmt::format("the rows span {:g} m at a smallest spacing of {:g} m (here): {:.3g} resampled points, "
+                    "more than {:g}; give the data at a uniform spacing or split the file",
+                    s.back() - s.front(), r.ds_, points, kMaxResampledPoints));
+  const auto n = static_cast<size_t>(points);
   for (size_t c = 0; c < 4; ++c) {
     auto& out = r.samples_[c];
     out.resize(n);
