@@ -179,18 +179,21 @@ Profile readSimpackProfile(const std::string& path) {
       else
         target = v;
     };
+    // Flags and the type are compared as numbers before they become ints: 1e300 has no int.
     auto flag = [&](int& target) {
       double v = 0;
       number(v);
-      if (v != 0.0 && v != 1.0) issues.add(lineRef(line_no), fmt::format("'{}' must be 0 or 1", key));
-      target = static_cast<int>(v);
+      if (v != 0.0 && v != 1.0)
+        issues.add(lineRef(line_no), fmt::format("'{}' must be 0 or 1", key));
+      else
+        target = static_cast<int>(v);
     };
     if (block == Block::Header) {
       if (key == "type") {
         double v = -1;
         number(v);
-        type = static_cast<int>(v);
-        if (type != 0 && type != 1) issues.add(lineRef(line_no), "header 'type' must be 0 (rail) or 1 (wheel)");
+        type = v == 0.0 || v == 1.0 ? static_cast<int>(v) : -2;  // -2: given, but neither
+        if (type == -2) issues.add(lineRef(line_no), "header 'type' must be 0 (rail) or 1 (wheel)");
       }
       continue;  // version and other header fields are informative
     }
@@ -229,7 +232,7 @@ Profile readSimpackProfile(const std::string& path) {
     issues.add("", "no 'point.begin' block: not a Simpack profile?");
   else if (!saw_end)
     issues.add(lineRef(line_no), "'point.end' missing: file truncated?");
-  if (type < 0) issues.add("", "header 'type' (0 = rail, 1 = wheel) missing");
+  if (type == -1) issues.add("", "header 'type' (0 = rail, 1 = wheel) missing");
   issues.throwIfAny();
 
   // Simpack processing order 1..7 (the numbers in the file's comments).
