@@ -1,8 +1,12 @@
 #include "core/fe/rfmodal.h"
 
+#include <cmath>
 #include <fstream>
+#include <limits>
+#include <numbers>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <hdf5.h>
 #include <Eigen/Geometry>
 
@@ -92,18 +96,35 @@ struct Reader {
   std::vector<hsize_t> dims(const std::string& name) const {
     if (H5Lexists(root, name.c_str(), H5P_DEFAULT) <= 0) throw InputError(file, name, "missing dataset");
     Handle set(H5Dopen2(root, name.c_str(), H5P_DEFAULT), H5Dclose);
+    if (!set.ok()) throw InputError(file, name, "expected a dataset");
     Handle space(H5Dget_space(set), H5Sclose);
-    std::vector<hsize_t> d(H5Sget_simple_extent_ndims(space));
+    const int rank = H5Sget_simple_extent_ndims(space);
+    if (rank < 0) throw InputError(file, name, "unreadable dataset");
+    std::vector<hsize_t> d(static_cast<size_t>(rank));
     H5Sget_simple_extent_dims(space, d.data(), nullptr);
     return d;
   }
+  // The values, after checking that the file holds them: a dataset's dimensions are only a header, and
+  // one that claims more values than the file stores (a damaged or hostile file) is refused before any
+  // memory is taken for it.
   template <class T>
   std::vector<T> read(const std::string& name) const {
     const auto d = dims(name);
     size_t n = 1;
-    for (auto x : d) n *= x;
-    std::vector<T> v(n);
+    for (auto x : d) {
+      if (x != 0 && n > kMaxValues / x)
+        throw InputError(file, name, fmt::format("dimensions {} are beyond any modal model", fmt::join(d, " x ")));
+      n *= x;
+    }
     Handle set(H5Dopen2(root, name.c_str(), H5P_DEFAULT), H5Dclose);
+    Handle plist(H5Dget_create_plist(set), H5Pclose);
+    const bool filtered = plist.ok() && H5Pget_nfilters(plist) > 0;
+    const hsize_t stored = H5Dget_storage_size(set);
+    if (n > 0 && !filtered && stored < n * sizeof(T))
+      throw InputError(file, name,
+                       fmt::format("dimensions {} need {} bytes, the file holds {} for this dataset",
+                                   fmt::join(d, " x "), n * sizeof(T), stored));
+    std::vector<T> v(n);
     if (n > 0 && H5Dread(set, nativeType<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
       throw InputError(file, name, "unreadable dataset");
     return v;
@@ -119,6 +140,27 @@ struct Reader {
     const auto v = read<double>(name);
     return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
   }
+  // A dataset of `expected` dimensions (a 1-D one of that many values when expected has one entry).
+  void requireDims(const std::string& name, const std::vector<hsize_t>& expected, const char* what) const {
+    const auto d = dims(name);
+    if (d != expected)
+      throw InputError(file, name,
+                       fmt::format("expected {} ({}), got {}", fmt::join(expected, " x "), what,
+                                   d.empty() ? std::string("a scalar") : fmt::format("{}", fmt::join(d, " x "))));
+  }
+  void requireFinite(const std::string& name, const Eigen::Ref<const Eigen::MatrixXd>& m) const {
+    if (!m.allFinite()) throw InputError(file, name, "expected finite numbers (the dataset holds NaN or infinity)");
+  }
+  // Every entry an index of [lo, count).
+  void requireIndices(const std::string& name, const std::vector<int>& v, int lo, int count, const char* what) const {
+    for (size_t i = 0; i < v.size(); ++i)
+      if (v[i] < lo || v[i] >= count)
+        throw InputError(file, name,
+                         fmt::format("entry {} is {}: expected {} from {} to {}", i, v[i], what, lo, count - 1));
+  }
+  // 2^28 values (2 GiB of doubles): far above any reduced body (a fine wheelset mesh with 60 modes has
+  // about 1e7), below what would exhaust memory.
+  static constexpr size_t kMaxValues = size_t{1} << 28;
 };
 
 std::string readStringAttr(hid_t obj, const char* name) {
@@ -248,54 +290,115 @@ ModalBody readRfmodal(const std::filesystem::path& file) {
   if (!f.ok()) throw InputError(name, "", "not an HDF5 file");
   if (readStringAttr(f, "format") != kFormat)
     throw InputError(name, "/ format", "expected the attribute format = \"railflex-modal\"");
-  if (static_cast<int>(readNumberAttr(f, "version")) != kVersion)
-    throw InputError(name, "/ version", fmt::format("expected version {}", kVersion));
+  if (const double version = readNumberAttr(f, "version"); version != kVersion)  // as a number: 1e300 has no int
+    throw InputError(name, "/ version", fmt::format("expected version {}, got {}", kVersion, version));
   Reader r{name, f};
   ModalBody b;
   b.input_hash = readStringAttr(f, "input_hash");
   b.provenance = readStringAttr(f, "provenance");
+  const auto node_dims = r.dims("mesh/nodes");
+  if (node_dims.size() != 2 || node_dims[1] != 3 || node_dims[0] == 0 ||
+      node_dims[0] > static_cast<hsize_t>(std::numeric_limits<int>::max() / 3))
+    throw InputError(name, "mesh/nodes", "expected N x 3 node coordinates with N >= 1");
+  const auto N = static_cast<hsize_t>(node_dims[0]);
+  const int n_nodes = static_cast<int>(N);
   const auto xyz = r.matrix("mesh/nodes");
+  r.requireFinite("mesh/nodes", xyz);
   for (int k = 0; k < xyz.rows(); ++k) b.mesh.nodes.emplace_back(xyz(k, 0), xyz(k, 1), xyz(k, 2));
-  const auto conn = r.read<int>("mesh/elements");
   const auto types = r.read<int>("mesh/element_node_count");
+  const auto E = static_cast<hsize_t>(types.size());
+  r.requireDims("mesh/element_node_count", {E}, "one node count per element");
+  r.requireDims("mesh/elements", {E, 8}, "8 node indices per element of mesh/element_node_count");
+  const auto conn = r.read<int>("mesh/elements");
   for (size_t e = 0; e < types.size(); ++e) {
+    if (types[e] != 8 && types[e] != 6)
+      throw InputError(name, "mesh/element_node_count",
+                       fmt::format("element {} has {} nodes: expected 8 (hex8) or 6 (wedge6)", e, types[e]));
     Element el;
     el.type = types[e] == 8 ? ElementType::Hex8 : ElementType::Wedge6;
-    for (int a = 0; a < 8; ++a) el.nodes[a] = conn[8 * e + a];
+    for (int a = 0; a < 8; ++a) {
+      el.nodes[a] = conn[8 * e + a];
+      const bool used = a < types[e];
+      if (used ? el.nodes[a] < 0 || el.nodes[a] >= n_nodes : el.nodes[a] != -1)
+        throw InputError(
+            name, "mesh/elements",
+            used ? fmt::format("element {} node {} is {}: expected a node index from 0 to {}", e, a + 1, el.nodes[a],
+                               n_nodes - 1)
+                 : fmt::format("element {} entry {} is {}: expected -1 (a wedge6 has 6 nodes)", e, a + 1, el.nodes[a]));
+    }
     b.mesh.elements.push_back(el);
   }
+  r.requireDims("mesh/lumped_mass", {N}, "one mass per node");
   b.lumped_mass = r.vector("mesh/lumped_mass");
+  r.requireFinite("mesh/lumped_mass", b.lumped_mass);
   {
     Handle sets(H5Gopen2(f, "mesh/node_sets", H5P_DEFAULT), H5Gclose);
     hsize_t n = 0;
-    H5Gget_num_objs(sets, &n);
+    if (sets.ok()) H5Gget_num_objs(sets, &n);
     for (hsize_t i = 0; i < n; ++i) {
       char buf[256];
       H5Gget_objname_by_idx(sets, i, buf, sizeof buf);
-      b.mesh.node_sets[buf] = r.read<int>(std::string("mesh/node_sets/") + buf);
+      const std::string set = std::string("mesh/node_sets/") + buf;
+      if (r.dims(set).size() != 1) throw InputError(name, set, "expected a 1-D list of node indices");
+      b.mesh.node_sets[buf] = r.read<int>(set);
+      r.requireIndices(set, b.mesh.node_sets[buf], 0, n_nodes, "a node index");
     }
   }
   if (H5Lexists(f, "mesh/revolved", H5P_DEFAULT) > 0) {
     auto& rs = b.mesh.revolved;
     Handle g(H5Gopen2(f, "mesh/revolved", H5P_DEFAULT), H5Gclose);
     rs.d_alpha = readNumberAttr(g, "d_alpha");
-    rs.section_count = static_cast<int>(readNumberAttr(g, "section_count"));
+    const double sections = readNumberAttr(g, "section_count");
+    if (!(sections >= 1 && sections <= 1e6) || sections != std::floor(sections))
+      throw InputError(name, "mesh/revolved section_count",
+                       fmt::format("expected a whole number from 1 to 1e6, got {}", sections));
+    rs.section_count = static_cast<int>(sections);
+    if (!(rs.d_alpha > 0 && std::abs(rs.d_alpha * rs.section_count - 2 * std::numbers::pi) < 1e-6))
+      throw InputError(name, "mesh/revolved d_alpha",
+                       fmt::format("expected 2 pi / section_count = {}, got {}",
+                                   2 * std::numbers::pi / rs.section_count, rs.d_alpha));
+    for (const char* per_node : {"section", "plane_node", "predecessor"})
+      r.requireDims(std::string("mesh/revolved/") + per_node, {N}, "one entry per node");
     rs.section = r.read<int>("mesh/revolved/section");
+    r.requireIndices("mesh/revolved/section", rs.section, -1, rs.section_count, "a section index (-1 on the axis)");
     rs.plane_node = r.read<int>("mesh/revolved/plane_node");
+    r.requireIndices("mesh/revolved/plane_node", rs.plane_node, 0, n_nodes, "a plane node index");
     rs.predecessor = r.read<int>("mesh/revolved/predecessor");
+    r.requireIndices("mesh/revolved/predecessor", rs.predecessor, 0, n_nodes, "a node index");
     rs.profile_nodes_2d = r.read<int>("mesh/revolved/profile_nodes_2d");
+    r.requireIndices("mesh/revolved/profile_nodes_2d", rs.profile_nodes_2d, 0, n_nodes, "a plane node index");
     rs.profile_sizes = r.read<int>("mesh/revolved/profile_sizes");
+    long total = 0;
+    for (int size : rs.profile_sizes) {
+      if (size < 0)
+        throw InputError(name, "mesh/revolved/profile_sizes", fmt::format("expected counts >= 0, got {}", size));
+      total += size;
+    }
+    if (total != static_cast<long>(rs.profile_nodes_2d.size()))
+      throw InputError(name, "mesh/revolved/profile_sizes",
+                       fmt::format("the counts add up to {}, mesh/revolved/profile_nodes_2d has {} nodes", total,
+                                   rs.profile_nodes_2d.size()));
   }
+  const auto h_dims = r.dims("modes/H");
+  if (h_dims.size() != 2 || h_dims[1] != 3 * N)
+    throw InputError(name, "modes/H", fmt::format("expected modes x {} (3 values per node of mesh/nodes)", 3 * N));
+  const hsize_t M = h_dims[0];
   b.H = r.matrix("modes/H").transpose();
+  r.requireFinite("modes/H", b.H);
+  r.requireDims("modes/frequencies", {M}, "one per mode of modes/H");
   b.frequencies_hz = r.vector("modes/frequencies");
+  r.requireFinite("modes/frequencies", b.frequencies_hz);
+  r.requireDims("modes/damping_ratio", {M}, "one per mode of modes/H");
   b.damping_ratio = r.vector("modes/damping_ratio");
+  r.requireFinite("modes/damping_ratio", b.damping_ratio);
   if (H5Lexists(f, "modes/stress", H5P_DEFAULT) > 0) {
+    r.requireDims("modes/stress", {M, N, 6}, "modes x nodes x 6 stress components");
     const auto s = r.read<double>("modes/stress");
-    const int N = b.mesh.nodeCount();
-    for (int i = 0; i < b.H.cols(); ++i) {
-      Eigen::Matrix<double, Eigen::Dynamic, 6> m(N, 6);
-      for (int k = 0; k < N; ++k)
+    for (hsize_t i = 0; i < M; ++i) {
+      Eigen::Matrix<double, Eigen::Dynamic, 6> m(n_nodes, 6);
+      for (int k = 0; k < n_nodes; ++k)
         for (int c = 0; c < 6; ++c) m(k, c) = s[(static_cast<size_t>(i) * N + k) * 6 + c];
+      r.requireFinite("modes/stress", m);
       b.stress_modes.push_back(m);
     }
   }
@@ -304,28 +407,40 @@ ModalBody readRfmodal(const std::filesystem::path& file) {
     Handle g(H5Gopen2(f, "modes", H5P_DEFAULT), H5Gclose);
     const auto correction = readStringAttr(g, "static_correction");
     b.static_correction = correction.empty() ? "none" : correction;
-    b.correction_vectors = static_cast<int>(readNumberAttr(g, "correction_vectors"));
+    const double vectors = readNumberAttr(g, "correction_vectors");
+    if (!(vectors >= 0 && vectors <= static_cast<double>(M)) || vectors != std::floor(vectors))
+      throw InputError(name, "modes correction_vectors",
+                       fmt::format("expected a whole number from 0 to the {} modes, got {}", M, vectors));
+    b.correction_vectors = static_cast<int>(vectors);
   }
   {
     Handle itf(H5Gopen2(f, "modes/interface", H5P_DEFAULT), H5Gclose);
     hsize_t n = 0;
-    H5Gget_num_objs(itf, &n);
+    if (itf.ok()) H5Gget_num_objs(itf, &n);
     for (hsize_t i = 0; i < n; ++i) {
       char buf[256];
       H5Gget_objname_by_idx(itf, i, buf, sizeof buf);
+      const std::string point = std::string("modes/interface/") + buf;
+      r.requireDims(point, {3}, "a point x y z");
       b.interface_sets.push_back(buf);
-      b.interface_points.push_back(r.vector(std::string("modes/interface/") + buf));
+      b.interface_points.push_back(r.vector(point));
+      r.requireFinite(point, b.interface_points.back());
     }
   }
   {
     Handle g(H5Gopen2(f, "invariants", H5P_DEFAULT), H5Gclose);
     b.mass = readNumberAttr(g, "mass");
   }
+  r.requireDims("invariants/centre_of_mass", {3}, "a point x y z");
   b.centre_of_mass = r.vector("invariants/centre_of_mass");
+  r.requireDims("invariants/inertia", {3, 3}, "the 3 x 3 inertia matrix");
   b.inertia = r.matrix("invariants/inertia");
-  if (H5Lexists(f, "invariants/X_p", H5P_DEFAULT) > 0) b.X_p = r.matrix("invariants/X_p");
-  if (b.H.rows() != b.mesh.dofCount() || b.frequencies_hz.size() != b.H.cols())
-    throw InputError(name, "modes/H", "size does not match the mesh and the frequencies");
+  if (H5Lexists(f, "invariants/X_p", H5P_DEFAULT) > 0) {
+    r.requireDims("invariants/X_p", {M, M}, "modes x modes");
+    b.X_p = r.matrix("invariants/X_p");
+  }
+  if (!std::isfinite(b.mass) || !b.centre_of_mass.allFinite() || !b.inertia.allFinite() || !b.X_p.allFinite())
+    throw InputError(name, "invariants", "expected finite numbers (mass, centre_of_mass, inertia, X_p)");
   return b;
 }
 
