@@ -31,7 +31,8 @@ if [ ! -f "$build/build.ninja" ]; then
     -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
     -DRAILFLEX_GUI=OFF -DRAILFLEX_BENCH=OFF -DRAILFLEX_FUZZ=ON
 fi
-nice -n 5 ninja -C "$build" -j "${RAILFLEX_JOBS:-2}" "fuzz_$target"
+# RAILFLEX_FUZZ_NO_BUILD=1 runs the program as it is (when another ninja works in the same build folder).
+[ -n "${RAILFLEX_FUZZ_NO_BUILD:-}" ] || nice -n 5 ninja -C "$build" -j "${RAILFLEX_JOBS:-2}" "fuzz_$target"
 corpus="$build/fuzz-corpus/$target"
 findings="$build/fuzz-findings/$target"
 mkdir -p "$corpus" "$findings"

@@ -26,19 +26,25 @@ inline std::string_view text(const uint8_t* data, size_t size) {
 // A fixture of tests/fuzz/fixtures (meshes the matrix and mode targets read their input against).
 std::filesystem::path fixture(const std::string& name);
 
-// Runs `body`; bad input (InputError) is the expected outcome of most inputs and is swallowed.
+// Runs `body`; bad input (InputError) is the expected outcome of most inputs and is swallowed (printed
+// when RAILFLEX_FUZZ_VERBOSE is set: to see why a seed is refused).
 template <class F>
 int guarded(F&& body);
 
 }  // namespace railflex::fuzz
 
+#include <cstdio>
+#include <cstdlib>
+
 #include "core/base/error.h"
 
 template <class F>
 int railflex::fuzz::guarded(F&& body) {
+  static const bool verbose = std::getenv("RAILFLEX_FUZZ_VERBOSE") != nullptr;
   try {
     body();
-  } catch (const railflex::InputError&) {
+  } catch (const railflex::InputError& e) {
+    if (verbose) std::fprintf(stderr, "InputError: %s\n", e.what());
   }
   return 0;
 }
