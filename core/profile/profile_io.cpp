@@ -97,6 +97,15 @@ Profile finish(const std::string& path, ProfileSide side, std::vector<RawPoint> 
     prev_line = p.line;
   }
   issues.throwIfAny();
+  // The height as the width below: a stray point far off (z = 1e200 mm) also leaves the arc length of the
+  // spline without resolution for the points after it.
+  const auto [low, high] =
+      std::minmax_element(pts.begin(), pts.end(), [](const RawPoint& a, const RawPoint& b) { return a.z < b.z; });
+  if (high->z - low->z > 0.5)
+    throw InputError(path, lineRef(std::abs(high->z) > std::abs(low->z) ? high->line : low->line),
+                     fmt::format("profile height {:.6g} m (z from {:.6g} m at {} to {:.6g} m at {}) is implausible for "
+                                 "a wheel or rail (expected at most 0.5 m): wrong length units or a stray point?",
+                                 high->z - low->z, low->z, lineRef(low->line), high->z, lineRef(high->line)));
   const double width = out.back().y - out.front().y;
   if (width < 0.01 || width > 0.5)
     throw InputError(path, "",
