@@ -279,10 +279,17 @@ SparseMatrix readHarwellBoeing(const std::filesystem::path& file, const Equation
   readFields(in, ind_format, nnz, ind, asInteger);
   readFields(in, val_format, nnz, val, [&](const std::string& s) { return realField(s, in, "a matrix value"); });
   if (ptr.front() != 1 || ptr.back() != nnz + 1) in.fail("column pointers do not run from 1 to NNZERO + 1");
+  // All pointers before any is used: one too large in the middle (followed by a smaller one) would index
+  // the rows past NNZERO.
+  for (long c = 0; c < ncol; ++c)
+    if (ptr[c + 1] < ptr[c])
+      in.fail(
+          fmt::format("column pointer {} ({}) is below the one before it ({}): expected non-decreasing pointers "
+                      "from 1 to NNZERO + 1",
+                      c + 2, ptr[c + 1], ptr[c]));
   std::vector<Triplet> t;
   t.reserve(static_cast<size_t>(nnz));
   for (long c = 0; c < ncol; ++c) {
-    if (ptr[c + 1] < ptr[c]) in.fail(fmt::format("column pointer {} decreases", c + 2));
     for (long p = ptr[c] - 1; p < ptr[c + 1] - 1; ++p) {
       const long r = ind[p];
       if (r < 1 || r > nrow) in.fail(fmt::format("row index {} outside 1..{}", r, nrow));
