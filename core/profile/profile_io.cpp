@@ -97,6 +97,15 @@ Profile finish(const std::string& path, ProfileSide side, std::vector<RawPoint> 
     prev_line = p.line;
   }
   issues.throwIfAny();
+  // The height as the width below: a stray point far off (z = 1e200 mm) also leaves the arc length of the
+  // spline without resolution for the points after it.
+  const auto [low, high] =
+      std::minmax_element(pts.begin(), pts.end(), [](const RawPoint& a, const RawPoint& b) { return a.z < b.z; });
+  if (high->z - low->z > 0.5)
+    throw InputError(path, lineRef(std::abs(high->z) > std::abs(low->z) ? high->line : low->line),
+                     fmt::format("profile height {:.6g} m (z from {:.6g} m at {} to {:.6g} m at {}) is implausible for "
+                                 "a wheel or rail (expected at most 0.5 m): wrong length units or a stray point?",
+                                 high->z - low->z, low->z, lineRef(low->line), high->z, lineRef(high->line)));
   const double width = out.back().y - out.front().y;
   if (width < 0.01 || width > 0.5)
     throw InputError(path, "",
@@ -179,18 +188,21 @@ Profile readSimpackProfile(const std::string& path) {
       else
         target = v;
     };
+    // Flags and the type are compared as numbers before they become ints: 1e300 has no int.
     auto flag = [&](int& target) {
       double v = 0;
       number(v);
-      if (v != 0.0 && v != 1.0) issues.add(lineRef(line_no), fmt::format("'{}' must be 0 or 1", key));
-      target = static_cast<int>(v);
+      if (v != 0.0 && v != 1.0)
+        issues.add(lineRef(line_no), fmt::format("'{}' must be 0 or 1", key));
+      else
+        target = static_cast<int>(v);
     };
     if (block == Block::Header) {
       if (key == "type") {
         double v = -1;
         number(v);
-        type = static_cast<int>(v);
-        if (type != 0 && type != 1) issues.add(lineRef(line_no), "header 'type' must be 0 (rail) or 1 (wheel)");
+        type = v == 0.0 || v == 1.0 ? static_cast<int>(v) : -2;  // -2: given, but neither
+        if (type == -2) issues.add(lineRef(line_no), "header 'type' must be 0 (rail) or 1 (wheel)");
       }
       continue;  // version and other header fields are informative
     }
@@ -229,7 +241,7 @@ Profile readSimpackProfile(const std::string& path) {
     issues.add("", "no 'point.begin' block: not a Simpack profile?");
   else if (!saw_end)
     issues.add(lineRef(line_no), "'point.end' missing: file truncated?");
-  if (type < 0) issues.add("", "header 'type' (0 = rail, 1 = wheel) missing");
+  if (type == -1) issues.add("", "header 'type' (0 = rail, 1 = wheel) missing");
   issues.throwIfAny();
 
   // Simpack processing order 1..7 (the numbers in the file's comments).
