@@ -2,7 +2,7 @@
 """Checks that every #include in core/, ui/ and app/ follows the layer order of docs/development.md.
 
 core modules, in order (a module includes only base, itself and modules before it):
-    base, model, profile, contact, fe, track, mbs, wheelrail, solver, engine, results
+    base, model, profile, contact, fe, track, mbs, wheelrail, solver, engine, results, study
 and mbs includes none of profile, contact, fe, track (the wheel-rail layer couples them to it).
 ui/scene includes core (not core/mbs or core/wheelrail: the engine's public headers are its door to them);
 ui/widgets includes core the same way and ui/scene; app includes core the same way and ui. core includes
@@ -17,7 +17,7 @@ import sys
 import tempfile
 
 CORE_ORDER = ["base", "model", "profile", "contact", "fe", "track", "mbs", "wheelrail", "solver", "engine",
-              "results"]
+              "results", "study"]
 HIDDEN_FROM_UI = {"mbs", "wheelrail"}  # reached through core/engine only
 # Modules a module may not include although they come before it: the multibody layer knows nothing of
 # profiles, contact, track or FE (the wheel-rail layer couples them).
