@@ -40,8 +40,8 @@ std::string program() {
   return (binaryDir() / "bin" / "railflex").string();
 }
 
-Result runCli(const std::string& args) {
-  const std::string command = program() + " " + args + " 2>&1";
+Result runShell(const std::string& line) {
+  const std::string command = line + " 2>&1";
   Result r;
   FILE* pipe = popen(command.c_str(), "r");
   std::array<char, 4096> buffer{};
@@ -49,6 +49,10 @@ Result runCli(const std::string& args) {
   const int status = pclose(pipe);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+Result runCli(const std::string& args) {
+  return runShell(program() + " " + args);
 }
 
 std::string readText(const fs::path& file) {
@@ -169,6 +173,21 @@ TEST(StudyCli, RunsTheVariantsAndTheTableHoldsTheirStatistics) {
   EXPECT_NE(third.output.find("2 to run (1 already completed)"), std::string::npos) << third.output;
   EXPECT_EQ(fs::last_write_time(railflex::study::runResultFile(out, 0)), mtime);
   EXPECT_EQ(readCsv(out / "study.csv"), rows);
+
+  // The HDF5 table holds the same numbers (read with h5dump, as a user without RailFlex would).
+  const auto dumped = runShell("h5dump -m %.17g -d /quantities/y_rms_late -y -w 0 " + (out / "study.h5").string());
+  ASSERT_EQ(dumped.code, 0) << dumped.output;
+  const auto data = dumped.output.find("DATA {");
+  ASSERT_NE(data, std::string::npos) << dumped.output;
+  std::stringstream numbers(dumped.output.substr(data + 6));
+  for (size_t k = 0; k < 3; ++k) {
+    double value = 0;
+    numbers >> value;
+    numbers.ignore(1);  // the comma
+    EXPECT_DOUBLE_EQ(value, std::stod(rows[k + 1][4])) << dumped.output;
+  }
+  const auto pointer = runShell("h5dump -a /variables/0/pointer " + (out / "study.h5").string());
+  EXPECT_NE(pointer.output.find("\"/simulation/speed\""), std::string::npos) << pointer.output;
 
   // collect alone gives the same table, to a CSV of one's choice.
   const auto collected = runCli(fmt::format("study collect {} --csv {}", out.string(), (dir / "t.csv").string()));

@@ -298,3 +298,13 @@ TEST(StudyFolder, PlanIsWrittenOnceAndAnotherStudyIsRefused) {
   std::getline(in, header);
   EXPECT_EQ(header, "index,status,/simulation/speed,y_max,message");
 }
+
+TEST(StudyFile, TheExampleStudyIsValid) {
+  const fs::path file = railflex::testing::sourceDir() / "examples" / "studies" / "klingel-speeds.json";
+  const Study s = loadStudy(file);
+  const auto variants = expandVariants(s);
+  EXPECT_EQ(variants.size(), 15u);
+  EXPECT_EQ(s.quantities.size(), 6u);
+  const auto issues = validateVariants(s, variants);
+  EXPECT_TRUE(issues.empty()) << dump(issues);
+}
