@@ -152,6 +152,9 @@ PoolOutcome runPool(const std::filesystem::path& program, const std::filesystem:
                running.size(), outcome.failed, remaining, indices.size(), clockText(secondsSince(start)), eta);
   };
   auto stopping = [] { return g_stop_signal.load() != 0; };
+  constexpr double kKillAfter = 10;  // [s] from the stop request
+  Clock::time_point stop_time;
+  bool killed = false;
 
   while ((next < indices.size() && !stopping()) || !running.empty()) {
     bool started = false;
@@ -170,9 +173,25 @@ PoolOutcome runPool(const std::filesystem::path& program, const std::filesystem:
       if (progress)
         fmt::print(stderr, "study: interrupted, stopping {} run(s); finished runs are kept\n", running.size());
       for (const auto& [pid, run] : running) kill(pid, SIGINT);  // each keeps its results, marked cancelled
+      stop_time = Clock::now();
     }
     int status = 0;
-    const pid_t pid = waitpid(-1, &status, 0);
+    pid_t pid = 0;
+    if (!outcome.interrupted) {
+      pid = waitpid(-1, &status, 0);
+    } else {  // the stopped children get kKillAfter to end, then they are killed
+      pid = waitpid(-1, &status, WNOHANG);
+      if (pid == 0) {
+        if (!killed && secondsSince(stop_time) > kKillAfter) {
+          if (progress)
+            fmt::print(stderr, "study: {} run(s) did not stop within {} s: killed\n", running.size(), kKillAfter);
+          for (const auto& [child, run] : running) kill(child, SIGKILL);
+          killed = true;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        continue;
+      }
+    }
     if (pid < 0) {
       if (errno == EINTR) continue;  // a stop signal: handled at the top
       break;                         // no children left

@@ -2,7 +2,8 @@
 // The local pool of `railflex study run`: each variant runs as its own child process (`railflex study task DIR
 // INDEX`, the command a cluster's job array runs too), at most `jobs` at a time, its output in its run folder's
 // log.txt. A crash or a kill of one child is that variant's failure, never the study's. SIGINT / SIGTERM stop the
-// children (they keep what they computed, marked not completed) and the pool returns.
+// children (they keep what they computed, marked not completed; one that has not ended 10 s later is killed)
+// and the pool returns.
 #include <filesystem>
 #include <functional>
 #include <string>
