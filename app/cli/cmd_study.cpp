@@ -212,6 +212,13 @@ struct SubmitOptions {
   bool slurm = false;
 };
 
+// `text` as one word for the shell, in single quotes.
+std::string shellQuoted(const std::string& text) {
+  std::string quoted = "'";
+  for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
 // The Slurm job-array script: task i runs variant i (`railflex study task DIR` reads SLURM_ARRAY_TASK_ID).
 std::string slurmScript(const fs::path& program, const fs::path& dir, size_t variants, const SubmitOptions& o) {
   const std::string d = fs::absolute(dir).lexically_normal().string();
@@ -225,8 +232,8 @@ std::string slurmScript(const fs::path& program, const fs::path& dir, size_t var
   script += fmt::format(
       "# Written by railflex study submit (docs/study.md). Submit with: sbatch {0}/submit.sh\n"
       "# Afterwards: railflex study status {0}; railflex study collect {0}\n"
-      "exec '{1}' study task '{0}' \"$SLURM_ARRAY_TASK_ID\" --quiet\n",
-      d, program.string());
+      "exec {1} study task {2} \"$SLURM_ARRAY_TASK_ID\" --quiet\n",
+      d, shellQuoted(program.string()), shellQuoted(d));
   return script;
 }
 

@@ -214,7 +214,7 @@ TEST(StudyCli, ATaskOfABadScenarioOrIndexIsInvalidInput) {
 
 TEST(StudyCli, InterruptStopsTheRunsAndKeepsTheFinishedOnes) {
   const fs::path dir = scratchDir();
-  const fs::path study = writeStudy(dir, 300.0);  // long enough to be interrupted while running
+  const fs::path study = writeStudy(dir, 1000.0);  // long enough to be interrupted while running
   const fs::path out = dir / "out";
   const pid_t pid = fork();
   if (pid == 0) {
