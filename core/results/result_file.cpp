@@ -31,7 +31,9 @@ std::string readTextAttribute(hid_t obj, const char* name) {
   return value.substr(0, value.find('\0'));
 }
 
+// A scalar string dataset, "" when the file has none there (or it cannot be read).
 std::string readText(hid_t fid, const char* path) {
+  if (H5Lexists(fid, "run", H5P_DEFAULT) <= 0 || H5Lexists(fid, path, H5P_DEFAULT) <= 0) return {};
   hid_t d = H5Dopen2(fid, path, H5P_DEFAULT);
   if (d < 0) return {};
   H5Drefresh(d);  // a run still writing (SWMR) rewrites its status at the end
@@ -39,17 +41,39 @@ std::string readText(hid_t fid, const char* path) {
   std::string value(H5Tget_size(type), '\0');
   hid_t mem = H5Tcopy(H5T_C_S1);
   H5Tset_size(mem, value.size());
-  H5Dread(d, mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, value.data());
+  const herr_t status = H5Dread(d, mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, value.data());
   H5Tclose(mem), H5Tclose(type), H5Dclose(d);
-  return value.substr(0, value.find('\0'));
+  return status < 0 ? std::string() : value.substr(0, value.find('\0'));
+}
+
+// Read-only, in SWMR mode first (a run still writing), else plainly (a finished or killed run's file).
+hid_t openForReading(const std::filesystem::path& file) {
+  const hid_t fid = H5Fopen(file.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT);
+  return fid >= 0 ? fid : H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
 }
 }  // namespace
+
+RunStatus readRunStatus(const std::filesystem::path& file) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  RunStatus run;
+  const hid_t fid = openForReading(file);
+  if (fid < 0) {
+    run.problem = file.string() + ": not an HDF5 file (or damaged)";
+    return run;
+  }
+  run.status = readText(fid, "/run/status");
+  if (run.status.empty())
+    run.problem = file.string() + ": no /run/status";
+  else
+    run.message = readText(fid, "/run/message");
+  H5Fclose(fid);
+  return run;
+}
 
 ResultFile::ResultFile(const std::filesystem::path& file) : file_(file) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   if (!std::filesystem::exists(file)) throw InputError(file.string(), "", "file does not exist");
-  fid_ = H5Fopen(file.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT);
-  if (fid_ < 0) fid_ = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  fid_ = openForReading(file);
   if (fid_ < 0) throw InputError(file.string(), "", "not an HDF5 file (or damaged)");
   if (H5Lexists(id(fid_), "time", H5P_DEFAULT) <= 0 || H5Lexists(id(fid_), "run", H5P_DEFAULT) <= 0) {
     H5Fclose(id(fid_));

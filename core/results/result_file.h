@@ -22,6 +22,14 @@ struct RunInfo {
   double wall_seconds = 0;
 };
 
+// The status and message of a result file's run alone: what ResultFile::info() says of them, without reading
+// the channel list (a study asks it of each of thousands of files). `problem` says why not when the file is
+// no HDF5 file or has no /run/status; status is then "".
+struct RunStatus {
+  std::string status, message, problem;
+};
+RunStatus readRunStatus(const std::filesystem::path& file);
+
 // One sample of the elastic track's deformation (/track_deformation, docs/results.md): the DOF vector q
 // of track::ElasticTrack (its numbering; build the track from the run's scenario, /run/scenario) at time t
 // with the section starting at route s = origin.

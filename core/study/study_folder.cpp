@@ -208,40 +208,15 @@ Plan readPlan(const fs::path& dir, bool with_variants) {
   return plan;
 }
 
-namespace {
-// A scalar string dataset of an open file, "" if it has none.
-std::string readText(hid_t fid, const char* path) {
-  if (H5Lexists(fid, "run", H5P_DEFAULT) <= 0 || H5Lexists(fid, path, H5P_DEFAULT) <= 0) return {};
-  hid_t d = H5Dopen2(fid, path, H5P_DEFAULT);
-  if (d < 0) return {};
-  H5Drefresh(d);  // a run still writing (SWMR) rewrites its status at the end
-  hid_t type = H5Dget_type(d);
-  std::string value(H5Tget_size(type), '\0');
-  hid_t mem = H5Tcopy(H5T_C_S1);
-  H5Tset_size(mem, value.size());
-  const herr_t status = H5Dread(d, mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, value.data());
-  H5Tclose(mem), H5Tclose(type), H5Dclose(d);
-  return status < 0 ? std::string() : value.substr(0, value.find('\0'));
-}
-}  // namespace
-
 std::string runStatus(const fs::path& dir, size_t index, std::string* message) {
   // Only /run/status and /run/message (results::ResultFile would also list every channel: a resumed study of
   // 10,000 runs asks this of each).
   const fs::path file = runResultFile(dir, index);
   std::error_code ec;
   if (!fs::exists(file, ec)) return "missing";
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  hid_t fid = H5Fopen(file.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT);
-  if (fid < 0) fid = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (fid < 0) {
-    if (message) *message = file.string() + ": not an HDF5 file (or damaged)";
-    return "unreadable";
-  }
-  const std::string status = readText(fid, "/run/status");
-  if (message) *message = status.empty() ? file.string() + ": no /run/status" : readText(fid, "/run/message");
-  H5Fclose(fid);
-  return status.empty() ? "unreadable" : status;
+  const results::RunStatus run = results::readRunStatus(file);
+  if (message) *message = run.status.empty() ? run.problem : run.message;
+  return run.status.empty() ? "unreadable" : run.status;
 }
 
 namespace {
