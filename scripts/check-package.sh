@@ -70,8 +70,11 @@ if command -v gio > /dev/null && command -v update-mime-database > /dev/null; th
   type=$(gio info -a standard::content-type "$work/wheelset-klingel.json" | sed -n 's/.*standard::content-type: //p')
   [[ "$type" == application/x-railflex-scenario ]] ||
     { echo "error: a scenario file is of type '$type', not application/x-railflex-scenario" >&2; exit 1; }
-  gio mime application/x-railflex-scenario | grep -q "Default application.*railflex.desktop" ||
-    { echo "error: railflex.desktop is not registered for scenario files" >&2; exit 1; }
+  # Asked twice: in two loaded ctest runs `gio mime` named no default once, and every rerun passed (cause not
+  # found); a package whose entry is wrong fails both, and the failure shows what gio answered.
+  default_app() { gio mime application/x-railflex-scenario 2>&1 | tee "$scratch/gio-mime.log" | grep -q "Default application.*railflex.desktop"; }
+  default_app || { sleep 1; default_app; } ||
+    { cat "$scratch/gio-mime.log" >&2; echo "error: railflex.desktop is not registered for scenario files" >&2; exit 1; }
   echo "file manager: $(basename "$work/wheelset-klingel.json") is $type, opened by railflex.desktop"
 fi
 echo "package check passed"
