@@ -72,7 +72,8 @@ TEST(ResultLiveGui, ARunningFilesPlotGrowsAndTurnsCompleted) {
   std::cout << "samples when opened: " << first_samples << ", at the end: " << window.openResults().back()->time.size()
             << ", largest GUI gap while following: " << gaps.largestMs() << " ms (" << gaps.largestRawMs()
             << " ms with painting)\n";
-  EXPECT_LT(gaps.largestMs(), 200.0);  // 100 ms aimed at (20-35 measured, 180-230 with painting, loaded)
+  EXPECT_LT(gaps.largestMs(), 200.0);      // 100 ms aimed at (20-35 measured, 180-230 with painting, loaded)
+  EXPECT_LT(gaps.largestRawMs(), 1500.0);  // painting included: only a gross regression (see results_gui.cpp)
   testing::saveScreenshot(testing::windowPicture(window, {plot->view()}), "result_live.png");
 }
 

@@ -305,6 +305,9 @@ TEST(ResultsGui, AKilledRunsFileOpensAndSaysSo) {
             << gaps.largestRawMs() << " ms with painting)\n";
   // 100 ms aimed at (about 40 measured, 100 with painting); the margin is for a loaded machine.
   EXPECT_LT(gaps.largestMs(), 200) << "the GUI thread stalled";
+  // Painting is left out above, so a view that draws far too much (say every sample undecimated) would hide
+  // there: the whole gap is bounded too, loosely (llvmpipe: 100 ms idle, 380 ms seen in a loaded CI run).
+  EXPECT_LT(gaps.largestRawMs(), 1500) << "painting stalled the GUI thread";
   ASSERT_EQ(window.currentPlot()->shownSpec().curves.size(), 1u);
   const auto& curve = window.currentPlot()->shownSpec().curves[0];
   EXPECT_LE(curve.y.size(), widgets::PlotPanel::kDisplayPoints);  // decimated for display
