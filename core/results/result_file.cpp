@@ -96,14 +96,17 @@ ResultFile::~ResultFile() {
 }
 
 std::vector<double> ResultFile::read(const std::string& path) const {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // per thread: a worker reads what another opened
   hid_t d = H5Dopen2(id(fid_), path.c_str(), H5P_DEFAULT);
   if (d < 0) throw InputError(file_.string(), path, "no such dataset in the result file");
   H5Drefresh(d);
   hid_t space = H5Dget_space(d);
   const hssize_t n = H5Sget_simple_extent_npoints(space);
   std::vector<double> values(static_cast<size_t>(std::max<hssize_t>(n, 0)));
-  if (n > 0) H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
+  const herr_t status = n > 0 ? H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) : 0;
   H5Sclose(space), H5Dclose(d);
+  // Never zeros in place of data: a damaged file, or one a run has written past this handle's end of file.
+  if (status < 0) throw InputError(file_.string(), path, "cannot read the dataset (damaged, or written since opened)");
   return values;
 }
 

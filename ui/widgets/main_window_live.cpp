@@ -1,11 +1,12 @@
 // The main window's live results (docs/gui.md "Results"): a result file a running `railflex run` (or a
-// killed one) is writing says status running; every second its reader (opened SWMR) is read again on a
+// killed one) is writing says status running; every second it is opened and read again on a
 // worker, and what was flushed since reaches the browser, the plots and the playback slider. The GUI thread
 // only swaps the new snapshot in.
 #include <QLabel>
 #include <QSlider>
 #include <QTimer>
 
+#include "core/base/error.h"
 #include "ui/widgets/background_job.h"
 #include "ui/widgets/main_window.h"
 #include "ui/widgets/result_browser.h"
@@ -22,9 +23,13 @@ void MainWindow::refreshLiveResults() {
   live_job_->start([this, running]() -> BackgroundJob::Delivery {
     auto fresh = std::make_shared<std::vector<std::shared_ptr<const OpenResult>>>();
     for (const auto& r : running) {
-      auto again = reloadResult(*r);
-      if (again->time.size() != r->time.size() || again->info.status != r->info.status)
-        fresh->push_back(std::move(again));
+      try {
+        auto again = reloadResult(*r);
+        if (again->time.size() != r->time.size() || again->info.status != r->info.status)
+          fresh->push_back(std::move(again));
+      } catch (const InputError&) {
+        // Caught between the writes of a flush: the snapshot shown stays, the next beat reads it again.
+      }
     }
     return [this, fresh] { onLiveResults(*fresh); };
   });

@@ -29,10 +29,13 @@ std::shared_ptr<OpenResult> loadResult(const std::filesystem::path& file, int id
 
 std::shared_ptr<OpenResult> reloadResult(const OpenResult& result) {
   auto r = std::make_shared<OpenResult>(result);
-  r->info = result.reader->runInfo();
-  r->time = result.reader->read("/time");
+  // A fresh open: the run writes the plain 1.8 format (no SWMR), and a handle opened before a flush knows
+  // neither the data nor the end of file written since ("addr overflow" reading the new chunks).
+  r->reader = std::make_shared<const results::ResultFile>(result.file);
+  r->info = r->reader->runInfo();
+  r->time = r->reader->read("/time");
   try {
-    r->steps = result.reader->solverStatistic("steps");
+    r->steps = r->reader->solverStatistic("steps");
   } catch (const std::exception&) {
   }
   return r;

@@ -33,8 +33,9 @@ struct OpenResult {
 // Reads a result file's channel list, run information and time (call on a worker: it touches the disk).
 // Throws InputError when it is not a result file.
 std::shared_ptr<OpenResult> loadResult(const std::filesystem::path& file, int id);
-// The same open result read again through its reader (a run still writing it, status running): status,
-// time and solver steps as flushed since. Call on a worker.
+// The same open result read again, through a new reader of its file (a run still writing it, status
+// running): status, time and solver steps as flushed since. Throws InputError when the file cannot be read
+// now (the run is flushing it). Call on a worker.
 std::shared_ptr<OpenResult> reloadResult(const OpenResult& result);
 
 // MIME type of channels dragged from the browser: lines "<result id>\t<channel path>".
